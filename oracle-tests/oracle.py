@@ -1,0 +1,316 @@
+#!/usr/bin/env python3
+"""Pinocchio oracle for the `spatial` rigid-body dynamics library.
+
+The oracle evaluates Pinocchio (pin 4.1.0) on random states of the models in
+MODELS and writes one JSON file per model.  Two subcommands share one code path:
+
+    oracle.py fixtures
+        Writes the committed fixtures oracle-tests/fixtures/<name>.json with the
+        fixed seed FIXTURE_SEED and FIXTURE_STATES states per model.
+
+    oracle.py live [--seed N] --out DIR [--states K]
+        Draws fresh states from seed N (a random one from os.urandom if omitted),
+        prints `oracle live seed: N` on stdout and writes DIR/<name>.json.
+
+File format (paths are relative to the repository root; matrices are lists of
+rows; every six-dimensional vector or Jacobian row block is LINEAR first, then
+angular, i.e. Pinocchio's Motion/Force `.vector` order):
+
+    {"input": {"urdf": "oracle-tests/urdf/solo12.urdf",
+               "root": "free_flyer" | "fixed",
+               "frames": [frame names],
+               "states": [{"q": [nq], "v": [nv], "a": [nv], "tau": [nv]}, ...]},
+     "expected": {"nq": int, "nv": int, "total_mass": float,
+                  "joint_names": model.names[1:] (without "universe"),
+                  "results": [one object per state, see `evaluate_state`]}}
+
+"expected" follows the `spatial-eval` output protocol.  Each result holds
+M (crba), nle, gravity, rnea(q, v, a), aba(q, v, tau), com, vcom, Jcom, Ag, hg,
+dAg_v (= dAg @ v), kinetic_energy, potential_energy and, for every requested
+frame, its world placement (4x4), its Jacobians in the WORLD, LOCAL and
+LOCAL_WORLD_ALIGNED conventions (6 x nv), and its spatial velocity and classical
+acceleration in LOCAL_WORLD_ALIGNED.
+
+Random states (reproducible from the seed alone, independently for every model):
+pin.seed(seed) and numpy.random.default_rng(seed) are reset before each model;
+q = pin.randomConfiguration within the model's position limits, where unbounded
+limits are replaced by [-1, 1] for a free-flyer translation and [-pi, pi]
+otherwise (quaternions and continuous joints are sampled on their manifold);
+v, a ~ N(0, 1); tau = rnea(q, v, u) with u ~ N(0, 1), so that aba(q, v, tau)
+(= u) stays O(1) for every model (a plain N(0, 10^2) torque drives the light
+talos gripper links to accelerations of order 1e6).
+"""
+
+import argparse
+import json
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+FIXTURE_DIR = REPO_ROOT / "oracle-tests" / "fixtures"
+FIXTURE_SEED = 20240917
+FIXTURE_STATES = 10
+
+# Position limits with a magnitude at or above this are treated as unbounded
+# (Pinocchio uses +-DBL_MAX for the free flyer).
+UNBOUNDED_LIMIT = 1e300
+FREE_FLYER_TRANSLATION_RANGE = 1.0
+UNBOUNDED_JOINT_RANGE = np.pi
+
+ROOTS = ("free_flyer", "fixed")
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """One oracle model: a URDF, how its root is attached, and frames to report.
+
+    `frames` must all exist in the built model; `optional_frames` are reported
+    only if they exist (used for a model whose author controls the names).
+    """
+
+    name: str
+    urdf: str
+    root: str
+    frames: tuple[str, ...]
+    optional_frames: tuple[str, ...] = ()
+
+
+# Talos is read from the venv's example-robot-data rather than committed: its file header
+# licenses it CC BY-NC-ND 3.0, which this repository does not redistribute. Its fixture is
+# therefore checked only where the venv exists (the test command makes it).
+ERD_ROBOTS = Path(pin.__file__).resolve().parents[4] / "share" / "example-robot-data" / "robots"
+TALOS_URDF = os.path.relpath(ERD_ROBOTS / "talos_data" / "robots" / "talos_full_v2.urdf", REPO_ROOT)
+
+MODELS = (
+    ModelSpec("solo12", "oracle-tests/urdf/solo12.urdf", "free_flyer",
+              ("FL_FOOT", "HR_FOOT", "FL_KFE", "HL_ANKLE")),
+    ModelSpec("hyq", "oracle-tests/urdf/hyq.urdf", "free_flyer",
+              ("lf_foot", "rh_foot", "lf_kfe_joint", "trunk_imu")),
+    ModelSpec("anymal_c", "oracle-tests/urdf/anymal_c.urdf", "free_flyer",
+              ("LF_FOOT", "RH_FOOT", "RH_shank_fixed_RH_FOOT", "imu_link")),
+    ModelSpec("go1", "oracle-tests/urdf/go1.urdf", "free_flyer",
+              ("FL_foot", "RR_foot", "FL_calf_joint", "FL_calf_rotor")),
+    ModelSpec("a1", "oracle-tests/urdf/a1.urdf", "free_flyer",
+              ("FL_foot", "RR_foot", "RL_calf_joint", "FR_thigh_shoulder")),
+    ModelSpec("b1", "oracle-tests/urdf/b1.urdf", "free_flyer",
+              ("FL_foot", "RR_foot", "FR_calf_joint", "imu_link")),
+    ModelSpec("talos_full_v2", TALOS_URDF, "free_flyer",
+              ("left_sole_link", "gripper_right_base_link", "leg_right_4_joint")),
+    ModelSpec("ur5", "oracle-tests/urdf/ur5.urdf", "fixed",
+              ("tool0", "ee_link", "elbow_joint", "wrist_3_joint")),
+    ModelSpec("panda", "oracle-tests/urdf/panda.urdf", "fixed",
+              ("panda_hand_tcp", "panda_leftfinger", "panda_rightfinger", "panda_joint4")),
+    ModelSpec("zoo", "oracle-tests/urdf/zoo.urdf", "fixed",
+              ("sole", "tool", "knee_joint", "ankle_mount")),
+    ModelSpec("zoo_ff", "oracle-tests/urdf/zoo.urdf", "free_flyer",
+              ("sole", "tool", "knee_joint", "ankle_mount")),
+    ModelSpec("vehicle", "models/vehicle.urdf", "free_flyer",
+              ("FL_foot", "FR_foot", "RL_foot", "RR_foot"), optional_frames=("FL_knee",)),
+)
+
+
+def build_model(spec):
+    """Build the Pinocchio model of `spec` (free-flyer or fixed root)."""
+    path = str(REPO_ROOT / spec.urdf)
+    if spec.root == "free_flyer":
+        return pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+    if spec.root == "fixed":
+        return pin.buildModelFromUrdf(path)
+    raise ValueError(f"{spec.name}: unknown root {spec.root!r}, expected one of {ROOTS}")
+
+
+def resolve_frames(model, spec):
+    """Return the frame names to report for `spec`, checking they exist and are unambiguous.
+
+    Pinocchio's getFrameId raises if several frames share a name, so every name
+    returned here designates exactly one frame.
+    """
+    missing = [name for name in spec.frames if not model.existFrame(name)]
+    if missing:
+        raise ValueError(f"{spec.name}: frames {missing} do not exist in {spec.urdf}")
+    names = list(spec.frames) + [n for n in spec.optional_frames if model.existFrame(n)]
+    for name in names:
+        model.getFrameId(name)
+    return names
+
+
+def sampling_limits(model):
+    """Position limits for randomConfiguration with every unbounded limit made finite."""
+    lower = model.lowerPositionLimit.copy()
+    upper = model.upperPositionLimit.copy()
+    for joint in model.joints[1:]:
+        if joint.shortname() == "JointModelFreeFlyer":
+            translation = slice(joint.idx_q, joint.idx_q + 3)
+            lower[translation] = -FREE_FLYER_TRANSLATION_RANGE
+            upper[translation] = FREE_FLYER_TRANSLATION_RANGE
+    lower[np.abs(lower) >= UNBOUNDED_LIMIT] = -UNBOUNDED_JOINT_RANGE
+    upper[np.abs(upper) >= UNBOUNDED_LIMIT] = UNBOUNDED_JOINT_RANGE
+    return lower, upper
+
+
+def draw_states(model, seed, count):
+    """Draw `count` random states {q, v, a, tau} (numpy arrays) reproducibly from `seed`."""
+    pin.seed(seed)
+    rng = np.random.default_rng(seed)
+    lower, upper = sampling_limits(model)
+    states = []
+    for _ in range(count):
+        q = pin.randomConfiguration(model, lower, upper)
+        v = rng.standard_normal(model.nv)
+        a = rng.standard_normal(model.nv)
+        u = rng.standard_normal(model.nv)
+        tau = pin.rnea(model, model.createData(), q, v, u)
+        states.append({"q": q, "v": v, "a": a, "tau": tau})
+    return states
+
+
+def as_list(array):
+    """Convert a numpy vector or matrix (or anything array-like) to nested lists of floats."""
+    return np.asarray(array, dtype=float).tolist()
+
+
+def evaluate_frame(model, frame_id, q, v, a):
+    """Kinematic quantities of one frame at state (q, v, a), in the protocol's layout."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, q, v, a)
+    pin.updateFramePlacements(model, data)
+    lwa = pin.LOCAL_WORLD_ALIGNED
+    result = {
+        "placement": as_list(data.oMf[frame_id].homogeneous),
+        "velocity_local_world_aligned":
+            as_list(pin.getFrameVelocity(model, data, frame_id, lwa).vector),
+        "classical_acceleration_local_world_aligned":
+            as_list(pin.getFrameClassicalAcceleration(model, data, frame_id, lwa).vector),
+    }
+    for key, reference in (("J_world", pin.WORLD), ("J_local", pin.LOCAL),
+                           ("J_local_world_aligned", lwa)):
+        jacobian = pin.computeFrameJacobian(model, model.createData(), q, frame_id, reference)
+        result[key] = as_list(jacobian)
+    return result
+
+
+def evaluate_state(model, frame_names, state):
+    """All protocol quantities at one state; every algorithm runs on its own fresh Data."""
+    q, v, a, tau = state["q"], state["v"], state["a"], state["tau"]
+
+    def fresh():
+        return model.createData()
+
+    mass_matrix = pin.crba(model, fresh(), q)
+    # pin's Python crba returns the full matrix (it fills the lower triangle).
+    assert np.array_equal(mass_matrix, mass_matrix.T), "crba returned a non-symmetric M"
+
+    com_data = fresh()
+    pin.centerOfMass(model, com_data, q, v)
+
+    centroidal = fresh()
+    ag = pin.ccrba(model, centroidal, q, v)
+    hg = centroidal.hg.vector
+
+    dccrba_data = fresh()
+    pin.dccrba(model, dccrba_data, q, v)
+
+    return {
+        "M": as_list(mass_matrix),
+        "nle": as_list(pin.nonLinearEffects(model, fresh(), q, v)),
+        "gravity": as_list(pin.computeGeneralizedGravity(model, fresh(), q)),
+        "rnea": as_list(pin.rnea(model, fresh(), q, v, a)),
+        "aba": as_list(pin.aba(model, fresh(), q, v, tau)),
+        "com": as_list(com_data.com[0]),
+        "vcom": as_list(com_data.vcom[0]),
+        "Jcom": as_list(pin.jacobianCenterOfMass(model, fresh(), q)),
+        "Ag": as_list(ag),
+        "hg": as_list(hg),
+        "dAg_v": as_list(dccrba_data.dAg @ v),
+        "kinetic_energy": float(pin.computeKineticEnergy(model, fresh(), q, v)),
+        "potential_energy": float(pin.computePotentialEnergy(model, fresh(), q)),
+        "frames": {name: evaluate_frame(model, model.getFrameId(name), q, v, a)
+                   for name in frame_names},
+    }
+
+
+def oracle_document(spec, seed, count):
+    """Build the full {"input", "expected"} document of one model, or None if its URDF is missing."""
+    if not (REPO_ROOT / spec.urdf).exists():
+        print(f"warning: {spec.name}: {spec.urdf} does not exist, skipped", file=sys.stderr)
+        return None
+    model = build_model(spec)
+    frame_names = resolve_frames(model, spec)
+    states = draw_states(model, seed, count)
+    return {
+        "input": {
+            "urdf": spec.urdf,
+            "root": spec.root,
+            "frames": frame_names,
+            "states": [{key: as_list(value) for key, value in state.items()} for state in states],
+        },
+        "expected": {
+            "nq": model.nq,
+            "nv": model.nv,
+            "total_mass": float(pin.computeTotalMass(model)),
+            "joint_names": list(model.names[1:]),
+            "results": [evaluate_state(model, frame_names, state) for state in states],
+        },
+    }
+
+
+def write_all(out_dir, seed, count):
+    """Write <out_dir>/<name>.json for every model in MODELS; one stderr line per model."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for spec in MODELS:
+        document = oracle_document(spec, seed, count)
+        if document is None:
+            continue
+        path = out_dir / f"{spec.name}.json"
+        with path.open("w") as handle:
+            json.dump(document, handle, separators=(",", ":"), allow_nan=False)
+            handle.write("\n")
+        expected = document["expected"]
+        print(f"{spec.name}: nq={expected['nq']} nv={expected['nv']} states={count} "
+              f"frames={document['input']['frames']} -> {path} "
+              f"({path.stat().st_size / 1024:.0f} KiB)", file=sys.stderr)
+
+
+def seed_value(text):
+    """argparse type: a seed accepted by both numpy and pin.seed (0 <= seed < 2**32)."""
+    seed = int(text)
+    if not 0 <= seed < 2**32:
+        raise argparse.ArgumentTypeError("seed must be in [0, 2**32)")
+    return seed
+
+
+def positive_int(text):
+    """argparse type: an integer >= 1."""
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError("must be >= 1")
+    return value
+
+
+def main(argv=None):
+    """Command-line entry point (see the module docstring)."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    commands.add_parser("fixtures", help="write the committed fixtures to oracle-tests/fixtures/")
+    live = commands.add_parser("live", help="evaluate fresh random states")
+    live.add_argument("--seed", type=seed_value, help="random seed (default: from os.urandom)")
+    live.add_argument("--out", type=Path, required=True, help="output directory")
+    live.add_argument("--states", type=positive_int, default=FIXTURE_STATES,
+                      help=f"states per model (default {FIXTURE_STATES})")
+    args = parser.parse_args(argv)
+
+    if args.command == "fixtures":
+        write_all(FIXTURE_DIR, FIXTURE_SEED, FIXTURE_STATES)
+    else:
+        seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little")
+        print(f"oracle live seed: {seed}", flush=True)
+        write_all(args.out, seed, args.states)
+
+
+if __name__ == "__main__":
+    main()

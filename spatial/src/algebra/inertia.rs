@@ -1,0 +1,110 @@
+use std::ops::{Add, AddAssign};
+
+use super::{skew, Force, Matrix3, Matrix6, Motion, Vector3};
+
+/// A spatial inertia: mass, centre of mass and rotational inertia of a rigid body, in some
+/// frame.
+///
+/// It is stored as Featherstone recommends, by its moments about the frame's origin (mass `m`,
+/// first moment `h = m c`, rotational inertia `I_o` about the origin), so that adding two
+/// inertias is a sum and a body of zero mass needs no special case.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia {
+    mass: f64,
+    first_moment: Vector3,
+    rotational: Matrix3,
+}
+
+impl Default for Inertia {
+    fn default() -> Self {
+        Self::zero()
+    }
+}
+
+impl Inertia {
+    /// The inertia of a body of `mass` whose centre of mass is at `com` and whose rotational
+    /// inertia about its centre of mass, in the frame's axes, is `inertia_at_com`.
+    pub fn new(mass: f64, com: Vector3, inertia_at_com: Matrix3) -> Self {
+        let cx = skew(&com);
+        Self { mass, first_moment: com * mass, rotational: inertia_at_com - cx * cx * mass }
+    }
+
+    /// An inertia from its moments about the origin: mass, first moment `m c` and rotational
+    /// inertia about the origin.
+    pub fn from_moments(mass: f64, first_moment: Vector3, rotational_at_origin: Matrix3) -> Self {
+        Self { mass, first_moment, rotational: rotational_at_origin }
+    }
+
+    /// No mass at all.
+    pub fn zero() -> Self {
+        Self { mass: 0.0, first_moment: Vector3::zeros(), rotational: Matrix3::zeros() }
+    }
+
+    /// The mass (kg).
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// The first moment of mass `m c` (kg m).
+    pub fn first_moment(&self) -> Vector3 {
+        self.first_moment
+    }
+
+    /// The centre of mass; the origin for a body of zero mass.
+    pub fn com(&self) -> Vector3 {
+        if self.mass > 0.0 { self.first_moment / self.mass } else { Vector3::zeros() }
+    }
+
+    /// The rotational inertia about the frame's origin (kg m^2).
+    pub fn rotational_at_origin(&self) -> Matrix3 {
+        self.rotational
+    }
+
+    /// The rotational inertia about the centre of mass (kg m^2).
+    pub fn rotational_at_com(&self) -> Matrix3 {
+        let c = self.com();
+        let cx = skew(&c);
+        self.rotational + cx * cx * self.mass
+    }
+
+    /// The momentum `I v` of the body moving with the twist `v`.
+    pub fn mul_motion(&self, v: &Motion) -> Force {
+        let h = &self.first_moment;
+        Force::new(
+            v.linear * self.mass - h.cross(&v.angular),
+            self.rotational * v.angular + h.cross(&v.linear),
+        )
+    }
+
+    /// The linear-first 6x6 matrix `[[m 1, -[h]x], [[h]x, I_o]]`.
+    pub fn to_matrix(&self) -> Matrix6 {
+        let mut m = Matrix6::zeros();
+        let hx = skew(&self.first_moment);
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * self.mass));
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-hx));
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&hx);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.rotational);
+        m
+    }
+
+    /// The kinetic energy `v . I v / 2` of the body moving with the twist `v`.
+    pub fn kinetic_energy(&self, v: &Motion) -> f64 {
+        0.5 * v.dot(&self.mul_motion(v))
+    }
+}
+
+impl Add for Inertia {
+    type Output = Inertia;
+    fn add(mut self, o: Inertia) -> Inertia {
+        self += o;
+        self
+    }
+}
+
+impl AddAssign for Inertia {
+    fn add_assign(&mut self, o: Inertia) {
+        self.mass += o.mass;
+        self.first_moment += o.first_moment;
+        self.rotational += o.rotational;
+    }
+}

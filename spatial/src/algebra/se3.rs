@@ -1,0 +1,150 @@
+use std::ops::Mul;
+
+use nalgebra::{Quaternion, UnitQuaternion};
+
+use super::{skew, Force, Inertia, Matrix3, Matrix6, Motion, Vector3};
+
+/// A rigid transform `aMb`: the placement of frame `b` in frame `a`.
+///
+/// It maps coordinates in `b` to coordinates in `a`: `p_a = rotation * p_b + translation`, as
+/// Pinocchio's `SE3`. `act_*` moves a quantity expressed in `b` into `a`; `act_inv_*` goes back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE3 {
+    /// The orientation of `b`'s axes in `a`.
+    pub rotation: Matrix3,
+    /// The origin of `b` in `a`.
+    pub translation: Vector3,
+}
+
+impl Default for SE3 {
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl SE3 {
+    /// A transform from its rotation and translation.
+    pub const fn new(rotation: Matrix3, translation: Vector3) -> Self {
+        Self { rotation, translation }
+    }
+
+    /// The identity transform.
+    pub fn identity() -> Self {
+        Self::new(Matrix3::identity(), Vector3::zeros())
+    }
+
+    /// A pure translation.
+    pub fn from_translation(translation: Vector3) -> Self {
+        Self::new(Matrix3::identity(), translation)
+    }
+
+    /// A transform from a translation and a unit quaternion.
+    pub fn from_quaternion(translation: Vector3, rotation: &UnitQuaternion<f64>) -> Self {
+        Self::new(rotation.to_rotation_matrix().into_inner(), translation)
+    }
+
+    /// A transform from a translation and URDF roll-pitch-yaw angles (fixed axes X, Y, Z:
+    /// `R = Rz(yaw) Ry(pitch) Rx(roll)`).
+    pub fn from_rpy(translation: Vector3, roll: f64, pitch: f64, yaw: f64) -> Self {
+        let r = nalgebra::Rotation3::from_euler_angles(roll, pitch, yaw);
+        Self::new(r.into_inner(), translation)
+    }
+
+    /// The unit quaternion of the rotation (x, y, z, w order through `coords`).
+    pub fn quaternion(&self) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(self.rotation))
+    }
+
+    /// The inverse transform `bMa`.
+    pub fn inverse(&self) -> SE3 {
+        let rt = self.rotation.transpose();
+        SE3::new(rt, -(rt * self.translation))
+    }
+
+    /// Maps a point of `b` into `a`.
+    pub fn act_point(&self, p: &Vector3) -> Vector3 {
+        self.rotation * p + self.translation
+    }
+
+    /// Maps a point of `a` into `b`.
+    pub fn act_inv_point(&self, p: &Vector3) -> Vector3 {
+        self.rotation.tr_mul(&(p - self.translation))
+    }
+
+    /// Expresses in `a` a motion given in `b`.
+    pub fn act_motion(&self, m: &Motion) -> Motion {
+        let angular = self.rotation * m.angular;
+        Motion::new(self.rotation * m.linear + self.translation.cross(&angular), angular)
+    }
+
+    /// Expresses in `b` a motion given in `a`.
+    pub fn act_inv_motion(&self, m: &Motion) -> Motion {
+        Motion::new(
+            self.rotation.tr_mul(&(m.linear - self.translation.cross(&m.angular))),
+            self.rotation.tr_mul(&m.angular),
+        )
+    }
+
+    /// Expresses in `a` a force given in `b`.
+    pub fn act_force(&self, f: &Force) -> Force {
+        let linear = self.rotation * f.linear;
+        Force::new(linear, self.rotation * f.angular + self.translation.cross(&linear))
+    }
+
+    /// Expresses in `b` a force given in `a`.
+    pub fn act_inv_force(&self, f: &Force) -> Force {
+        Force::new(
+            self.rotation.tr_mul(&f.linear),
+            self.rotation.tr_mul(&(f.angular - self.translation.cross(&f.linear))),
+        )
+    }
+
+    /// Expresses in `a` a spatial inertia given in `b`.
+    pub fn act_inertia(&self, inertia: &Inertia) -> Inertia {
+        let (r, p) = (&self.rotation, &self.translation);
+        let m = inertia.mass();
+        let rh = r * inertia.first_moment();
+        let (px, rhx) = (skew(p), skew(&rh));
+        let rotational = r * inertia.rotational_at_origin() * r.transpose()
+            - (rhx * px + px * rhx + px * px * m);
+        Inertia::from_moments(m, rh + p * m, rotational)
+    }
+
+    /// The 6x6 matrix acting on linear-first motion vectors: `X v` equals `act_motion(v)`.
+    pub fn action_matrix(&self) -> Matrix6 {
+        let mut x = Matrix6::zeros();
+        let r = &self.rotation;
+        x.fixed_view_mut::<3, 3>(0, 0).copy_from(r);
+        x.fixed_view_mut::<3, 3>(3, 3).copy_from(r);
+        x.fixed_view_mut::<3, 3>(0, 3).copy_from(&(skew(&self.translation) * r));
+        x
+    }
+
+    /// The 4x4 homogeneous matrix.
+    pub fn to_homogeneous(&self) -> nalgebra::Matrix4<f64> {
+        let mut h = nalgebra::Matrix4::identity();
+        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.rotation);
+        h.fixed_view_mut::<3, 1>(0, 3).copy_from(&self.translation);
+        h
+    }
+
+    /// The unit quaternion of Pinocchio's `[qx, qy, qz, qw]` coordinates, normalised.
+    pub(crate) fn unit_quaternion_xyzw(c: &[f64]) -> UnitQuaternion<f64> {
+        UnitQuaternion::new_normalize(Quaternion::new(c[3], c[0], c[1], c[2]))
+    }
+}
+
+impl Mul for SE3 {
+    type Output = SE3;
+    /// Composition: `aMb * bMc = aMc`.
+    fn mul(self, o: SE3) -> SE3 {
+        &self * &o
+    }
+}
+
+impl Mul<&SE3> for &SE3 {
+    type Output = SE3;
+    fn mul(self, o: &SE3) -> SE3 {
+        SE3::new(self.rotation * o.rotation, self.rotation * o.translation + self.translation)
+    }
+}

@@ -1,0 +1,96 @@
+//! Forward dynamics by the articulated-body algorithm (RBDA 7.3).
+
+use nalgebra::{DVector, SMatrix, SVector};
+
+use super::input::{check_q, check_vector};
+use super::kinematics::placements;
+use crate::algebra::{Force, Motion};
+use crate::model::{Joint, JointKind};
+use crate::{Data, Error, Model, Result};
+
+/// The joint accelerations `a = M(q)^-1 (tau - C(q, v) v - g(q))` produced by the torques `tau`.
+///
+/// Fails with [`Error::SingularInertia`] naming the joint whose articulated inertia is not
+/// positive definite (for instance a massless leaf body on a moving joint).
+pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    check_vector("tau", model.nv(), tau)?;
+    placements(model, data, q);
+    for (i, joint) in model.joints().iter().enumerate() {
+        let joint_twist = joint.kind.motion(&v[joint.idx_v..joint.idx_v + joint.nv()]);
+        let vi = joint.parent.map_or(Motion::zero(), |p| data.li_m_i[i].act_inv_motion(&data.v[p])) + joint_twist;
+        data.v[i] = vi;
+        data.bias_acceleration[i] = vi.cross_motion(&joint_twist);
+        data.articulated[i] = joint.inertia.to_matrix();
+        data.bias_force[i] = vi.cross_force(&joint.inertia.mul_motion(&vi));
+    }
+    for (i, joint) in model.joints().iter().enumerate().rev() {
+        match joint.kind {
+            JointKind::FreeFlyer => articulate::<6>(data, i, joint, tau)?,
+            _ => articulate::<1>(data, i, joint, tau)?,
+        }
+    }
+    let up = model.gravity_bias();
+    for (i, joint) in model.joints().iter().enumerate() {
+        match joint.kind {
+            JointKind::FreeFlyer => accelerate::<6>(data, i, joint, &up),
+            _ => accelerate::<1>(data, i, joint, &up),
+        }
+        data.a[i] = data.a_gf[i] - data.o_m_i[i].act_inv_motion(&up);
+    }
+    Ok(&data.ddq)
+}
+
+/// The joint's motion subspace `S` as a 6 x N matrix.
+fn subspace<const N: usize>(kind: &JointKind) -> SMatrix<f64, 6, N> {
+    let mut s = SMatrix::<f64, 6, N>::zeros();
+    for c in 0..N {
+        s.set_column(c, &kind.subspace_column(c).to_vector());
+    }
+    s
+}
+
+/// Second pass at joint i: `U = IA S`, `D = S^T U`, `u = tau - S^T pA`, then the articulated
+/// inertia `IA - U D^-1 U^T` and bias force `pA + Ia c + U D^-1 u` handed to the parent.
+fn articulate<const N: usize>(data: &mut Data, i: usize, joint: &Joint, tau: &[f64]) -> Result<()> {
+    let s = subspace::<N>(&joint.kind);
+    let ia = data.articulated[i];
+    let u_mat: SMatrix<f64, 6, N> = ia * s;
+    let d_inv = (s.transpose() * u_mat)
+        .cholesky()
+        .ok_or_else(|| Error::SingularInertia { joint: joint.name.clone() })?
+        .inverse();
+    let tau_j = SVector::<f64, N>::from_column_slice(&tau[joint.idx_v..joint.idx_v + N]);
+    let u = tau_j - s.transpose() * data.bias_force[i].to_vector();
+    data.aba_u[i].fixed_view_mut::<6, N>(0, 0).copy_from(&u_mat);
+    data.aba_d_inv[i].fixed_view_mut::<N, N>(0, 0).copy_from(&d_inv);
+    data.aba_u_tau[i].fixed_rows_mut::<N>(0).copy_from(&u);
+    if let Some(p) = joint.parent {
+        let u_d_inv = u_mat * d_inv;
+        let ia_a = ia - u_d_inv * u_mat.transpose();
+        let pa = data.bias_force[i].to_vector() + ia_a * data.bias_acceleration[i].to_vector() + u_d_inv * u;
+        let x = data.li_m_i[i].inverse().action_matrix();
+        data.articulated[p] += x.transpose() * ia_a * x;
+        let pa_parent = data.li_m_i[i].act_force(&Force::from_vector(&pa));
+        data.bias_force[p] += pa_parent;
+    }
+    Ok(())
+}
+
+/// Third pass at joint i: `a' = X a_parent + c`, `qdd = D^-1 (u - U^T a')`, `a = a' + S qdd`.
+/// Accelerations here include gravity (the world accelerates upwards).
+fn accelerate<const N: usize>(data: &mut Data, i: usize, joint: &Joint, up: &Motion) {
+    let parent_a = match joint.parent {
+        Some(p) => data.a_gf[p],
+        None => *up,
+    };
+    let a_prime = data.li_m_i[i].act_inv_motion(&parent_a) + data.bias_acceleration[i];
+    let u_mat = data.aba_u[i].fixed_view::<6, N>(0, 0).into_owned();
+    let d_inv = data.aba_d_inv[i].fixed_view::<N, N>(0, 0).into_owned();
+    let u = data.aba_u_tau[i].fixed_rows::<N>(0).into_owned();
+    let qdd = d_inv * (u - u_mat.transpose() * a_prime.to_vector());
+    data.ddq.as_mut_slice()[joint.idx_v..joint.idx_v + N].copy_from_slice(qdd.as_slice());
+    let s = subspace::<N>(&joint.kind);
+    data.a_gf[i] = a_prime + Motion::from_vector(&(s * qdd));
+}

@@ -1,0 +1,116 @@
+//! Centre of mass, its Jacobian, and centroidal momentum: the centroidal momentum matrix `Ag`
+//! (Orin and Goswami), `hg`, the centroidal inertia and `dAg v`.
+
+use super::input::{check_q, check_vector};
+use super::kinematics::{placements, velocities};
+use crate::algebra::{Force, Inertia, Vector3, Vector6, SE3};
+use crate::{Data, Model, Result};
+
+/// The centre of mass of the moving bodies in the world, at `q`.
+pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Vector3> {
+    check_q(model, q)?;
+    placements(model, data, q);
+    data.com = com_of_placed_bodies(model, data);
+    Ok(&data.com)
+}
+
+/// The centre of mass and its velocity in the world, at `(q, v)`; returns the velocity, the
+/// position is in [`Data::com`].
+pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Vector3> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    placements(model, data, q);
+    velocities(model, data, v, None);
+    data.com = com_of_placed_bodies(model, data);
+    let mut momentum = Vector3::zeros();
+    for (i, joint) in model.joints().iter().enumerate() {
+        let local = joint.inertia.mul_motion(&data.v[i]).linear;
+        momentum += data.o_m_i[i].rotation * local;
+    }
+    data.vcom = momentum / model.total_mass();
+    Ok(&data.vcom)
+}
+
+/// The Jacobian of the centre of mass, 3 x nv: `vcom = Jcom v`.
+pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d nalgebra::Matrix3xX<f64>> {
+    check_q(model, q)?;
+    placements(model, data, q);
+    momentum_columns(model, data);
+    let mass = model.total_mass();
+    data.jacobian_com.copy_from(&(data.ag.fixed_rows::<3>(0) / mass));
+    Ok(&data.jacobian_com)
+}
+
+/// The centroidal momentum matrix `Ag` (6 x nv, linear rows first, at the centre of mass with
+/// world axes) at `q`, and with it `hg = Ag v`, the centre of mass and the centroidal inertia.
+pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    placements(model, data, q);
+    let total = momentum_columns(model, data);
+    let com = total.com();
+    for mut col in data.ag.column_iter_mut() {
+        let at_origin = Force::new(col.fixed_rows::<3>(0).into(), col.fixed_rows::<3>(3).into());
+        col.copy_from(&at_origin.moment_about(&com).to_vector());
+    }
+    let mut hg = Vector6::zeros();
+    for (col, vk) in data.ag.column_iter().zip(v) {
+        hg += col * *vk;
+    }
+    data.hg = Force::from_vector(&hg);
+    data.com = com;
+    data.ig = SE3::from_translation(-com).act_inertia(&total);
+    Ok(&data.ag)
+}
+
+/// `dAg(q, v) v`: the rate of the centroidal momentum when the joint accelerations are zero,
+/// i.e. `d hg / dt = Ag a + dAg v`. Without gravity and at `a = 0`, it is the sum of the
+/// bodies' rates of momentum, with the moment taken about the centre of mass (whose own
+/// velocity is parallel to the linear momentum, so it adds nothing).
+pub fn centroidal_momentum_drift<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Force> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    placements(model, data, q);
+    velocities(model, data, v, None);
+    data.com = com_of_placed_bodies(model, data);
+    let mut rate = Force::zero();
+    for (i, joint) in model.joints().iter().enumerate() {
+        let (vi, ai) = (&data.v[i], &data.a[i]);
+        let local = joint.inertia.mul_motion(ai) + vi.cross_force(&joint.inertia.mul_motion(vi));
+        rate += data.o_m_i[i].act_force(&local);
+    }
+    data.dag_v = rate.moment_about(&data.com);
+    Ok(&data.dag_v)
+}
+
+/// Centre of mass from current placements.
+fn com_of_placed_bodies(model: &Model, data: &Data) -> Vector3 {
+    let mut first_moment = Vector3::zeros();
+    for (i, joint) in model.joints().iter().enumerate() {
+        first_moment += data.o_m_i[i].act_point(&joint.inertia.com()) * joint.inertia.mass();
+    }
+    first_moment / model.total_mass()
+}
+
+/// Writes into `data.ag` the momentum columns about the world origin: for each degree of
+/// freedom of joint j, `Ic_j S_j` with `Ic_j` the world inertia of j's subtree. Returns the
+/// world inertia of the whole model.
+fn momentum_columns(model: &Model, data: &mut Data) -> Inertia {
+    let joints = model.joints();
+    for (i, joint) in joints.iter().enumerate() {
+        data.composite[i] = data.o_m_i[i].act_inertia(&joint.inertia);
+    }
+    let mut total = Inertia::zero();
+    for (i, joint) in joints.iter().enumerate().rev() {
+        let subtree = data.composite[i];
+        match joint.parent {
+            Some(p) => data.composite[p] += subtree,
+            None => total += subtree,
+        }
+        for k in 0..joint.nv() {
+            let column = data.o_m_i[i].act_motion(&joint.kind.subspace_column(k));
+            data.ag.set_column(joint.idx_v + k, &subtree.mul_motion(&column).to_vector());
+        }
+    }
+    total
+}

@@ -1,0 +1,64 @@
+//! Solving with the mass matrix: a factorisation `M = L^T D L` that keeps the tree's sparsity
+//! (RBDA 6.5, "LTDL"), and the inverse mass matrix built from it.
+
+use super::input::check_vector;
+use crate::{Data, Error, Model, Result};
+
+/// Factorises the mass matrix of the last [`crba`](crate::crba) as `L^T D L`, where `L` is
+/// unit lower triangular with non-zeros only between a degree of freedom and its ancestors.
+pub fn cholesky_decompose(model: &Model, data: &mut Data) -> Result<()> {
+    let parent = model.dof_parent();
+    let h = &mut data.mass_factor;
+    h.copy_from(&data.mass_matrix);
+    for k in (0..model.nv()).rev() {
+        if !(h[(k, k)] > 0.0) {
+            return Err(Error::NotPositiveDefinite { index: k });
+        }
+        let mut i = parent[k];
+        while let Some(ii) = i {
+            let a = h[(k, ii)] / h[(k, k)];
+            let mut j = Some(ii);
+            while let Some(jj) = j {
+                h[(ii, jj)] -= a * h[(k, jj)];
+                j = parent[jj];
+            }
+            h[(k, ii)] = a;
+            i = parent[ii];
+        }
+    }
+    Ok(())
+}
+
+/// Solves `M x = b` in place with the factors of the last [`cholesky_decompose`].
+pub fn cholesky_solve(model: &Model, data: &Data, b: &mut [f64]) -> Result<()> {
+    check_vector("b", model.nv(), b)?;
+    let (parent, l) = (model.dof_parent(), &data.mass_factor);
+    for i in (0..model.nv()).rev() {
+        let mut j = parent[i];
+        while let Some(jj) = j {
+            b[jj] -= l[(i, jj)] * b[i];
+            j = parent[jj];
+        }
+    }
+    for (i, x) in b.iter_mut().enumerate() {
+        *x /= l[(i, i)];
+    }
+    for i in 0..model.nv() {
+        let mut j = parent[i];
+        while let Some(jj) = j {
+            b[i] -= l[(i, jj)] * b[jj];
+            j = parent[jj];
+        }
+    }
+    Ok(())
+}
+
+/// The inverse of the mass matrix of the last [`crba`](crate::crba), from its factors.
+pub fn mass_matrix_inverse<'d>(model: &Model, data: &'d mut Data) -> Result<&'d nalgebra::DMatrix<f64>> {
+    cholesky_decompose(model, data)?;
+    let mut inverse = std::mem::replace(&mut data.mass_inverse, nalgebra::DMatrix::zeros(0, 0));
+    inverse.fill_with_identity();
+    let result = inverse.column_iter_mut().try_for_each(|mut col| cholesky_solve(model, data, col.as_mut_slice()));
+    data.mass_inverse = inverse;
+    result.map(|()| &data.mass_inverse)
+}

@@ -1,0 +1,50 @@
+//! The joint-space mass matrix by the composite-rigid-body algorithm (RBDA 6.2).
+
+use nalgebra::DMatrix;
+
+use super::input::check_q;
+use super::kinematics::placements;
+use crate::{Data, Model, Result};
+
+/// The full symmetric joint-space mass matrix `M(q)`.
+pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMatrix<f64>> {
+    check_q(model, q)?;
+    placements(model, data, q);
+    composite_mass_matrix(model, data);
+    Ok(&data.mass_matrix)
+}
+
+/// From the leaves in: the composite inertia `Ic_i` of each subtree; for each degree of
+/// freedom of joint i, the force `F = Ic_i S_i` carried up the chain of ancestors j gives
+/// `M[j, i] = S_j^T F`.
+fn composite_mass_matrix(model: &Model, data: &mut Data) {
+    let joints = model.joints();
+    data.mass_matrix.fill(0.0);
+    for (i, joint) in joints.iter().enumerate() {
+        data.composite[i] = joint.inertia;
+    }
+    let mut column = [0.0; 6];
+    for (i, joint) in joints.iter().enumerate().rev() {
+        for k in 0..joint.nv() {
+            let col = joint.idx_v + k;
+            let mut force = data.composite[i].mul_motion(&joint.kind.subspace_column(k));
+            let mut j = i;
+            loop {
+                let ancestor = &joints[j];
+                let nv = ancestor.nv();
+                ancestor.kind.project_force(&force, &mut column[..nv]);
+                for (r, value) in column[..nv].iter().enumerate() {
+                    data.mass_matrix[(ancestor.idx_v + r, col)] = *value;
+                    data.mass_matrix[(col, ancestor.idx_v + r)] = *value;
+                }
+                let Some(p) = ancestor.parent else { break };
+                force = data.li_m_i[j].act_force(&force);
+                j = p;
+            }
+        }
+        if let Some(p) = joint.parent {
+            let carried = data.li_m_i[i].act_inertia(&data.composite[i]);
+            data.composite[p] += carried;
+        }
+    }
+}

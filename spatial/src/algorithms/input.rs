@@ -1,0 +1,48 @@
+//! Checks of the vectors a caller hands to an algorithm: lengths, finiteness, unit norms.
+
+use crate::model::JointKind;
+use crate::{Error, Model, Result};
+
+/// How far from 1 the norm of a quaternion or of a `(cos, sin)` pair may be.
+pub const UNIT_NORM_TOLERANCE: f64 = 1e-6;
+
+/// A configuration must have length nq, be finite, and carry unit quaternions and unit
+/// `(cos, sin)` pairs.
+pub(crate) fn check_q(model: &Model, q: &[f64]) -> Result<()> {
+    check_vector("q", model.nq(), q)?;
+    for joint in model.joints() {
+        let unit = match joint.kind {
+            JointKind::FreeFlyer => joint.idx_q + 3..joint.idx_q + 7,
+            JointKind::RevoluteUnbounded { .. } => joint.idx_q..joint.idx_q + 2,
+            _ => continue,
+        };
+        let norm = q[unit.clone()].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > UNIT_NORM_TOLERANCE {
+            return Err(Error::NotNormalized { joint: joint.name.clone(), index: unit.start, len: unit.len(), norm });
+        }
+    }
+    Ok(())
+}
+
+/// A vector must have the expected length and be finite.
+pub(crate) fn check_vector(what: &'static str, expected: usize, x: &[f64]) -> Result<()> {
+    check_length(what, expected, x.len())?;
+    match x.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite { what, index, value: x[index] }),
+        None => Ok(()),
+    }
+}
+
+/// A buffer must have the expected length.
+pub(crate) fn check_length(what: &'static str, expected: usize, got: usize) -> Result<()> {
+    if expected == got { Ok(()) } else { Err(Error::Dimension { what, expected, got }) }
+}
+
+/// A frame index must exist in the model.
+pub(crate) fn check_frame(model: &Model, frame: usize) -> Result<()> {
+    if frame < model.frames().len() {
+        Ok(())
+    } else {
+        Err(Error::UnknownFrame(format!("#{frame}")))
+    }
+}

@@ -1,0 +1,62 @@
+//! Forward kinematics: joint placements, twists and spatial accelerations (RBDA 4.1).
+
+use super::input::{check_q, check_vector};
+use crate::algebra::Motion;
+use crate::{Data, Model, Result};
+
+/// Computes the placement of every joint, in its parent (`liMi`) and in the world (`oMi`).
+pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<()> {
+    check_q(model, q)?;
+    placements(model, data, q);
+    Ok(())
+}
+
+/// Computes placements and the twist of every body in its own frame.
+pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<()> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    placements(model, data, q);
+    velocities(model, data, v, None);
+    Ok(())
+}
+
+/// Computes placements, twists and the spatial acceleration (without gravity) of every body
+/// in its own frame.
+pub fn forward_kinematics_acceleration(model: &Model, data: &mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<()> {
+    check_q(model, q)?;
+    check_vector("v", model.nv(), v)?;
+    check_vector("a", model.nv(), a)?;
+    placements(model, data, q);
+    velocities(model, data, v, Some(a));
+    Ok(())
+}
+
+/// `liMi = placement * X_J(q)` and `oMi = oMparent * liMi`, parents first.
+pub(crate) fn placements(model: &Model, data: &mut Data, q: &[f64]) {
+    for (i, joint) in model.joints().iter().enumerate() {
+        let li_m_i = joint.placement * joint.kind.transform(&q[joint.idx_q..joint.idx_q + joint.nq()]);
+        data.li_m_i[i] = li_m_i;
+        data.o_m_i[i] = match joint.parent {
+            Some(p) => data.o_m_i[p] * li_m_i,
+            None => li_m_i,
+        };
+    }
+}
+
+/// `v_i = X v_parent + S v_J` and, when `a` is given,
+/// `a_i = X a_parent + S a_J + v_i x S v_J`, all in body frames; placements must be current.
+/// Without `a`, the accelerations are those of zero joint acceleration.
+pub(crate) fn velocities(model: &Model, data: &mut Data, v: &[f64], a: Option<&[f64]>) {
+    for (i, joint) in model.joints().iter().enumerate() {
+        let dofs = joint.idx_v..joint.idx_v + joint.nv();
+        let joint_twist = joint.kind.motion(&v[dofs.clone()]);
+        let (parent_v, parent_a) = match joint.parent {
+            Some(p) => (data.li_m_i[i].act_inv_motion(&data.v[p]), data.li_m_i[i].act_inv_motion(&data.a[p])),
+            None => (Motion::zero(), Motion::zero()),
+        };
+        let vi = parent_v + joint_twist;
+        let joint_acc = a.map_or(Motion::zero(), |a| joint.kind.motion(&a[dofs]));
+        data.v[i] = vi;
+        data.a[i] = parent_a + joint_acc + vi.cross_motion(&joint_twist);
+    }
+}

@@ -1,0 +1,200 @@
+//! [`Data`]: the preallocated workspace of the algorithms and the results of their last call.
+
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX};
+
+use crate::algebra::{Force, Inertia, Matrix6, Motion, Vector3, Vector6, SE3};
+use crate::Model;
+
+/// Workspace and results for one [`Model`].
+///
+/// Create it once with [`Data::new`]; every algorithm then runs without allocating, writes its
+/// results here and returns a reference to the main one. Per-joint arrays are indexed like
+/// [`Model::joints`], per-frame arrays like [`Model::frames`].
+#[derive(Clone, Debug)]
+pub struct Data {
+    pub(crate) li_m_i: Vec<SE3>,
+    pub(crate) o_m_i: Vec<SE3>,
+    pub(crate) o_m_f: Vec<SE3>,
+    pub(crate) v: Vec<Motion>,
+    pub(crate) a: Vec<Motion>,
+    pub(crate) a_gf: Vec<Motion>,
+    pub(crate) f: Vec<Force>,
+    pub(crate) tau: DVector<f64>,
+    pub(crate) nle: DVector<f64>,
+    pub(crate) gravity_torque: DVector<f64>,
+    pub(crate) ddq: DVector<f64>,
+    pub(crate) mass_matrix: DMatrix<f64>,
+    pub(crate) mass_factor: DMatrix<f64>,
+    pub(crate) mass_inverse: DMatrix<f64>,
+    pub(crate) composite: Vec<Inertia>,
+    pub(crate) articulated: Vec<Matrix6>,
+    pub(crate) bias_force: Vec<Force>,
+    pub(crate) bias_acceleration: Vec<Motion>,
+    pub(crate) aba_u: Vec<Matrix6>,
+    pub(crate) aba_d_inv: Vec<Matrix6>,
+    pub(crate) aba_u_tau: Vec<Vector6>,
+    pub(crate) jacobian: Matrix6xX<f64>,
+    pub(crate) com: Vector3,
+    pub(crate) vcom: Vector3,
+    pub(crate) jacobian_com: Matrix3xX<f64>,
+    pub(crate) ag: Matrix6xX<f64>,
+    pub(crate) hg: Force,
+    pub(crate) ig: Inertia,
+    pub(crate) dag_v: Force,
+    pub(crate) kinetic_energy: f64,
+    pub(crate) potential_energy: f64,
+}
+
+impl Data {
+    /// A workspace sized for `model`.
+    pub fn new(model: &Model) -> Self {
+        let (nj, nf, nv) = (model.joints().len(), model.frames().len(), model.nv());
+        Self {
+            li_m_i: vec![SE3::identity(); nj],
+            o_m_i: vec![SE3::identity(); nj],
+            o_m_f: vec![SE3::identity(); nf],
+            v: vec![Motion::zero(); nj],
+            a: vec![Motion::zero(); nj],
+            a_gf: vec![Motion::zero(); nj],
+            f: vec![Force::zero(); nj],
+            tau: DVector::zeros(nv),
+            nle: DVector::zeros(nv),
+            gravity_torque: DVector::zeros(nv),
+            ddq: DVector::zeros(nv),
+            mass_matrix: DMatrix::zeros(nv, nv),
+            mass_factor: DMatrix::zeros(nv, nv),
+            mass_inverse: DMatrix::zeros(nv, nv),
+            composite: vec![Inertia::zero(); nj],
+            articulated: vec![Matrix6::zeros(); nj],
+            bias_force: vec![Force::zero(); nj],
+            bias_acceleration: vec![Motion::zero(); nj],
+            aba_u: vec![Matrix6::zeros(); nj],
+            aba_d_inv: vec![Matrix6::zeros(); nj],
+            aba_u_tau: vec![Vector6::zeros(); nj],
+            jacobian: Matrix6xX::zeros(nv),
+            com: Vector3::zeros(),
+            vcom: Vector3::zeros(),
+            jacobian_com: Matrix3xX::zeros(nv),
+            ag: Matrix6xX::zeros(nv),
+            hg: Force::zero(),
+            ig: Inertia::zero(),
+            dag_v: Force::zero(),
+            kinetic_energy: 0.0,
+            potential_energy: 0.0,
+        }
+    }
+
+    /// World placement of each joint frame (forward kinematics).
+    pub fn joint_placements(&self) -> &[SE3] {
+        &self.o_m_i
+    }
+
+    /// Placement of each joint frame in its parent joint's frame (forward kinematics).
+    pub fn joint_placements_in_parent(&self) -> &[SE3] {
+        &self.li_m_i
+    }
+
+    /// World placement of each frame ([`update_frame_placements`](crate::update_frame_placements)).
+    pub fn frame_placements(&self) -> &[SE3] {
+        &self.o_m_f
+    }
+
+    /// Twist of each joint's body in its own frame (forward kinematics with velocity).
+    pub fn joint_velocities(&self) -> &[Motion] {
+        &self.v
+    }
+
+    /// Spatial acceleration of each joint's body in its own frame, without gravity (forward
+    /// kinematics with acceleration, RNEA, ABA).
+    pub fn joint_accelerations(&self) -> &[Motion] {
+        &self.a
+    }
+
+    /// The joint torques of the last [`rnea`](crate::rnea).
+    pub fn tau(&self) -> &DVector<f64> {
+        &self.tau
+    }
+
+    /// The nonlinear effects `C(q, v) v + g(q)` of the last
+    /// [`nonlinear_effects`](crate::nonlinear_effects).
+    pub fn nle(&self) -> &DVector<f64> {
+        &self.nle
+    }
+
+    /// The generalized gravity `g(q)` of the last
+    /// [`generalized_gravity`](crate::generalized_gravity).
+    pub fn generalized_gravity(&self) -> &DVector<f64> {
+        &self.gravity_torque
+    }
+
+    /// The joint accelerations of the last [`aba`](crate::aba).
+    pub fn ddq(&self) -> &DVector<f64> {
+        &self.ddq
+    }
+
+    /// The full symmetric mass matrix of the last [`crba`](crate::crba).
+    pub fn mass_matrix(&self) -> &DMatrix<f64> {
+        &self.mass_matrix
+    }
+
+    /// The inverse mass matrix of the last [`mass_matrix_inverse`](crate::mass_matrix_inverse).
+    pub fn mass_inverse(&self) -> &DMatrix<f64> {
+        &self.mass_inverse
+    }
+
+    /// The joint Jacobians in the world frame, one column per velocity coordinate
+    /// ([`compute_joint_jacobians`](crate::compute_joint_jacobians)).
+    pub fn joint_jacobians(&self) -> &Matrix6xX<f64> {
+        &self.jacobian
+    }
+
+    /// Centre of mass in the world ([`center_of_mass`](crate::center_of_mass)).
+    pub fn com(&self) -> &Vector3 {
+        &self.com
+    }
+
+    /// Velocity of the centre of mass in the world
+    /// ([`center_of_mass_velocity`](crate::center_of_mass_velocity)).
+    pub fn vcom(&self) -> &Vector3 {
+        &self.vcom
+    }
+
+    /// Jacobian of the centre of mass, 3 x nv
+    /// ([`jacobian_center_of_mass`](crate::jacobian_center_of_mass)).
+    pub fn jacobian_com(&self) -> &Matrix3xX<f64> {
+        &self.jacobian_com
+    }
+
+    /// The centroidal momentum matrix `Ag`, 6 x nv, at the centre of mass with world axes
+    /// ([`ccrba`](crate::ccrba)).
+    pub fn centroidal_map(&self) -> &Matrix6xX<f64> {
+        &self.ag
+    }
+
+    /// The centroidal momentum `hg = Ag v` ([`ccrba`](crate::ccrba)).
+    pub fn centroidal_momentum(&self) -> &Force {
+        &self.hg
+    }
+
+    /// The centroidal composite inertia: the whole model's inertia at its centre of mass, with
+    /// world axes ([`ccrba`](crate::ccrba)).
+    pub fn centroidal_inertia(&self) -> &Inertia {
+        &self.ig
+    }
+
+    /// `dAg v`, the rate of `hg` at zero joint acceleration
+    /// ([`centroidal_momentum_drift`](crate::centroidal_momentum_drift)).
+    pub fn centroidal_momentum_drift(&self) -> &Force {
+        &self.dag_v
+    }
+
+    /// Kinetic energy of the last [`kinetic_energy`](crate::kinetic_energy) (J).
+    pub fn kinetic_energy(&self) -> f64 {
+        self.kinetic_energy
+    }
+
+    /// Potential energy of the last [`potential_energy`](crate::potential_energy) (J).
+    pub fn potential_energy(&self) -> f64 {
+        self.potential_energy
+    }
+}

@@ -1,0 +1,113 @@
+//! Joint kinds: their configuration and velocity spaces and their motion.
+
+use crate::algebra::{exp3, Motion, Vector3, SE3};
+
+/// What a joint lets its child body do relative to its parent.
+///
+/// Axes are unit vectors in the joint frame. Configuration and velocity layouts are
+/// Pinocchio's: see [`JointKind::nq`] and [`JointKind::nv`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointKind {
+    /// Rotation about `axis` by the angle `q` (nq = nv = 1).
+    Revolute {
+        /// Unit rotation axis in the joint frame.
+        axis: Vector3,
+    },
+    /// Rotation about `axis` with no limits: URDF's `continuous`. The configuration is
+    /// `(cos q, sin q)` (nq = 2, nv = 1), as Pinocchio's unbounded revolute joint.
+    RevoluteUnbounded {
+        /// Unit rotation axis in the joint frame.
+        axis: Vector3,
+    },
+    /// Translation along `axis` by `q` (nq = nv = 1).
+    Prismatic {
+        /// Unit translation axis in the joint frame.
+        axis: Vector3,
+    },
+    /// Six degrees of freedom: configuration `[x, y, z, qx, qy, qz, qw]` (position in the
+    /// parent, unit quaternion child-to-parent), velocity `[v, w]` in the child frame
+    /// (nq = 7, nv = 6).
+    FreeFlyer,
+}
+
+impl JointKind {
+    /// Size of the joint's configuration.
+    pub fn nq(&self) -> usize {
+        match self {
+            JointKind::Revolute { .. } | JointKind::Prismatic { .. } => 1,
+            JointKind::RevoluteUnbounded { .. } => 2,
+            JointKind::FreeFlyer => 7,
+        }
+    }
+
+    /// Size of the joint's velocity.
+    pub fn nv(&self) -> usize {
+        match self {
+            JointKind::FreeFlyer => 6,
+            _ => 1,
+        }
+    }
+
+    /// Short name of the kind, as in error messages.
+    pub fn name(&self) -> &'static str {
+        match self {
+            JointKind::Revolute { .. } => "revolute",
+            JointKind::RevoluteUnbounded { .. } => "continuous",
+            JointKind::Prismatic { .. } => "prismatic",
+            JointKind::FreeFlyer => "free-flyer",
+        }
+    }
+
+    /// The placement of the child frame in the joint frame at configuration `q`
+    /// (`q.len() == nq`).
+    pub fn transform(&self, q: &[f64]) -> SE3 {
+        match self {
+            JointKind::Revolute { axis } => SE3::new(exp3(&(axis * q[0])), Vector3::zeros()),
+            JointKind::RevoluteUnbounded { axis } => {
+                SE3::new(exp3(&(axis * q[1].atan2(q[0]))), Vector3::zeros())
+            }
+            JointKind::Prismatic { axis } => SE3::from_translation(axis * q[0]),
+            JointKind::FreeFlyer => SE3::from_quaternion(
+                Vector3::new(q[0], q[1], q[2]),
+                &SE3::unit_quaternion_xyzw(&q[3..7]),
+            ),
+        }
+    }
+
+    /// Column `k` of the motion subspace `S`, in the child frame: the twist of the child
+    /// when `v = e_k`. `S` is constant in the child frame for every kind here, so the bias
+    /// acceleration `dS/dt v` is zero.
+    pub fn subspace_column(&self, k: usize) -> Motion {
+        match self {
+            JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
+                Motion::new(Vector3::zeros(), *axis)
+            }
+            JointKind::Prismatic { axis } => Motion::new(*axis, Vector3::zeros()),
+            JointKind::FreeFlyer => {
+                let mut e = crate::algebra::Vector6::zeros();
+                e[k] = 1.0;
+                Motion::from_vector(&e)
+            }
+        }
+    }
+
+    /// The joint twist `S v` in the child frame (`v.len() == nv`).
+    pub fn motion(&self, v: &[f64]) -> Motion {
+        match self {
+            JointKind::FreeFlyer => Motion::new(
+                Vector3::new(v[0], v[1], v[2]),
+                Vector3::new(v[3], v[4], v[5]),
+            ),
+            _ => self.subspace_column(0) * v[0],
+        }
+    }
+
+    /// The projection `S^T f` of a force onto the joint's velocity space, written to `out`
+    /// (`out.len() == nv`).
+    pub fn project_force(&self, f: &crate::algebra::Force, out: &mut [f64]) {
+        match self {
+            JointKind::FreeFlyer => out.copy_from_slice(f.to_vector().as_slice()),
+            _ => out[0] = self.subspace_column(0).dot(f),
+        }
+    }
+}

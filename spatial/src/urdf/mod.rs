@@ -1,0 +1,141 @@
+//! URDF text to [`Model`], the way Pinocchio reads it.
+//!
+//! - Joint order: depth first from the root link, the child joints of each link taken in byte
+//!   order of their names (urdfdom keeps them in a sorted map).
+//! - With [`Root::FreeFlyer`] a free-flyer joint called `root_joint` carries the root link;
+//!   with [`Root::Fixed`] the root link is welded to the world and its inertia takes no part in
+//!   dynamics.
+//! - A `fixed` joint is merged: its child's inertia joins the parent body and the joint and the
+//!   child link become frames.
+//! - `continuous` is an unbounded revolute joint (q = `(cos, sin)`); `floating` is a
+//!   free-flyer; `planar` is refused. A `<mimic>` tag is ignored: the joint is independent, as
+//!   in Pinocchio's default loading.
+//! - Visual and collision shapes are kept in [`Model::geometries`].
+
+mod parse;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use crate::algebra::SE3;
+use crate::model::{FrameKind, Geometry, JointKind, JointLimits, ModelBuilder};
+use crate::{Error, Model, Result};
+use parse::{JointSpec, JointType, LinkSpec, RobotSpec};
+
+/// How the URDF's root link is attached to the world.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Root {
+    /// Welded to the world.
+    Fixed,
+    /// Free to move: a free-flyer joint `root_joint` is added.
+    FreeFlyer,
+}
+
+/// Reads a model from URDF text.
+pub fn from_str(xml: &str, root: Root) -> Result<Model> {
+    let robot = parse::robot(xml)?;
+    build(&robot, root)
+}
+
+/// Reads a model from a URDF file.
+pub fn from_path(path: impl AsRef<Path>, root: Root) -> Result<Model> {
+    let path = path.as_ref();
+    let xml = std::fs::read_to_string(path).map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
+    from_str(&xml, root)
+}
+
+/// The tree walk that turns parsed links and joints into a model.
+fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
+    let links: HashMap<&str, &LinkSpec> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    let mut children: HashMap<&str, Vec<&JointSpec>> = HashMap::new();
+    let mut parent_of: HashMap<&str, &str> = HashMap::new();
+    for joint in &robot.joints {
+        for link in [&joint.parent, &joint.child] {
+            if !links.contains_key(link.as_str()) {
+                return Err(Error::Urdf(format!("joint '{}' names link '{link}', which does not exist", joint.name)));
+            }
+        }
+        if let Some(first) = parent_of.insert(&joint.child, &joint.name) {
+            return Err(Error::Urdf(format!(
+                "link '{}' has two parent joints, '{first}' and '{}'",
+                joint.child, joint.name
+            )));
+        }
+        children.entry(joint.parent.as_str()).or_default().push(joint);
+    }
+    for list in children.values_mut() {
+        list.sort_by(|a, b| a.name.cmp(&b.name));
+    }
+    let roots: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !parent_of.contains_key(l)).collect();
+    let root_link = match roots.as_slice() {
+        [one] => *one,
+        [] => return Err(Error::Urdf("every link has a parent: the joints form a cycle".into())),
+        many => return Err(Error::Urdf(format!("several root links: {}", many.join(", ")))),
+    };
+
+    let mut builder = ModelBuilder::new(&robot.name);
+    let root_joint = match root {
+        Root::FreeFlyer => Some(builder.add_joint(None, "root_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?),
+        Root::Fixed => None,
+    };
+    let mut reached = 0;
+    // Depth first, children in name order: a link pushes its child joints in reverse so that
+    // the first pops first, and each joint, once added, pushes its child link.
+    let mut stack = vec![Pending::Link(root_link, root_joint, SE3::identity())];
+    while let Some(pending) = stack.pop() {
+        match pending {
+            Pending::Link(name, joint, placement) => {
+                reached += 1;
+                let link = links[name];
+                let frame = builder.add_body(joint, name, placement, link.inertia)?;
+                for g in &link.geometries {
+                    let geometry = Geometry { link: name.to_string(), frame, placement: g.origin, shape: g.shape.clone(), role: g.role };
+                    builder.add_geometry(geometry)?;
+                }
+                for child in children.get(name).into_iter().flatten().rev() {
+                    stack.push(Pending::Joint(child, joint, placement));
+                }
+            }
+            Pending::Joint(spec, parent, parent_placement) => {
+                let at = parent_placement * spec.origin;
+                stack.push(match joint_kind(spec)? {
+                    Some(kind) => {
+                        let index = builder.add_joint(parent, &spec.name, kind, at, spec.limits)?;
+                        builder.set_joint_dynamics(index, spec.damping, spec.friction)?;
+                        Pending::Link(&spec.child, Some(index), SE3::identity())
+                    }
+                    None => {
+                        builder.add_frame(&spec.name, FrameKind::FixedJoint, parent, at)?;
+                        Pending::Link(&spec.child, parent, at)
+                    }
+                });
+            }
+        }
+    }
+    if reached != robot.links.len() {
+        return Err(Error::Urdf("some links are not connected to the root link (a cycle among them)".into()));
+    }
+    builder.build()
+}
+
+/// Work left in the tree walk: a link to attach to a joint (with its placement in the joint's
+/// frame), or a joint to add under a parent joint (with its parent link's placement there).
+enum Pending<'a> {
+    Link(&'a str, Option<usize>, SE3),
+    Joint(&'a JointSpec, Option<usize>, SE3),
+}
+
+/// The joint kind of a URDF joint; `None` for a fixed joint.
+fn joint_kind(joint: &JointSpec) -> Result<Option<JointKind>> {
+    let axis = joint.axis;
+    Ok(Some(match joint.kind {
+        JointType::Fixed => return Ok(None),
+        JointType::Revolute => JointKind::Revolute { axis },
+        JointType::Continuous => JointKind::RevoluteUnbounded { axis },
+        JointType::Prismatic => JointKind::Prismatic { axis },
+        JointType::Floating => JointKind::FreeFlyer,
+        JointType::Planar => {
+            return Err(Error::Urdf(format!("joint '{}' is planar, which this library does not support", joint.name)));
+        }
+    }))
+}
