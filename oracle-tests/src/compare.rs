@@ -132,3 +132,55 @@ fn kind_of(path: &str) -> String {
         _ => parts.join("."),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Response, StateResult};
+
+    fn response(m00: f64, name: &str) -> Response {
+        Response {
+            nq: 1,
+            nv: 1,
+            total_mass: 2.0,
+            joint_names: vec![name.to_string()],
+            results: vec![StateResult {
+                mass_matrix: vec![vec![m00]],
+                nle: vec![1.0],
+                gravity: vec![1.0],
+                rnea: vec![1.0],
+                aba: vec![1.0],
+                com: vec![0.0, 0.0, 1.0],
+                vcom: vec![0.0; 3],
+                jcom: vec![vec![0.0]; 3],
+                ag: vec![vec![0.0]; 6],
+                hg: vec![0.0; 6],
+                dag_v: vec![0.0; 6],
+                kinetic_energy: 0.0,
+                potential_energy: 1.0,
+                frames: Default::default(),
+            }],
+        }
+    }
+
+    #[test]
+    fn an_error_within_the_tolerance_passes_and_one_beyond_it_fails() {
+        // Tolerance for M = [[1000]] is 1e-9 * 1001.
+        let reference = response(1000.0, "j");
+        let close = compare("r", &reference, &response(1000.0 + 1e-6, "j"));
+        assert!(close.passed() && close.quantities > 10);
+        let far = compare("r", &reference, &response(1000.0 + 2e-6, "j"));
+        assert_eq!(far.failures.len(), 1, "{:?}", far.failures);
+        assert!(far.failures[0].starts_with("r.results[0].M"));
+    }
+
+    #[test]
+    fn names_nans_and_shapes_must_match() {
+        let reference = response(1.0, "j");
+        assert!(!compare("r", &reference, &response(1.0, "k")).passed());
+        assert!(!compare("r", &reference, &response(f64::NAN, "j")).passed());
+        let mut wide = response(1.0, "j");
+        wide.results[0].mass_matrix = vec![vec![1.0, 0.0]];
+        assert!(!compare("r", &reference, &wide).passed());
+    }
+}

@@ -4,6 +4,8 @@
 //! `spatial-eval` binary speaks it on stdin and stdout; the oracle tests compare its answers
 //! with Pinocchio's, written by `oracle.py` in the same format.
 
+#![warn(missing_docs)]
+
 pub mod compare;
 pub mod fixtures;
 pub mod protocol;

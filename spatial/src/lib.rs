@@ -25,6 +25,8 @@
 //! assert!(tau[0].abs() < 1e-12); // the arm hangs straight up: no gravity torque
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod algebra;
 mod algorithms;
 mod data;

@@ -12,6 +12,18 @@ use crate::{Data, Error, Model, Result};
 ///
 /// Fails with [`Error::SingularInertia`] naming the joint whose articulated inertia is not
 /// positive definite (for instance a massless leaf body on a moving joint).
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let (v, a) = (vec![0.1; model.nv()], vec![0.5; model.nv()]);
+/// let tau = spatial::rnea(&model, &mut data, &q, &v, &a)?.clone();
+/// let back = spatial::aba(&model, &mut data, &q, &v, tau.as_slice())?;
+/// assert!(back.iter().all(|x| (x - 0.5).abs() < 1e-9));
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;

@@ -7,6 +7,16 @@ use crate::algebra::{Force, Inertia, Vector3, Vector6, SE3};
 use crate::{Data, Model, Result};
 
 /// The centre of mass of the moving bodies in the world, at `q`.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let com = spatial::center_of_mass(&model, &mut data, &q)?;
+/// assert!(com.z < 0.0); // the legs hang below the torso centre
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Vector3> {
     check_q(model, q)?;
     placements(model, data, q);
@@ -36,13 +46,26 @@ pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64])
     check_q(model, q)?;
     placements(model, data, q);
     momentum_columns(model, data);
-    let mass = model.total_mass();
-    data.jacobian_com.copy_from(&(data.ag.fixed_rows::<3>(0) / mass));
+    data.jacobian_com.copy_from(&data.ag.fixed_rows::<3>(0));
+    data.jacobian_com /= model.total_mass();
     Ok(&data.jacobian_com)
 }
 
 /// The centroidal momentum matrix `Ag` (6 x nv, linear rows first, at the centre of mass with
 /// world axes) at `q`, and with it `hg = Ag v`, the centre of mass and the centroidal inertia.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let mut v = vec![0.0; model.nv()];
+/// v[0] = 1.0; // the whole vehicle moves forward at 1 m/s
+/// spatial::ccrba(&model, &mut data, &q, &v)?;
+/// let hg = data.centroidal_momentum();
+/// assert!((hg.linear.x - model.total_mass()).abs() < 1e-9 && hg.angular.norm() < 1e-9);
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;

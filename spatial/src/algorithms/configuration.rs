@@ -92,6 +92,20 @@ pub fn integrate(model: &Model, q: &[f64], v: &[f64], q_out: &mut [f64]) -> Resu
 
 /// Writes into `v_out` the velocity that takes `q0` to `q1` in a unit time:
 /// `integrate(q0, difference(q0, q1)) = q1`.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let v: Vec<f64> = (0..model.nv()).map(|k| 0.1 * k as f64).collect();
+/// let mut q1 = vec![0.0; model.nq()];
+/// spatial::integrate(&model, &q, &v, &mut q1)?;
+/// let mut back = vec![0.0; model.nv()];
+/// spatial::difference(&model, &q, &q1, &mut back)?;
+/// assert!(back.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-12));
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn difference(model: &Model, q0: &[f64], q1: &[f64], v_out: &mut [f64]) -> Result<()> {
     check_q(model, q0)?;
     check_q(model, q1)?;

@@ -7,6 +7,17 @@ use super::kinematics::placements;
 use crate::{Data, Model, Result};
 
 /// The full symmetric joint-space mass matrix `M(q)`.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let m = spatial::crba(&model, &mut data, &q)?;
+/// assert_eq!(m.shape(), (18, 18));
+/// assert!((m[(0, 0)] - model.total_mass()).abs() < 1e-9); // the base moves all the mass
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMatrix<f64>> {
     check_q(model, q)?;
     placements(model, data, q);

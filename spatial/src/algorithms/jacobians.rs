@@ -46,6 +46,19 @@ pub fn frame_jacobian(model: &Model, data: &Data, frame: usize, reference: Refer
 }
 
 /// Computes the joint Jacobians at `q` and then the Jacobian of frame `frame`.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let foot = model.frame_index("FL_foot")?;
+/// let mut j = nalgebra::Matrix6xX::zeros(model.nv());
+/// spatial::compute_frame_jacobian(&model, &mut data, &q, foot, spatial::ReferenceFrame::LocalWorldAligned, &mut j)?;
+/// // Moving the base forward moves the foot forward at the same speed.
+/// assert!((j[(0, 0)] - 1.0).abs() < 1e-12);
+/// # Ok::<(), spatial::Error>(())
+/// ```
 pub fn compute_frame_jacobian(
     model: &Model,
     data: &mut Data,
