@@ -18,19 +18,19 @@ pub use protocol::{FrameResult, Request, Response, Root, State, StateResult};
 
 /// Loads the request's model (its URDF path taken relative to `base`, unless absolute) and
 /// evaluates every state.
-pub fn evaluate(request: &Request, base: &std::path::Path) -> Result<Response, spatial::Error> {
+pub fn evaluate(request: &Request, base: &std::path::Path) -> Result<Response, EvalError> {
     let root = match request.root {
         Root::FreeFlyer => urdf::Root::FreeFlyer,
         Root::Fixed => urdf::Root::Fixed,
     };
-    let model = urdf::from_path(base.join(&request.urdf), root)?;
-    let frames = request.frames.iter().map(|name| model.frame_index(name).map(|i| (name.as_str(), i))).collect::<Result<Vec<_>, _>>()?;
+    let model = urdf::from_path(base.join(&request.urdf), root).map_err(EvalError::Model)?;
+    let frames = request.frames.iter().map(|name| model.frame_index(name).map(|i| (name.as_str(), i))).collect::<Result<Vec<_>, _>>().map_err(EvalError::Model)?;
     let mut data = Data::new(&model);
     let results = request
         .states
         .iter()
         .enumerate()
-        .map(|(k, state)| evaluate_state(&model, &mut data, &frames, state).map_err(|e| in_state(k, e)))
+        .map(|(k, state)| evaluate_state(&model, &mut data, &frames, state).map_err(|error| EvalError::State { index: k, error }))
         .collect::<Result<_, _>>()?;
     Ok(Response {
         nq: model.nq(),
@@ -41,10 +41,30 @@ pub fn evaluate(request: &Request, base: &std::path::Path) -> Result<Response, s
     })
 }
 
-/// Names the state in which an error happened.
-fn in_state(k: usize, e: spatial::Error) -> spatial::Error {
-    spatial::Error::Model(format!("state {k}: {e}"))
+/// Why a request could not be evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EvalError {
+    /// The model could not be loaded, or a frame is unknown.
+    Model(spatial::Error),
+    /// A state was refused.
+    State {
+        /// Index of the state in the request.
+        index: usize,
+        /// What was wrong with it.
+        error: spatial::Error,
+    },
 }
+
+impl std::fmt::Display for EvalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EvalError::Model(e) => write!(f, "{e}"),
+            EvalError::State { index, error } => write!(f, "state {index}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for EvalError {}
 
 fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &State) -> spatial::Result<StateResult> {
     let (q, v, a, tau) = (&s.q[..], &s.v[..], &s.a[..], &s.tau[..]);
@@ -64,7 +84,7 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
 
     spatial::compute_joint_jacobians(model, data, q)?;
     spatial::forward_kinematics_acceleration(model, data, q, v, a)?;
-    spatial::update_frame_placements(model, data);
+    spatial::update_frame_placements(model, data)?;
     let mut jacobian = nalgebra::Matrix6xX::zeros(model.nv());
     let mut frame_results = BTreeMap::new();
     for &(name, index) in frames {

@@ -84,6 +84,11 @@ impl Data {
         }
     }
 
+    /// The number of joints, frames and velocity coordinates this workspace was made for.
+    pub(crate) fn shape(&self) -> (usize, usize, usize) {
+        (self.o_m_i.len(), self.o_m_f.len(), self.tau.len())
+    }
+
     /// World placement of each joint frame (forward kinematics).
     pub fn joint_placements(&self) -> &[SE3] {
         &self.o_m_i

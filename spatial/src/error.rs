@@ -51,6 +51,12 @@ pub enum Error {
         /// The velocity index where the factorisation failed.
         index: usize,
     },
+    /// The `Data` was made for another model (its sizes differ).
+    #[error("this Data was not made for model '{model}': create it with Data::new(&model)")]
+    DataMismatch {
+        /// The model's name.
+        model: String,
+    },
     /// No frame has this name.
     #[error("no frame named '{0}'")]
     UnknownFrame(String),

@@ -2,7 +2,7 @@
 
 use nalgebra::{DVector, SMatrix, SVector};
 
-use super::input::{check_q, check_vector};
+use super::input::{check_data, check_q, check_vector};
 use super::kinematics::placements;
 use crate::algebra::{Force, Motion};
 use crate::model::{Joint, JointKind};
@@ -25,6 +25,7 @@ use crate::{Data, Error, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     check_vector("tau", model.nv(), tau)?;

@@ -1,12 +1,13 @@
 //! Solving with the mass matrix: a factorisation `M = L^T D L` that keeps the tree's sparsity
 //! (RBDA 6.5, "LTDL"), and the inverse mass matrix built from it.
 
-use super::input::check_vector;
+use super::input::{check_data, check_vector};
 use crate::{Data, Error, Model, Result};
 
 /// Factorises the mass matrix of the last [`crba`](crate::crba) as `L^T D L`, where `L` is
 /// unit lower triangular with non-zeros only between a degree of freedom and its ancestors.
 pub fn cholesky_decompose(model: &Model, data: &mut Data) -> Result<()> {
+    check_data(model, data)?;
     let parent = model.dof_parent();
     let h = &mut data.mass_factor;
     h.copy_from(&data.mass_matrix);
@@ -31,6 +32,7 @@ pub fn cholesky_decompose(model: &Model, data: &mut Data) -> Result<()> {
 
 /// Solves `M x = b` in place with the factors of the last [`cholesky_decompose`].
 pub fn cholesky_solve(model: &Model, data: &Data, b: &mut [f64]) -> Result<()> {
+    check_data(model, data)?;
     check_vector("b", model.nv(), b)?;
     let (parent, l) = (model.dof_parent(), &data.mass_factor);
     for i in (0..model.nv()).rev() {
@@ -55,6 +57,7 @@ pub fn cholesky_solve(model: &Model, data: &Data, b: &mut [f64]) -> Result<()> {
 
 /// The inverse of the mass matrix of the last [`crba`](crate::crba), from its factors.
 pub fn mass_matrix_inverse<'d>(model: &Model, data: &'d mut Data) -> Result<&'d nalgebra::DMatrix<f64>> {
+    check_data(model, data)?;
     cholesky_decompose(model, data)?;
     let mut inverse = std::mem::replace(&mut data.mass_inverse, nalgebra::DMatrix::zeros(0, 0));
     inverse.fill_with_identity();

@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use super::input::check_q;
+use super::input::{check_data, check_q};
 use super::kinematics::placements;
 use crate::{Data, Model, Result};
 
@@ -19,6 +19,7 @@ use crate::{Data, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMatrix<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     placements(model, data, q);
     composite_mass_matrix(model, data);

@@ -1,11 +1,12 @@
 //! Kinetic and potential energy.
 
-use super::input::{check_q, check_vector};
+use super::input::{check_data, check_q, check_vector};
 use super::kinematics::{placements, velocities};
 use crate::{Data, Model, Result};
 
 /// The kinetic energy `v^T M(q) v / 2` (J).
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<f64> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     placements(model, data, q);
@@ -16,6 +17,7 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> R
 
 /// The potential energy in the gravity field, `-sum m_i g . c_i`, zero at the world origin (J).
 pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> Result<f64> {
+    check_data(model, data)?;
     check_q(model, q)?;
     placements(model, data, q);
     let g = model.gravity();

@@ -1,6 +1,6 @@
 //! Frames: world placements, twists and classical accelerations of named frames.
 
-use super::input::check_frame;
+use super::input::{check_data, check_frame};
 use crate::algebra::{Motion, SE3};
 use crate::{Data, Model, Result};
 
@@ -18,17 +18,20 @@ pub enum ReferenceFrame {
 
 /// Computes the world placement of every frame from the joint placements of the last forward
 /// kinematics.
-pub fn update_frame_placements(model: &Model, data: &mut Data) {
+pub fn update_frame_placements(model: &Model, data: &mut Data) -> Result<()> {
+    check_data(model, data)?;
     for (k, frame) in model.frames().iter().enumerate() {
         data.o_m_f[k] = match frame.parent_joint {
             Some(j) => data.o_m_i[j] * frame.placement,
             None => frame.placement,
         };
     }
+    Ok(())
 }
 
 /// World placement of one frame, from the joint placements of the last forward kinematics.
 pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<SE3> {
+    check_data(model, data)?;
     check_frame(model, frame)?;
     let f = &model.frames()[frame];
     Ok(f.parent_joint.map_or(f.placement, |j| data.o_m_i[j] * f.placement))
@@ -36,6 +39,7 @@ pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<SE3> 
 
 /// Twist of a frame in `reference`, after forward kinematics with velocity.
 pub fn frame_velocity(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame) -> Result<Motion> {
+    check_data(model, data)?;
     let (local, _) = frame_motions(model, data, frame)?;
     express(model, data, frame, reference, local)
 }
@@ -43,6 +47,7 @@ pub fn frame_velocity(model: &Model, data: &Data, frame: usize, reference: Refer
 /// Classical acceleration of a frame in `reference` (the linear part is the acceleration of
 /// the frame's origin, not the spatial one), after forward kinematics with acceleration.
 pub fn frame_classical_acceleration(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame) -> Result<Motion> {
+    check_data(model, data)?;
     let (v, a) = frame_motions(model, data, frame)?;
     let (v, mut a) = (express(model, data, frame, reference, v)?, express(model, data, frame, reference, a)?);
     a.linear += v.angular.cross(&v.linear);

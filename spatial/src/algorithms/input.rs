@@ -38,6 +38,17 @@ pub(crate) fn check_length(what: &'static str, expected: usize, got: usize) -> R
     if expected == got { Ok(()) } else { Err(Error::Dimension { what, expected, got }) }
 }
 
+/// A `Data` must have been made for a model of this shape; one made for another model would
+/// index out of its buffers.
+pub(crate) fn check_data(model: &Model, data: &crate::Data) -> Result<()> {
+    let (joints, frames, nv) = data.shape();
+    if (joints, frames, nv) == (model.joints().len(), model.frames().len(), model.nv()) {
+        Ok(())
+    } else {
+        Err(Error::DataMismatch { model: model.name().to_string() })
+    }
+}
+
 /// A frame index must exist in the model.
 pub(crate) fn check_frame(model: &Model, frame: usize) -> Result<()> {
     if frame < model.frames().len() {

@@ -3,7 +3,7 @@
 use nalgebra::Matrix6xX;
 
 use super::frames::ReferenceFrame;
-use super::input::{check_frame, check_q};
+use super::input::{check_data, check_frame, check_q};
 use super::kinematics::placements;
 use crate::algebra::{Motion, SE3};
 use crate::{Data, Error, Model, Result};
@@ -11,6 +11,7 @@ use crate::{Data, Error, Model, Result};
 /// Computes placements and the world Jacobian columns of every joint: column `k` is the world
 /// twist (at the world origin) that a unit velocity of coordinate `k` gives its body.
 pub fn compute_joint_jacobians<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Matrix6xX<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     placements(model, data, q);
     world_columns(model, data);
@@ -30,6 +31,7 @@ pub(crate) fn world_columns(model: &Model, data: &mut Data) {
 /// [`compute_joint_jacobians`]; `out` must be 6 x nv. Columns of joints that do not move it
 /// are zero.
 pub fn joint_jacobian(model: &Model, data: &Data, joint: usize, reference: ReferenceFrame, out: &mut Matrix6xX<f64>) -> Result<()> {
+    check_data(model, data)?;
     if joint >= model.joints().len() {
         return Err(Error::UnknownJoint(format!("#{joint}")));
     }
@@ -39,6 +41,7 @@ pub fn joint_jacobian(model: &Model, data: &Data, joint: usize, reference: Refer
 /// The Jacobian of frame `frame` in `reference`, from the columns of the last
 /// [`compute_joint_jacobians`] (and the joint placements it computed); `out` must be 6 x nv.
 pub fn frame_jacobian(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame, out: &mut Matrix6xX<f64>) -> Result<()> {
+    check_data(model, data)?;
     check_frame(model, frame)?;
     let f = &model.frames()[frame];
     let o_m_f = f.parent_joint.map_or(f.placement, |j| data.o_m_i[j] * f.placement);
@@ -67,6 +70,7 @@ pub fn compute_frame_jacobian(
     reference: ReferenceFrame,
     out: &mut Matrix6xX<f64>,
 ) -> Result<()> {
+    check_data(model, data)?;
     compute_joint_jacobians(model, data, q)?;
     frame_jacobian(model, data, frame, reference, out)
 }

@@ -1,11 +1,12 @@
 //! Forward kinematics: joint placements, twists and spatial accelerations (RBDA 4.1).
 
-use super::input::{check_q, check_vector};
+use super::input::{check_data, check_q, check_vector};
 use crate::algebra::Motion;
 use crate::{Data, Model, Result};
 
 /// Computes the placement of every joint, in its parent (`liMi`) and in the world (`oMi`).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<()> {
+    check_data(model, data)?;
     check_q(model, q)?;
     placements(model, data, q);
     Ok(())
@@ -13,6 +14,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
 
 /// Computes placements and the twist of every body in its own frame.
 pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<()> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     placements(model, data, q);
@@ -23,6 +25,7 @@ pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], v:
 /// Computes placements, twists and the spatial acceleration (without gravity) of every body
 /// in its own frame.
 pub fn forward_kinematics_acceleration(model: &Model, data: &mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<()> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     check_vector("a", model.nv(), a)?;

@@ -3,12 +3,13 @@
 
 use nalgebra::DVector;
 
-use super::input::{check_q, check_vector};
+use super::input::{check_data, check_q, check_vector};
 use super::kinematics::{placements, velocities};
 use crate::{Data, Model, Result};
 
 /// The joint torques `tau = M(q) a + C(q, v) v + g(q)` that produce the acceleration `a`.
 pub fn rnea<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<&'d DVector<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     check_vector("a", model.nv(), a)?;
@@ -22,6 +23,7 @@ pub fn rnea<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], a: &[f6
 
 /// The nonlinear effects `C(q, v) v + g(q)`: RNEA at zero acceleration.
 pub fn nonlinear_effects<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d DVector<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     placements(model, data, q);
@@ -34,6 +36,7 @@ pub fn nonlinear_effects<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[
 
 /// The generalized gravity `g(q)`: RNEA at zero velocity and acceleration.
 pub fn generalized_gravity<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DVector<f64>> {
+    check_data(model, data)?;
     check_q(model, q)?;
     placements(model, data, q);
     for (v, a) in data.v.iter_mut().zip(data.a.iter_mut()) {

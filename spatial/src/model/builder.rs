@@ -185,9 +185,11 @@ fn check_finite_placement(placement: &SE3, what: &str) -> Result<()> {
 /// is refused.
 fn normalized_axis(kind: JointKind, joint: &str) -> Result<JointKind> {
     let unit = |axis: Vector3| {
-        let n = axis.norm();
-        if n.is_finite() && n > 1e-12 {
-            Ok(axis / n)
+        // Scaled by its largest component first, so that a huge axis does not overflow.
+        let scaled = axis / axis.amax();
+        let n = scaled.norm();
+        if axis.amax() > 1e-12 && n.is_finite() {
+            Ok(scaled / n)
         } else {
             Err(Error::Model(format!("joint '{joint}' has axis {:?}, which has no direction", axis.as_slice())))
         }
@@ -211,12 +213,16 @@ pub(crate) fn check_inertia(inertia: &Inertia, body: &str) -> Result<()> {
     if !rotational.iter().chain(inertia.first_moment().iter()).all(|x| x.is_finite()) {
         return Err(Error::Model(format!("body '{body}' has an inertia that is not finite")));
     }
-    let eigen = rotational.symmetric_eigenvalues();
+    // The eigenvalues of the inertia scaled to unit size: at full size, those of an inertia
+    // with entries near f64::MAX overflow to infinity, and the relative tolerance with them,
+    // which let a negative eigenvalue through.
+    let size = rotational.amax();
+    let eigen = if size > 0.0 { (rotational / size).symmetric_eigenvalues() } else { Vector3::zeros() };
     let scale = eigen.amax().max(f64::MIN_POSITIVE);
     if eigen.min() < -INERTIA_EIGEN_TOLERANCE * scale {
         return Err(Error::Model(format!(
             "body '{body}' has a rotational inertia with eigenvalue {}, which is not positive semi-definite",
-            eigen.min()
+            eigen.min() * size
         )));
     }
     Ok(())

@@ -14,7 +14,7 @@
 
 mod parse;
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 use crate::algebra::SE3;
@@ -48,17 +48,17 @@ pub fn from_path(path: impl AsRef<Path>, root: Root) -> Result<Model> {
 fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
     let links: HashMap<&str, &LinkSpec> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut children: HashMap<&str, Vec<&JointSpec>> = HashMap::new();
-    let mut parent_of: HashMap<&str, &str> = HashMap::new();
+    let mut parent_of: HashMap<&str, &JointSpec> = HashMap::new();
     for joint in &robot.joints {
         for link in [&joint.parent, &joint.child] {
             if !links.contains_key(link.as_str()) {
                 return Err(Error::Urdf(format!("joint '{}' names link '{link}', which does not exist", joint.name)));
             }
         }
-        if let Some(first) = parent_of.insert(&joint.child, &joint.name) {
+        if let Some(first) = parent_of.insert(&joint.child, joint) {
             return Err(Error::Urdf(format!(
-                "link '{}' has two parent joints, '{first}' and '{}'",
-                joint.child, joint.name
+                "link '{}' has two parent joints, '{}' and '{}'",
+                joint.child, first.name, joint.name
             )));
         }
         children.entry(joint.parent.as_str()).or_default().push(joint);
@@ -69,7 +69,12 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
     let roots: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !parent_of.contains_key(l)).collect();
     let root_link = match roots.as_slice() {
         [one] => *one,
-        [] => return Err(Error::Urdf("every link has a parent: the joints form a cycle".into())),
+        [] => {
+            return Err(Error::Urdf(format!(
+                "every link has a parent: the joints form a cycle through links {}",
+                cycle(&robot.links[0].name, &parent_of).join(", ")
+            )));
+        }
         many => return Err(Error::Urdf(format!("several root links: {}", many.join(", ")))),
     };
 
@@ -78,14 +83,14 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
         Root::FreeFlyer => Some(builder.add_joint(None, "root_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?),
         Root::Fixed => None,
     };
-    let mut reached = 0;
+    let mut reached = HashSet::new();
     // Depth first, children in name order: a link pushes its child joints in reverse so that
     // the first pops first, and each joint, once added, pushes its child link.
     let mut stack = vec![Pending::Link(root_link, root_joint, SE3::identity())];
     while let Some(pending) = stack.pop() {
         match pending {
             Pending::Link(name, joint, placement) => {
-                reached += 1;
+                reached.insert(name);
                 let link = links[name];
                 let frame = builder.add_body(joint, name, placement, link.inertia)?;
                 for g in &link.geometries {
@@ -112,10 +117,29 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
             }
         }
     }
-    if reached != robot.links.len() {
-        return Err(Error::Urdf("some links are not connected to the root link (a cycle among them)".into()));
+    if reached.len() != robot.links.len() {
+        let unreached: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !reached.contains(l)).collect();
+        return Err(Error::Urdf(format!(
+            "links {} are not connected to the root link '{root_link}' (a cycle among them)",
+            unreached.join(", ")
+        )));
     }
     builder.build()
+}
+
+/// The links of the cycle reached by going up from `start` when every link has a parent
+/// joint, in parent-to-child order from the first link met twice.
+fn cycle<'a>(start: &'a str, parent_of: &HashMap<&str, &'a JointSpec>) -> Vec<&'a str> {
+    let mut path = vec![start];
+    loop {
+        let up = parent_of[path[path.len() - 1]].parent.as_str();
+        if let Some(k) = path.iter().position(|l| *l == up) {
+            let mut cycle = path.split_off(k);
+            cycle[1..].reverse();
+            return cycle;
+        }
+        path.push(up);
+    }
 }
 
 /// Work left in the tree walk: a link to attach to a joint (with its placement in the joint's

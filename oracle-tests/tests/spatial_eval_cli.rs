@@ -1,0 +1,135 @@
+//! The `spatial-eval` binary: a valid request gets a JSON answer on stdout; a bad one gets a
+//! non-zero exit status, exactly one line on stderr naming the problem, and nothing on stdout.
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+
+use serde_json::{json, Value};
+
+/// Runs `spatial-eval` from the repository root with `input` on stdin.
+fn run(input: &str) -> Output {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("oracle-tests sits in the repository");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_spatial-eval"))
+        .current_dir(root)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spatial-eval starts");
+    child.stdin.take().expect("stdin is piped").write_all(input.as_bytes()).expect("stdin takes the request");
+    child.wait_with_output().expect("spatial-eval finishes")
+}
+
+/// A state at the neutral configuration of a fixed-base model of revolute joints, with a q of
+/// length `nq` and the rest of length 6.
+fn neutral_state(nq: usize) -> Value {
+    json!({"q": vec![0.0; nq], "v": vec![0.0; 6], "a": vec![0.0; 6], "tau": vec![0.0; 6]})
+}
+
+/// A request on the UR5 with one state at the neutral configuration (nq = nv = 6).
+fn ur5_request() -> Value {
+    json!({
+        "urdf": "oracle-tests/urdf/ur5.urdf",
+        "root": "fixed",
+        "frames": ["tool0"],
+        "states": [neutral_state(6)],
+    })
+}
+
+/// The run failed with one line on stderr that contains every one of `parts`, and wrote
+/// nothing on stdout. Returns the line.
+#[track_caller]
+fn assert_fails_naming(input: &str, parts: &[&str]) -> String {
+    let out = run(input);
+    let stderr = String::from_utf8(out.stderr).expect("stderr is UTF-8");
+    assert!(!out.status.success(), "spatial-eval succeeded on {input}");
+    assert_eq!(out.status.code(), Some(1), "exit status; stderr: {stderr}");
+    assert!(out.stdout.is_empty(), "stdout is not empty: {}", String::from_utf8_lossy(&out.stdout));
+    assert_eq!(stderr.lines().count(), 1, "stderr is not one line: {stderr:?}");
+    assert!(stderr.ends_with('\n'), "{stderr:?}");
+    assert!(stderr.starts_with("spatial-eval: "), "{stderr:?}");
+    for part in parts {
+        assert!(stderr.contains(part), "stderr {stderr:?} does not name {part:?}");
+    }
+    stderr
+}
+
+#[test]
+fn a_valid_request_on_the_ur5_succeeds() {
+    let out = run(&ur5_request().to_string());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "spatial-eval failed: {stderr}");
+    assert!(out.stderr.is_empty(), "{stderr}");
+    let answer: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    assert_eq!(answer["nq"], 6);
+    assert_eq!(answer["nv"], 6);
+    let names = answer["joint_names"].as_array().expect("joint_names is a list");
+    assert_eq!(names.len(), 6);
+    assert!(names.iter().all(Value::is_string), "{names:?}");
+    let results = answer["results"].as_array().expect("results is a list");
+    assert_eq!(results.len(), 1);
+    let m = results[0]["M"].as_array().expect("M is a list of rows");
+    assert_eq!(m.len(), 6);
+    for row in m {
+        let row = row.as_array().expect("a row is a list");
+        assert_eq!(row.len(), 6);
+        assert!(row.iter().all(|x| x.as_f64().is_some_and(f64::is_finite)), "{row:?}");
+    }
+    assert!(results[0]["frames"]["tool0"].is_object());
+    // The answer is exactly one JSON line.
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 1);
+}
+
+#[test]
+fn invalid_json_is_refused() {
+    assert_fails_naming("{\"urdf\": ", &["invalid request", "EOF"]);
+    assert_fails_naming("not json at all", &["invalid request", "line 1"]);
+    assert_fails_naming("", &["invalid request"]);
+}
+
+#[test]
+fn an_unknown_field_or_missing_field_is_named() {
+    let mut request = ur5_request();
+    request["colour"] = json!("red");
+    assert_fails_naming(&request.to_string(), &["invalid request", "colour"]);
+    let mut request = ur5_request();
+    request.as_object_mut().unwrap().remove("states");
+    assert_fails_naming(&request.to_string(), &["invalid request", "states"]);
+}
+
+#[test]
+fn an_unknown_root_value_is_named() {
+    let mut request = ur5_request();
+    request["root"] = json!("floating");
+    assert_fails_naming(&request.to_string(), &["invalid request", "floating", "free_flyer", "fixed"]);
+}
+
+#[test]
+fn a_missing_urdf_path_is_named() {
+    let mut request = ur5_request();
+    request["urdf"] = json!("oracle-tests/urdf/no_such_robot.urdf");
+    assert_fails_naming(&request.to_string(), &["cannot read", "oracle-tests/urdf/no_such_robot.urdf"]);
+}
+
+#[test]
+fn an_unknown_frame_name_is_named() {
+    let mut request = ur5_request();
+    request["frames"] = json!(["tool0", "no_such_frame"]);
+    assert_fails_naming(&request.to_string(), &["no frame named 'no_such_frame'"]);
+}
+
+#[test]
+fn a_state_with_q_of_the_wrong_length_is_named() {
+    let mut request = ur5_request();
+    request["states"] = json!([neutral_state(6), neutral_state(5)]);
+    assert_fails_naming(&request.to_string(), &["state 1", "q has length 5", "needs 6"]);
+}
+
+#[test]
+fn a_state_with_a_non_finite_value_is_named() {
+    // JSON has no NaN; a number too large for f64 is refused by the JSON parser.
+    let input = ur5_request().to_string().replacen("\"tau\":[0.0", "\"tau\":[1e999", 1);
+    assert!(input.contains("1e999"), "{input}");
+    assert_fails_naming(&input, &["invalid request"]);
+}
