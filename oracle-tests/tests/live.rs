@@ -30,7 +30,8 @@ fn spatial_eval(request: &Request) -> Result<Response, String> {
 #[ignore = "needs a live oracle run: set ORACLE_LIVE_DIR (the test command does)"]
 fn live_states_match_pinocchio() {
     let dir = std::env::var_os("ORACLE_LIVE_DIR").expect("ORACLE_LIVE_DIR must name the folder of `oracle.py live --out`");
-    let report = check_dir(std::path::Path::new(&dir), MissingUrdf::Fail, spatial_eval);
+    // A relative folder is taken from the repository root, where the test command runs.
+    let report = check_dir(&repository_root().join(dir), MissingUrdf::Fail, spatial_eval);
     assert!(report.quantities > 0, "nothing was compared");
     assert!(report.passed(), "{} mismatches:\n{}", report.failures.len(), report.failures.join("\n"));
 }
