@@ -26,7 +26,9 @@ angular, i.e. Pinocchio's Motion/Force `.vector` order):
 
 "expected" follows the `spatial-eval` output protocol.  Each result holds
 M (crba), nle, gravity, rnea(q, v, a), aba(q, v, tau), com, vcom, Jcom, Ag, hg,
-dAg_v (= dAg @ v), kinetic_energy, potential_energy and, for every requested
+dAg_v (= dAg @ v), kinetic_energy, potential_energy, Minv (M^-1, symmetric),
+integrate (q (+) v, a configuration after a unit time at v), difference
+(neutral (-) q: the velocity from the neutral configuration to q) and, for every requested
 frame, its world placement (4x4), its Jacobians in the WORLD, LOCAL and
 LOCAL_WORLD_ALIGNED conventions (6 x nv), and its spatial velocity and classical
 acceleration in LOCAL_WORLD_ALIGNED.
@@ -215,6 +217,10 @@ def evaluate_state(model, frame_names, state):
     dccrba_data = fresh()
     pin.dccrba(model, dccrba_data, q, v)
 
+    # computeMinverse fills the upper triangle only.
+    minv = pin.computeMinverse(model, fresh(), q)
+    minv = np.triu(minv) + np.triu(minv, 1).T
+
     return {
         "M": as_list(mass_matrix),
         "nle": as_list(pin.nonLinearEffects(model, fresh(), q, v)),
@@ -229,6 +235,9 @@ def evaluate_state(model, frame_names, state):
         "dAg_v": as_list(dccrba_data.dAg @ v),
         "kinetic_energy": float(pin.computeKineticEnergy(model, fresh(), q, v)),
         "potential_energy": float(pin.computePotentialEnergy(model, fresh(), q)),
+        "Minv": as_list(minv),
+        "integrate": as_list(pin.integrate(model, q, v)),
+        "difference": as_list(pin.difference(model, pin.neutral(model), q)),
         "frames": {name: evaluate_frame(model, model.getFrameId(name), q, v, a)
                    for name in frame_names},
     }

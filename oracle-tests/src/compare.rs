@@ -158,6 +158,9 @@ mod tests {
                 dag_v: vec![0.0; 6],
                 kinetic_energy: 0.0,
                 potential_energy: 1.0,
+                mass_inverse: vec![vec![1.0 / m00]],
+                integrate: vec![0.0],
+                difference: vec![0.0],
                 frames: Default::default(),
             }],
         }

@@ -81,6 +81,14 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
     let dag_v = spatial::centroidal_momentum_drift(model, data, q, v)?.to_vector().as_slice().to_vec();
     let kinetic_energy = spatial::kinetic_energy(model, data, q, v)?;
     let potential_energy = spatial::potential_energy(model, data, q)?;
+    spatial::crba(model, data, q)?;
+    let mass_inverse = rows(spatial::mass_matrix_inverse(model, data)?);
+    let mut integrate = vec![0.0; model.nq()];
+    spatial::integrate(model, q, v, &mut integrate)?;
+    let mut neutral = vec![0.0; model.nq()];
+    spatial::neutral(model, &mut neutral)?;
+    let mut difference = vec![0.0; model.nv()];
+    spatial::difference(model, &neutral, q, &mut difference)?;
 
     spatial::compute_joint_jacobians(model, data, q)?;
     spatial::forward_kinematics_acceleration(model, data, q, v, a)?;
@@ -120,6 +128,9 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
         dag_v,
         kinetic_energy,
         potential_energy,
+        mass_inverse,
+        integrate,
+        difference,
         frames: frame_results,
     })
 }

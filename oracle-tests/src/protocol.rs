@@ -92,6 +92,13 @@ pub struct StateResult {
     pub kinetic_energy: f64,
     /// Potential energy.
     pub potential_energy: f64,
+    /// Inverse mass matrix, nv x nv.
+    #[serde(rename = "Minv")]
+    pub mass_inverse: Vec<Vec<f64>>,
+    /// The configuration reached from q after a unit time at v (nq).
+    pub integrate: Vec<f64>,
+    /// The velocity that takes the neutral configuration to q in a unit time (nv).
+    pub difference: Vec<f64>,
     /// Per requested frame.
     pub frames: BTreeMap<String, FrameResult>,
 }

@@ -75,9 +75,14 @@ pub fn integrate(model: &Model, q: &[f64], v: &[f64], q_out: &mut [f64]) -> Resu
             JointKind::FreeFlyer => {
                 let step = Motion::from_vector(&Vector6::from_column_slice(vj));
                 let x = joint.kind.transform(q0) * exp6(&step);
-                // Compose quaternions rather than convert the matrix back, so that the sign of
-                // the quaternion moves continuously.
-                let r = SE3::unit_quaternion_xyzw(&q0[3..7]) * nalgebra::UnitQuaternion::from_scaled_axis(step.angular);
+                // Compose quaternions rather than convert the matrix back, and keep the result
+                // in the start's hemisphere (as Pinocchio does), so that the quaternion moves
+                // continuously along a trajectory.
+                let start = SE3::unit_quaternion_xyzw(&q0[3..7]);
+                let mut r = (start * nalgebra::UnitQuaternion::from_scaled_axis(step.angular)).into_inner();
+                if r.coords.dot(&start.coords) < 0.0 {
+                    r = -r;
+                }
                 out.copy_from_slice(&[x.translation.x, x.translation.y, x.translation.z, r.i, r.j, r.k, r.w]);
             }
             JointKind::RevoluteUnbounded { .. } => {
