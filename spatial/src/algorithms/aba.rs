@@ -2,8 +2,8 @@
 
 use nalgebra::{DVector, SMatrix, SVector};
 
-use super::input::{check_data, check_q, check_vector};
-use super::kinematics::placements;
+use super::input::check_vector;
+use super::kinematics::forward;
 use crate::algebra::{Force, Motion};
 use crate::model::{Joint, JointKind};
 use crate::{Data, Error, Model, Result};
@@ -25,11 +25,9 @@ use crate::{Data, Error, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
     check_vector("tau", model.nv(), tau)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     for (i, joint) in model.joints().iter().enumerate() {
         let joint_twist = joint.kind.motion(&v[joint.idx_v..joint.idx_v + joint.nv()]);
         let vi = joint.parent.map_or(Motion::zero(), |p| data.li_m_i[i].act_inv_motion(&data.v[p])) + joint_twist;

@@ -1,8 +1,8 @@
 //! Centre of mass, its Jacobian, and centroidal momentum: the centroidal momentum matrix `Ag`
 //! (Orin and Goswami), `hg`, the centroidal inertia and `dAg v`.
 
-use super::input::{check_data, check_q, check_vector};
-use super::kinematics::{placements, velocities};
+use super::input::check_vector;
+use super::kinematics::forward;
 use crate::algebra::{Force, Inertia, Vector3, Vector6, SE3};
 use crate::{Data, Model, Result};
 
@@ -18,9 +18,7 @@ use crate::{Data, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Vector3> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     data.com = com_of_placed_bodies(model, data);
     Ok(&data.com)
 }
@@ -28,11 +26,7 @@ pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Resul
 /// The centre of mass and its velocity in the world, at `(q, v)`; returns the velocity, the
 /// position is in [`Data::com`].
 pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Vector3> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    placements(model, data, q);
-    velocities(model, data, v, None);
+    forward(model, data, q, Some(v), None)?;
     data.com = com_of_placed_bodies(model, data);
     let mut momentum = Vector3::zeros();
     for (i, joint) in model.joints().iter().enumerate() {
@@ -45,9 +39,7 @@ pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64],
 
 /// The Jacobian of the centre of mass, 3 x nv: `vcom = Jcom v`.
 pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d nalgebra::Matrix3xX<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     momentum_columns(model, data);
     data.jacobian_com.copy_from(&data.ag.fixed_rows::<3>(0));
     data.jacobian_com /= model.total_mass();
@@ -70,10 +62,8 @@ pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64])
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
     check_vector("v", model.nv(), v)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     let total = momentum_columns(model, data);
     let com = total.com();
     for mut col in data.ag.column_iter_mut() {
@@ -95,11 +85,7 @@ pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Res
 /// bodies' rates of momentum, with the moment taken about the centre of mass (whose own
 /// velocity is parallel to the linear momentum, so it adds nothing).
 pub fn centroidal_momentum_drift<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Force> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    placements(model, data, q);
-    velocities(model, data, v, None);
+    forward(model, data, q, Some(v), None)?;
     data.com = com_of_placed_bodies(model, data);
     let mut rate = Force::zero();
     for (i, joint) in model.joints().iter().enumerate() {

@@ -2,8 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use super::input::{check_data, check_q};
-use super::kinematics::placements;
+use super::kinematics::forward;
 use crate::{Data, Model, Result};
 
 /// The full symmetric joint-space mass matrix `M(q)`.
@@ -19,9 +18,7 @@ use crate::{Data, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMatrix<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     composite_mass_matrix(model, data);
     Ok(&data.mass_matrix)
 }

@@ -3,17 +3,15 @@
 use nalgebra::Matrix6xX;
 
 use super::frames::ReferenceFrame;
-use super::input::{check_data, check_frame, check_q};
-use super::kinematics::placements;
+use super::input::{check_data, check_frame};
+use super::kinematics::forward;
 use crate::algebra::{Motion, SE3};
 use crate::{Data, Error, Model, Result};
 
 /// Computes placements and the world Jacobian columns of every joint: column `k` is the world
 /// twist (at the world origin) that a unit velocity of coordinate `k` gives its body.
 pub fn compute_joint_jacobians<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Matrix6xX<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     world_columns(model, data);
     Ok(&data.jacobian)
 }

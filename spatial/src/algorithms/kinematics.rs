@@ -6,31 +6,34 @@ use crate::{Data, Model, Result};
 
 /// Computes the placement of every joint, in its parent (`liMi`) and in the world (`oMi`).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<()> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
-    Ok(())
+    forward(model, data, q, None, None)
 }
 
 /// Computes placements and the twist of every body in its own frame.
 pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<()> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    placements(model, data, q);
-    velocities(model, data, v, None);
-    Ok(())
+    forward(model, data, q, Some(v), None)
 }
 
 /// Computes placements, twists and the spatial acceleration (without gravity) of every body
 /// in its own frame.
 pub fn forward_kinematics_acceleration(model: &Model, data: &mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<()> {
+    forward(model, data, q, Some(v), Some(a))
+}
+
+/// Checks the state, then runs the forward passes an algorithm starts from: placements, and
+/// with `v` the twists and accelerations (those of zero joint acceleration without `a`).
+pub(crate) fn forward(model: &Model, data: &mut Data, q: &[f64], v: Option<&[f64]>, a: Option<&[f64]>) -> Result<()> {
     check_data(model, data)?;
     check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    check_vector("a", model.nv(), a)?;
+    for (what, x) in [("v", v), ("a", a)] {
+        if let Some(x) = x {
+            check_vector(what, model.nv(), x)?;
+        }
+    }
     placements(model, data, q);
-    velocities(model, data, v, Some(a));
+    if let Some(v) = v {
+        velocities(model, data, v, a);
+    }
     Ok(())
 }
 

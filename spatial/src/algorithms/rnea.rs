@@ -3,18 +3,12 @@
 
 use nalgebra::DVector;
 
-use super::input::{check_data, check_q, check_vector};
-use super::kinematics::{placements, velocities};
+use super::kinematics::forward;
 use crate::{Data, Model, Result};
 
 /// The joint torques `tau = M(q) a + C(q, v) v + g(q)` that produce the acceleration `a`.
 pub fn rnea<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<&'d DVector<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    check_vector("a", model.nv(), a)?;
-    placements(model, data, q);
-    velocities(model, data, v, Some(a));
+    forward(model, data, q, Some(v), Some(a))?;
     let mut tau = std::mem::replace(&mut data.tau, DVector::zeros(0));
     backward_pass(model, data, &mut tau);
     data.tau = tau;
@@ -23,11 +17,7 @@ pub fn rnea<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], a: &[f6
 
 /// The nonlinear effects `C(q, v) v + g(q)`: RNEA at zero acceleration.
 pub fn nonlinear_effects<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d DVector<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    check_vector("v", model.nv(), v)?;
-    placements(model, data, q);
-    velocities(model, data, v, None);
+    forward(model, data, q, Some(v), None)?;
     let mut nle = std::mem::replace(&mut data.nle, DVector::zeros(0));
     backward_pass(model, data, &mut nle);
     data.nle = nle;
@@ -36,9 +26,7 @@ pub fn nonlinear_effects<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[
 
 /// The generalized gravity `g(q)`: RNEA at zero velocity and acceleration.
 pub fn generalized_gravity<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DVector<f64>> {
-    check_data(model, data)?;
-    check_q(model, q)?;
-    placements(model, data, q);
+    forward(model, data, q, None, None)?;
     for (v, a) in data.v.iter_mut().zip(data.a.iter_mut()) {
         *v = Default::default();
         *a = Default::default();
