@@ -104,9 +104,12 @@ impl SE3 {
         let (r, p) = (&self.rotation, &self.translation);
         let m = inertia.mass();
         let rh = r * inertia.first_moment();
-        let (px, rhx) = (skew(p), skew(&rh));
-        let rotational = r * inertia.rotational_at_origin() * r.transpose()
-            - (rhx * px + px * rhx + px * px * m);
+        // The shift of the origin by p: I' = R I R^T - ([Rh]x [p]x + [p]x [Rh]x + m [p]x^2),
+        // written with [a]x [b]x = b a^T - (a . b) 1 to avoid the 3x3 products.
+        let outer = p * rh.transpose();
+        let shift = outer + outer.transpose() + p * p.transpose() * m
+            - Matrix3::from_diagonal_element(2.0 * rh.dot(p) + m * p.norm_squared());
+        let rotational = r * inertia.rotational_at_origin() * r.transpose() - shift;
         Inertia::from_moments(m, rh + p * m, rotational)
     }
 

@@ -25,27 +25,26 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMat
 
 /// From the leaves in: the composite inertia `Ic_i` of each subtree; for each degree of
 /// freedom of joint i, the force `F = Ic_i S_i` carried up the chain of ancestors j gives
-/// `M[j, i] = S_j^T F`.
+/// `M[j, i] = S_j^T F`. Ancestors come first in v, so these entries fill the upper triangle,
+/// which is then mirrored.
 fn composite_mass_matrix(model: &Model, data: &mut Data) {
     let joints = model.joints();
-    data.mass_matrix.fill(0.0);
+    let nv = model.nv();
+    // Through the slice: nalgebra's element-wise fill is several times slower than a memset.
+    let m = data.mass_matrix.as_mut_slice();
+    m.fill(0.0);
     for (i, joint) in joints.iter().enumerate() {
         data.composite[i] = joint.inertia;
     }
-    let mut column = [0.0; 6];
     for (i, joint) in joints.iter().enumerate().rev() {
         for k in 0..joint.nv() {
             let col = joint.idx_v + k;
+            let column = &mut m[col * nv..(col + 1) * nv];
             let mut force = data.composite[i].mul_motion(&joint.kind.subspace_column(k));
             let mut j = i;
             loop {
                 let ancestor = &joints[j];
-                let nv = ancestor.nv();
-                ancestor.kind.project_force(&force, &mut column[..nv]);
-                for (r, value) in column[..nv].iter().enumerate() {
-                    data.mass_matrix[(ancestor.idx_v + r, col)] = *value;
-                    data.mass_matrix[(col, ancestor.idx_v + r)] = *value;
-                }
+                ancestor.kind.project_force(&force, &mut column[ancestor.idx_v..ancestor.idx_v + ancestor.nv()]);
                 let Some(p) = ancestor.parent else { break };
                 force = data.li_m_i[j].act_force(&force);
                 j = p;
@@ -54,6 +53,11 @@ fn composite_mass_matrix(model: &Model, data: &mut Data) {
         if let Some(p) = joint.parent {
             let carried = data.li_m_i[i].act_inertia(&data.composite[i]);
             data.composite[p] += carried;
+        }
+    }
+    for col in 0..nv {
+        for row in col + 1..nv {
+            m[col * nv + row] = m[row * nv + col];
         }
     }
 }

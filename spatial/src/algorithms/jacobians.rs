@@ -79,7 +79,7 @@ fn fill(model: &Model, data: &Data, joint: Option<usize>, o_m_f: &SE3, reference
     if out.ncols() != model.nv() {
         return Err(Error::Dimension { what: "Jacobian columns", expected: model.nv(), got: out.ncols() });
     }
-    out.fill(0.0);
+    out.as_mut_slice().fill(0.0);
     let mut support = joint;
     while let Some(j) = support {
         let joint = &model.joints()[j];

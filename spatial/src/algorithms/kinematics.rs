@@ -40,7 +40,7 @@ pub(crate) fn forward(model: &Model, data: &mut Data, q: &[f64], v: Option<&[f64
 /// `liMi = placement * X_J(q)` and `oMi = oMparent * liMi`, parents first.
 pub(crate) fn placements(model: &Model, data: &mut Data, q: &[f64]) {
     for (i, joint) in model.joints().iter().enumerate() {
-        let li_m_i = joint.placement * joint.kind.transform(&q[joint.idx_q..joint.idx_q + joint.nq()]);
+        let li_m_i = joint.kind.placed(&joint.placement, &q[joint.idx_q..joint.idx_q + joint.nq()]);
         data.li_m_i[i] = li_m_i;
         data.o_m_i[i] = match joint.parent {
             Some(p) => data.o_m_i[p] * li_m_i,

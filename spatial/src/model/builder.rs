@@ -213,13 +213,14 @@ pub(crate) fn check_inertia(inertia: &Inertia, body: &str) -> Result<()> {
     if !rotational.iter().chain(inertia.first_moment().iter()).all(|x| x.is_finite()) {
         return Err(Error::Model(format!("body '{body}' has an inertia that is not finite")));
     }
-    // The eigenvalues of the inertia scaled to unit size: at full size, those of an inertia
-    // with entries near f64::MAX overflow to infinity, and the relative tolerance with them,
-    // which let a negative eigenvalue through.
-    let size = rotational.amax();
+    // Rounding: the inertia about the centre of mass is recovered from the one about the
+    // origin by adding m [c]x^2, so it is known only to about eps m |c|^2; the tolerance is
+    // relative to that size too. The eigenvalues are those of the inertia scaled to unit size,
+    // since at full size entries near f64::MAX overflow them (and the tolerance) to infinity.
+    let c = inertia.com();
+    let size = rotational.amax().max(m * c.amax() * c.amax());
     let eigen = if size > 0.0 { (rotational / size).symmetric_eigenvalues() } else { Vector3::zeros() };
-    let scale = eigen.amax().max(f64::MIN_POSITIVE);
-    if eigen.min() < -INERTIA_EIGEN_TOLERANCE * scale {
+    if eigen.min() < -INERTIA_EIGEN_TOLERANCE {
         return Err(Error::Model(format!(
             "body '{body}' has a rotational inertia with eigenvalue {}, which is not positive semi-definite",
             eigen.min() * size

@@ -1,6 +1,6 @@
 //! Joint kinds: their configuration and velocity spaces and their motion.
 
-use crate::algebra::{exp3, Motion, Vector3, SE3};
+use crate::algebra::{skew, Matrix3, Motion, Vector3, SE3};
 
 /// What a joint lets its child body do relative to its parent.
 ///
@@ -62,9 +62,14 @@ impl JointKind {
     /// (`q.len() == nq`).
     pub fn transform(&self, q: &[f64]) -> SE3 {
         match self {
-            JointKind::Revolute { axis } => SE3::new(exp3(&(axis * q[0])), Vector3::zeros()),
+            JointKind::Revolute { axis } => {
+                let (sin, cos) = q[0].sin_cos();
+                SE3::new(rotation_about(axis, sin, cos), Vector3::zeros())
+            }
             JointKind::RevoluteUnbounded { axis } => {
-                SE3::new(exp3(&(axis * q[1].atan2(q[0]))), Vector3::zeros())
+                // The configuration is (cos, sin) itself: no trigonometry needed.
+                let norm = q[0].hypot(q[1]);
+                SE3::new(rotation_about(axis, q[1] / norm, q[0] / norm), Vector3::zeros())
             }
             JointKind::Prismatic { axis } => SE3::from_translation(axis * q[0]),
             JointKind::FreeFlyer => SE3::from_quaternion(
@@ -72,6 +77,37 @@ impl JointKind {
                 &SE3::unit_quaternion_xyzw(&q[3..7]),
             ),
         }
+    }
+
+    /// `placement * transform(q)`: the placement of the child frame in the parent joint's
+    /// frame. A rotation about a coordinate axis only mixes two columns of the placement's
+    /// rotation, which is most joints of most robots, so that case skips the 3x3 product.
+    pub(crate) fn placed(&self, placement: &SE3, q: &[f64]) -> SE3 {
+        let (axis, sin, cos) = match self {
+            JointKind::Revolute { axis } => {
+                let (sin, cos) = q[0].sin_cos();
+                (axis, sin, cos)
+            }
+            JointKind::RevoluteUnbounded { axis } => {
+                let norm = q[0].hypot(q[1]);
+                (axis, q[1] / norm, q[0] / norm)
+            }
+            _ => return placement * &self.transform(q),
+        };
+        let r = &placement.rotation;
+        let rotation = match (0..3).find(|&k| axis[k] == 1.0) {
+            Some(k) => {
+                // R_k e_i = cos e_i + sin e_j and R_k e_j = -sin e_i + cos e_j, (i, j, k) cyclic.
+                let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                let (ri, rj) = (r.column(i), r.column(j));
+                let mut out = *r;
+                out.set_column(i, &(ri * cos + rj * sin));
+                out.set_column(j, &(rj * cos - ri * sin));
+                out
+            }
+            None => r * rotation_about(axis, sin, cos),
+        };
+        SE3::new(rotation, placement.translation)
     }
 
     /// Column `k` of the motion subspace `S`, in the child frame: the twist of the child
@@ -110,4 +146,10 @@ impl JointKind {
             _ => out[0] = self.subspace_column(0).dot(f),
         }
     }
+}
+
+/// The rotation by the angle of sine `sin` and cosine `cos` about the unit `axis` (Rodrigues):
+/// `cos I + sin [a]x + (1 - cos) a a^T`.
+fn rotation_about(axis: &Vector3, sin: f64, cos: f64) -> Matrix3 {
+    Matrix3::from_diagonal_element(cos) + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos)
 }
