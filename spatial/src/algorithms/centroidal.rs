@@ -3,7 +3,8 @@
 
 use super::input::check_vector;
 use super::kinematics::forward;
-use crate::algebra::{Force, Inertia, Vector3, Vector6, SE3};
+use super::jacobians::world_columns;
+use crate::algebra::{Force, Inertia, Motion, Vector3, Vector6, SE3};
 use crate::{Data, Model, Result};
 
 /// The centre of mass of the moving bodies in the world, at `q`.
@@ -41,7 +42,7 @@ pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64],
 pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d nalgebra::Matrix3xX<f64>> {
     forward(model, data, q, None, None)?;
     momentum_columns(model, data);
-    data.jacobian_com.copy_from(&data.ag.fixed_rows::<3>(0));
+    data.jacobian_com.copy_from(&data.momentum.fixed_rows::<3>(0));
     data.jacobian_com /= model.total_mass();
     Ok(&data.jacobian_com)
 }
@@ -66,8 +67,8 @@ pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Res
     forward(model, data, q, None, None)?;
     let total = momentum_columns(model, data);
     let com = total.com();
-    for mut col in data.ag.column_iter_mut() {
-        let at_origin = Force::new(col.fixed_rows::<3>(0).into(), col.fixed_rows::<3>(3).into());
+    for (mut col, at_origin) in data.ag.column_iter_mut().zip(data.momentum.column_iter()) {
+        let at_origin = Force::new(at_origin.fixed_rows::<3>(0).into(), at_origin.fixed_rows::<3>(3).into());
         col.copy_from(&at_origin.moment_about(&com).to_vector());
     }
     let mut hg = Vector6::zeros();
@@ -106,10 +107,12 @@ fn com_of_placed_bodies(model: &Model, data: &Data) -> Vector3 {
     first_moment / model.total_mass()
 }
 
-/// Writes into `data.ag` the momentum columns about the world origin: for each degree of
-/// freedom of joint j, `Ic_j S_j` with `Ic_j` the world inertia of j's subtree. Returns the
-/// world inertia of the whole model.
-fn momentum_columns(model: &Model, data: &mut Data) -> Inertia {
+/// The world momentum that a unit velocity of each degree of freedom gives the subtree it
+/// moves: with `S_j` the world Jacobian column (written to `data.jacobian`) and `Ic_j` the
+/// world inertia of joint j's subtree, column `Ic_j S_j` of `data.momentum`, about the world
+/// origin. Returns the world inertia of the whole model. Placements must be current.
+pub(crate) fn momentum_columns(model: &Model, data: &mut Data) -> Inertia {
+    world_columns(model, data);
     let joints = model.joints();
     for (i, joint) in joints.iter().enumerate() {
         data.composite[i] = data.o_m_i[i].act_inertia(&joint.inertia);
@@ -121,9 +124,9 @@ fn momentum_columns(model: &Model, data: &mut Data) -> Inertia {
             Some(p) => data.composite[p] += subtree,
             None => total += subtree,
         }
-        for k in 0..joint.nv() {
-            let column = data.o_m_i[i].act_motion(&joint.kind.subspace_column(k));
-            data.ag.set_column(joint.idx_v + k, &subtree.mul_motion(&column).to_vector());
+        for c in joint.idx_v..joint.idx_v + joint.nv() {
+            let column = Motion::from_vector(&data.jacobian.fixed_view::<6, 1>(0, c).into_owned());
+            data.momentum.set_column(c, &subtree.mul_motion(&column).to_vector());
         }
     }
     total
