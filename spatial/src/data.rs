@@ -91,7 +91,9 @@ impl Data {
         (self.o_m_i.len(), self.o_m_f.len(), self.tau.len())
     }
 
-    /// World placement of each joint frame (forward kinematics).
+    /// World placement of each joint frame: forward kinematics, and the algorithms that work
+    /// with world placements (Jacobians, centre of mass, centroidal quantities, energies).
+    /// RNEA, CRBA and ABA work in body frames and leave it as it was.
     pub fn joint_placements(&self) -> &[SE3] {
         &self.o_m_i
     }
@@ -106,13 +108,14 @@ impl Data {
         &self.o_m_f
     }
 
-    /// Twist of each joint's body in its own frame (forward kinematics with velocity).
+    /// Twist of each joint's body in its own frame (forward kinematics with velocity, and every
+    /// algorithm that takes v).
     pub fn joint_velocities(&self) -> &[Motion] {
         &self.v
     }
 
     /// Spatial acceleration of each joint's body in its own frame, without gravity (forward
-    /// kinematics with acceleration, RNEA, ABA).
+    /// kinematics with acceleration).
     pub fn joint_accelerations(&self) -> &[Motion] {
         &self.a
     }

@@ -3,7 +3,7 @@
 use nalgebra::{DVector, SMatrix, SVector};
 
 use super::input::check_vector;
-use super::kinematics::forward;
+use super::kinematics::{check_state, placements, Frames};
 use crate::algebra::{Force, Motion};
 use crate::model::{Joint, JointKind};
 use crate::{Data, Error, Model, Result};
@@ -25,9 +25,9 @@ use crate::{Data, Error, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
-    check_vector("v", model.nv(), v)?;
     check_vector("tau", model.nv(), tau)?;
-    forward(model, data, q, None, None)?;
+    check_state(model, data, q, Some(v), None)?;
+    placements(model, data, q, Frames::Local);
     for (i, joint) in model.joints().iter().enumerate() {
         let joint_twist = joint.kind.motion(&v[joint.idx_v..joint.idx_v + joint.nv()]);
         let vi = joint.parent.map_or(Motion::zero(), |p| data.li_m_i[i].act_inv_motion(&data.v[p])) + joint_twist;
@@ -48,7 +48,6 @@ pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f
             JointKind::FreeFlyer => accelerate::<6>(data, i, joint, &up),
             _ => accelerate::<1>(data, i, joint, &up),
         }
-        data.a[i] = data.a_gf[i] - data.o_m_i[i].act_inv_motion(&up);
     }
     Ok(&data.ddq)
 }

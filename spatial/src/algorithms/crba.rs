@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use super::kinematics::forward;
+use super::kinematics::{check_state, placements, Frames};
 use crate::{Data, Model, Result};
 
 /// The full symmetric joint-space mass matrix `M(q)`.
@@ -18,7 +18,8 @@ use crate::{Data, Model, Result};
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMatrix<f64>> {
-    forward(model, data, q, None, None)?;
+    check_state(model, data, q, None, None)?;
+    placements(model, data, q, Frames::Local);
     composite_mass_matrix(model, data);
     Ok(&data.mass_matrix)
 }
