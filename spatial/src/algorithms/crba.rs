@@ -41,7 +41,7 @@ fn composite_mass_matrix(model: &Model, data: &mut Data) {
         for k in 0..joint.nv() {
             let col = joint.idx_v + k;
             let column = &mut m[col * nv..(col + 1) * nv];
-            let mut force = data.composite[i].mul_motion(&joint.kind.subspace_column(k));
+            let mut force = joint.kind.inertia_column(&data.composite[i], k);
             let mut j = i;
             loop {
                 let ancestor = &joints[j];
@@ -56,9 +56,5 @@ fn composite_mass_matrix(model: &Model, data: &mut Data) {
             data.composite[p] += carried;
         }
     }
-    for col in 0..nv {
-        for row in col + 1..nv {
-            m[col * nv + row] = m[row * nv + col];
-        }
-    }
+    data.mass_matrix.fill_lower_triangle_with_upper_triangle();
 }

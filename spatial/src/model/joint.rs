@@ -127,6 +127,22 @@ impl JointKind {
         }
     }
 
+    /// `I S_k`: the momentum, in the child frame, of the body `inertia` moving along column `k`
+    /// of the subspace. The same as `inertia.mul_motion(&self.subspace_column(k))` without the
+    /// products by the column's zero half.
+    pub(crate) fn inertia_column(&self, inertia: &crate::algebra::Inertia, k: usize) -> crate::algebra::Force {
+        use crate::algebra::Force;
+        let (m, h, rotational) = (inertia.mass(), inertia.first_moment(), inertia.rotational_at_origin());
+        let angular = |axis: &Vector3| Force::new(axis.cross(&h), rotational * axis);
+        let linear = |axis: &Vector3| Force::new(axis * m, h.cross(axis));
+        match self {
+            JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => angular(axis),
+            JointKind::Prismatic { axis } => linear(axis),
+            JointKind::FreeFlyer if k < 3 => linear(&Vector3::ith(k, 1.0)),
+            JointKind::FreeFlyer => angular(&Vector3::ith(k - 3, 1.0)),
+        }
+    }
+
     /// The joint twist `S v` in the child frame (`v.len() == nv`).
     pub fn motion(&self, v: &[f64]) -> Motion {
         match self {
