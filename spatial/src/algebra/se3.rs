@@ -113,6 +113,29 @@ impl SE3 {
         Inertia::from_moments(m, rh + p * m, rotational)
     }
 
+    /// Expresses in `a` a symmetric 6x6 inertia operator (an articulated-body inertia,
+    /// linear first) given in `b`: `X* I X^-1`, done blockwise. With the blocks
+    /// `[[A, B], [B^T, C]]` rotated into `a`'s axes (`A' = R A R^T`, ...), moving the origin by
+    /// `p` gives `[[A', B' - A' P], [., C' - P A' P + P B' - B'^T P]]` with `P = [p]x`.
+    pub fn act_inertia_matrix(&self, inertia: &Matrix6) -> Matrix6 {
+        let r = &self.rotation;
+        let rotate = |m: Matrix3| r * m * r.transpose();
+        let a = rotate(inertia.fixed_view::<3, 3>(0, 0).into_owned());
+        let b = rotate(inertia.fixed_view::<3, 3>(0, 3).into_owned());
+        let c = rotate(inertia.fixed_view::<3, 3>(3, 3).into_owned());
+        let px = skew(&self.translation);
+        let a_p = a * px;
+        let b_out = b - a_p;
+        let pb = px * b;
+        let c_out = c - px * a_p + pb + pb.transpose();
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b_out);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&b_out.transpose());
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c_out);
+        out
+    }
+
     /// The 6x6 matrix acting on linear-first motion vectors: `X v` equals `act_motion(v)`.
     pub fn action_matrix(&self) -> Matrix6 {
         let mut x = Matrix6::zeros();
@@ -149,5 +172,36 @@ impl Mul<&SE3> for &SE3 {
     type Output = SE3;
     fn mul(self, o: &SE3) -> SE3 {
         SE3::new(self.rotation * o.rotation, self.rotation * o.translation + self.translation)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn placement() -> SE3 {
+        SE3::from_rpy(Vector3::new(0.3, -0.2, 0.7), 0.4, -1.1, 2.0)
+    }
+
+    #[test]
+    fn the_blockwise_inertia_action_is_the_congruence_by_the_action_matrix() {
+        let inertia = Inertia::new(2.5, Vector3::new(0.1, -0.3, 0.2), Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4));
+        let (x, m) = (placement(), inertia.to_matrix());
+        let x_inv = x.inverse().action_matrix();
+        let expected = x_inv.transpose() * m * x_inv;
+        assert!((x.act_inertia_matrix(&m) - expected).amax() < 1e-13);
+        // On a rigid body's inertia it agrees with act_inertia.
+        assert!((x.act_inertia(&inertia).to_matrix() - expected).amax() < 1e-13);
+    }
+
+    #[test]
+    fn motions_and_forces_keep_their_power_pairing() {
+        let x = placement();
+        let m = Motion::new(Vector3::new(1.0, 2.0, 3.0), Vector3::new(-0.5, 0.2, 0.9));
+        let f = Force::new(Vector3::new(0.3, -1.0, 2.0), Vector3::new(0.7, 0.1, -0.4));
+        assert!((x.act_motion(&m).dot(&x.act_force(&f)) - m.dot(&f)).abs() < 1e-13);
+        assert!((x.act_inv_motion(&x.act_motion(&m)).to_vector() - m.to_vector()).amax() < 1e-14);
+        assert!((x.act_inv_force(&x.act_force(&f)).to_vector() - f.to_vector()).amax() < 1e-14);
+        assert!((x.action_matrix() * m.to_vector() - x.act_motion(&m).to_vector()).amax() < 1e-14);
     }
 }

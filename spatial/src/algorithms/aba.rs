@@ -80,8 +80,7 @@ fn articulate<const N: usize>(data: &mut Data, i: usize, joint: &Joint, tau: &[f
         let u_d_inv = u_mat * d_inv;
         let ia_a = ia - u_d_inv * u_mat.transpose();
         let pa = data.bias_force[i].to_vector() + ia_a * data.bias_acceleration[i].to_vector() + u_d_inv * u;
-        let x = data.li_m_i[i].inverse().action_matrix();
-        data.articulated[p] += x.transpose() * ia_a * x;
+        data.articulated[p] += data.li_m_i[i].act_inertia_matrix(&ia_a);
         let pa_parent = data.li_m_i[i].act_force(&Force::from_vector(&pa));
         data.bias_force[p] += pa_parent;
     }
