@@ -94,19 +94,16 @@ impl JointKind {
             }
             _ => return placement * &self.transform(q),
         };
-        let r = &placement.rotation;
-        let rotation = match (0..3).find(|&k| axis[k] == 1.0) {
-            Some(k) => {
-                // R_k e_i = cos e_i + sin e_j and R_k e_j = -sin e_i + cos e_j, (i, j, k) cyclic.
-                let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-                let (ri, rj) = (r.column(i), r.column(j));
-                let mut out = *r;
-                out.set_column(i, &(ri * cos + rj * sin));
-                out.set_column(j, &(rj * cos - ri * sin));
-                out
-            }
-            None => r * rotation_about(axis, sin, cos),
+        let (c0, c1, c2) = (placement.rotation.column(0), placement.rotation.column(1), placement.rotation.column(2));
+        // R_k e_i = cos e_i + sin e_j and R_k e_j = -sin e_i + cos e_j, (i, j, k) cyclic. Each
+        // case is written out: columns written at a run-time index stall the reads after them.
+        let columns = match (0..3).find(|&k| axis[k] == 1.0) {
+            Some(0) => [c0.into(), c1 * cos + c2 * sin, c2 * cos - c1 * sin],
+            Some(1) => [c0 * cos - c2 * sin, c1.into(), c2 * cos + c0 * sin],
+            Some(_) => [c0 * cos + c1 * sin, c1 * cos - c0 * sin, c2.into()],
+            None => return SE3::new(placement.rotation * rotation_about(axis, sin, cos), placement.translation),
         };
+        let rotation = Matrix3::from_columns(&columns);
         SE3::new(rotation, placement.translation)
     }
 
@@ -119,11 +116,8 @@ impl JointKind {
                 Motion::new(Vector3::zeros(), *axis)
             }
             JointKind::Prismatic { axis } => Motion::new(*axis, Vector3::zeros()),
-            JointKind::FreeFlyer => {
-                let mut e = crate::algebra::Vector6::zeros();
-                e[k] = 1.0;
-                Motion::from_vector(&e)
-            }
+            JointKind::FreeFlyer if k < 3 => Motion::new(unit(k), Vector3::zeros()),
+            JointKind::FreeFlyer => Motion::new(Vector3::zeros(), unit(k - 3)),
         }
     }
 
@@ -138,8 +132,8 @@ impl JointKind {
         match self {
             JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => angular(axis),
             JointKind::Prismatic { axis } => linear(axis),
-            JointKind::FreeFlyer if k < 3 => linear(&Vector3::ith(k, 1.0)),
-            JointKind::FreeFlyer => angular(&Vector3::ith(k - 3, 1.0)),
+            JointKind::FreeFlyer if k < 3 => linear(&unit(k)),
+            JointKind::FreeFlyer => angular(&unit(k - 3)),
         }
     }
 
@@ -168,4 +162,14 @@ impl JointKind {
 /// `cos I + sin [a]x + (1 - cos) a a^T`.
 fn rotation_about(axis: &Vector3, sin: f64, cos: f64) -> Matrix3 {
     Matrix3::from_diagonal_element(cos) + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos)
+}
+
+/// The unit vector along axis `k` (0, 1, 2), each case written out: a component written at a
+/// run-time index stalls the reads after it.
+fn unit(k: usize) -> Vector3 {
+    match k {
+        0 => Vector3::x(),
+        1 => Vector3::y(),
+        _ => Vector3::z(),
+    }
 }
