@@ -26,7 +26,7 @@ angular, i.e. Pinocchio's Motion/Force `.vector` order):
 
 "expected" follows the `spatial-eval` output protocol.  Each result holds
 M (crba), nle, gravity, rnea(q, v, a), aba(q, v, tau), com, vcom, Jcom, Ag, hg,
-dAg_v (= dAg @ v), kinetic_energy, potential_energy, Minv (M^-1, symmetric),
+dAg_v (= dAg @ v), dAg (the whole matrix), kinetic_energy, potential_energy, Minv (M^-1, symmetric),
 integrate (q (+) v, a configuration after a unit time at v), difference
 (neutral (-) q: the velocity from the neutral configuration to q) and, for every requested
 frame, its world placement (4x4), its Jacobians in the WORLD, LOCAL and
@@ -233,6 +233,7 @@ def evaluate_state(model, frame_names, state):
         "Ag": as_list(ag),
         "hg": as_list(hg),
         "dAg_v": as_list(dccrba_data.dAg @ v),
+        "dAg": as_list(dccrba_data.dAg),
         "kinetic_energy": float(pin.computeKineticEnergy(model, fresh(), q, v)),
         "potential_energy": float(pin.computePotentialEnergy(model, fresh(), q)),
         "Minv": as_list(minv),

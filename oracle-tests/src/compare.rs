@@ -156,6 +156,7 @@ mod tests {
                 ag: vec![vec![0.0]; 6],
                 hg: vec![0.0; 6],
                 dag_v: vec![0.0; 6],
+                dag: vec![vec![0.0]; 6],
                 kinetic_energy: 0.0,
                 potential_energy: 1.0,
                 mass_inverse: vec![vec![1.0 / m00]],

@@ -79,6 +79,7 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
     let ag = rows(spatial::ccrba(model, data, q, v)?);
     let hg = data.centroidal_momentum().to_vector().as_slice().to_vec();
     let dag_v = spatial::centroidal_momentum_drift(model, data, q, v)?.to_vector().as_slice().to_vec();
+    let dag = rows(spatial::dccrba(model, data, q, v)?);
     let kinetic_energy = spatial::kinetic_energy(model, data, q, v)?;
     let potential_energy = spatial::potential_energy(model, data, q)?;
     spatial::crba(model, data, q)?;
@@ -126,6 +127,7 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
         ag,
         hg,
         dag_v,
+        dag,
         kinetic_energy,
         potential_energy,
         mass_inverse,

@@ -88,6 +88,9 @@ pub struct StateResult {
     /// `dAg v`.
     #[serde(rename = "dAg_v")]
     pub dag_v: Vec<f64>,
+    /// `dAg`, 6 x nv.
+    #[serde(rename = "dAg")]
+    pub dag: Vec<Vec<f64>>,
     /// Kinetic energy.
     pub kinetic_energy: f64,
     /// Potential energy.

@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX};
 
-use crate::algebra::{Force, Inertia, Matrix6, Motion, Vector3, Vector6, SE3};
+use crate::algebra::{Force, Inertia, InertiaRate, Matrix6, Motion, Vector3, Vector6, SE3};
 use crate::Model;
 
 /// Workspace and results for one [`Model`].
@@ -42,6 +42,9 @@ pub struct Data {
     pub(crate) hg: Force,
     pub(crate) ig: Inertia,
     pub(crate) dag_v: Force,
+    pub(crate) dag: Matrix6xX<f64>,
+    pub(crate) composite_rate: Vec<InertiaRate>,
+    pub(crate) world_twist: Vec<Motion>,
     pub(crate) kinetic_energy: f64,
     pub(crate) potential_energy: f64,
 }
@@ -81,6 +84,9 @@ impl Data {
             hg: Force::zero(),
             ig: Inertia::zero(),
             dag_v: Force::zero(),
+            dag: Matrix6xX::zeros(nv),
+            composite_rate: vec![InertiaRate::default(); nj],
+            world_twist: vec![Motion::zero(); nj],
             kinetic_energy: 0.0,
             potential_energy: 0.0,
         }
@@ -196,6 +202,11 @@ impl Data {
     /// ([`centroidal_momentum_drift`](crate::centroidal_momentum_drift)).
     pub fn centroidal_momentum_drift(&self) -> &Force {
         &self.dag_v
+    }
+
+    /// `dAg`, the time variation of the centroidal momentum matrix ([`dccrba`](crate::dccrba)).
+    pub fn centroidal_map_time_variation(&self) -> &Matrix6xX<f64> {
+        &self.dag
     }
 
     /// Kinetic energy of the last [`kinetic_energy`](crate::kinetic_energy) (J).

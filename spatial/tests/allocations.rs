@@ -140,6 +140,7 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     check!("center_of_mass_velocity", spatial::center_of_mass_velocity(model, &mut data, &q, &v));
     check!("jacobian_center_of_mass", spatial::jacobian_center_of_mass(model, &mut data, &q));
     check!("ccrba", spatial::ccrba(model, &mut data, &q, &v));
+    check!("dccrba", spatial::dccrba(model, &mut data, &q, &v));
     check!("centroidal_momentum_drift", spatial::centroidal_momentum_drift(model, &mut data, &q, &v));
     check!("kinetic_energy", spatial::kinetic_energy(model, &mut data, &q, &v));
     check!("potential_energy", spatial::potential_energy(model, &mut data, &q));

@@ -108,3 +108,36 @@ impl AddAssign for Inertia {
         self.rotational += o.rotational;
     }
 }
+
+/// The rate of change `v x* I - I v x` of a rigid body's (or a sum of bodies') spatial inertia
+/// `I` moving with the twist `v`. As a matrix it is `[[0, -[k]x], [[k]x, Q]]` with
+/// `k = m v + w x h` and `Q = [w]x I_o - I_o [w]x - ([v]x [h]x + [h]x [v]x)`, so it is kept as
+/// `k` and the symmetric `Q`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct InertiaRate {
+    k: Vector3,
+    q: Matrix3,
+}
+
+impl InertiaRate {
+    /// The rate of `inertia` moving with `v`.
+    pub(crate) fn of(inertia: &Inertia, v: &Motion) -> Self {
+        let (h, w, lin) = (&inertia.first_moment, &v.angular, &v.linear);
+        let wi = skew(w) * inertia.rotational;
+        let hv = h * lin.transpose();
+        let q = wi + wi.transpose() - hv - hv.transpose() + Matrix3::from_diagonal_element(2.0 * h.dot(lin));
+        Self { k: lin * inertia.mass + w.cross(h), q }
+    }
+
+    /// The rate of momentum `dI m` for the motion `m`.
+    pub(crate) fn mul_motion(&self, m: &Motion) -> Force {
+        Force::new(-self.k.cross(&m.angular), self.k.cross(&m.linear) + self.q * m.angular)
+    }
+}
+
+impl AddAssign for InertiaRate {
+    fn add_assign(&mut self, o: InertiaRate) {
+        self.k += o.k;
+        self.q += o.q;
+    }
+}

@@ -2,9 +2,9 @@
 //! (Orin and Goswami), `hg`, the centroidal inertia and `dAg v`.
 
 use super::input::check_vector;
-use super::kinematics::forward;
+use super::kinematics::{forward, velocities};
 use super::jacobians::world_columns;
-use crate::algebra::{Force, Inertia, Motion, Vector3, Vector6, SE3};
+use crate::algebra::{Force, Inertia, InertiaRate, Motion, Vector3, Vector6, SE3};
 use crate::{Data, Model, Result};
 
 /// The centre of mass of the moving bodies in the world, at `q`.
@@ -79,6 +79,43 @@ pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Res
     data.com = com;
     data.ig = SE3::from_translation(-com).act_inertia(&total);
     Ok(&data.ag)
+}
+
+/// The time variation `dAg(q, v)` of the centroidal momentum matrix (6 x nv), so that
+/// `d hg / dt = Ag a + dAg v`; computes [`ccrba`]'s quantities on the way.
+///
+/// In the world frame, a subtree's momentum column `Ic_j S_j` varies as
+/// `dIc_j S_j + Ic_j (v_j x S_j)`, where each body's inertia varies as
+/// `v x* I - I v x`; the centroidal column then moves with the centre of mass:
+/// `d/dt (h - c x h_lin) = dh - c x dh_lin - vcom x h_lin`.
+pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
+    ccrba(model, data, q, v)?;
+    velocities(model, data, Some(v), None, &Motion::zero());
+    let joints = model.joints();
+    for (i, joint) in joints.iter().enumerate() {
+        let twist = data.o_m_i[i].act_motion(&data.v[i]);
+        data.composite_rate[i] = InertiaRate::of(&data.o_m_i[i].act_inertia(&joint.inertia), &twist);
+        data.world_twist[i] = twist;
+    }
+    for (i, joint) in joints.iter().enumerate().rev() {
+        if let Some(p) = joint.parent {
+            let rate = data.composite_rate[i];
+            data.composite_rate[p] += rate;
+        }
+    }
+    let (com, vcom) = (data.com, data.hg.linear / model.total_mass());
+    for (i, joint) in joints.iter().enumerate() {
+        let twist = data.world_twist[i];
+        for c in joint.idx_v..joint.idx_v + joint.nv() {
+            let column = Motion::from_vector(&data.jacobian.fixed_view::<6, 1>(0, c).into_owned());
+            let momentum = data.composite[i].mul_motion(&column);
+            let rate = data.composite_rate[i].mul_motion(&column) + data.composite[i].mul_motion(&twist.cross_motion(&column));
+            let mut centroidal = rate.moment_about(&com);
+            centroidal.angular -= vcom.cross(&momentum.linear);
+            data.dag.set_column(c, &centroidal.to_vector());
+        }
+    }
+    Ok(&data.dag)
 }
 
 /// `dAg(q, v) v`: the rate of the centroidal momentum when the joint accelerations are zero,

@@ -15,7 +15,7 @@ mod kinematics;
 mod rnea;
 
 pub use aba::aba;
-pub use centroidal::{ccrba, center_of_mass, center_of_mass_velocity, centroidal_momentum_drift, jacobian_center_of_mass};
+pub use centroidal::{ccrba, dccrba, center_of_mass, center_of_mass_velocity, centroidal_momentum_drift, jacobian_center_of_mass};
 pub use cholesky::{cholesky_decompose, cholesky_solve, mass_matrix_inverse};
 pub use configuration::{difference, integrate, neutral, random_configuration};
 pub use crba::crba;
