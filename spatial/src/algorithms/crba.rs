@@ -24,35 +24,35 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMat
     Ok(&data.mass_matrix)
 }
 
-/// From the leaves in: the composite inertia `Ic_i` of each subtree; for each degree of
-/// freedom of joint i, the force `F = Ic_i S_i` carried up the chain of ancestors j gives
-/// `M[j, i] = S_j^T F`. Ancestors come first in v, so these entries fill the upper triangle,
-/// which is then mirrored.
+/// From the leaves in, as RBDA 6.2 with the columns of a subtree carried together: joint i's
+/// own columns start as `F = Ic_i S_i` (`Ic_i` the composite inertia of its subtree); row block
+/// i of M is `S_i^T F` over every column of the subtree; then the subtree's columns move to the
+/// parent's frame, all at once, which keeps the work of the columns independent. Subtrees are
+/// runs of v and supports come first, so this fills the upper triangle, which is then mirrored.
 fn composite_mass_matrix(model: &Model, data: &mut Data) {
-    let joints = model.joints();
     let nv = model.nv();
     // Through the slice: nalgebra's element-wise fill is several times slower than a memset.
     let m = data.mass_matrix.as_mut_slice();
     m.fill(0.0);
-    for (i, joint) in joints.iter().enumerate() {
+    for (i, joint) in model.joints().iter().enumerate() {
         data.composite[i] = joint.inertia;
     }
-    for (i, joint) in joints.iter().enumerate().rev() {
+    for (i, joint) in model.joints().iter().enumerate().rev() {
+        let subtree = model.subtree_dofs(i);
         for k in 0..joint.nv() {
-            let col = joint.idx_v + k;
-            let column = &mut m[col * nv..(col + 1) * nv];
-            let mut force = joint.kind.inertia_column(&data.composite[i], k);
-            let mut j = i;
-            loop {
-                let ancestor = &joints[j];
-                ancestor.kind.project_force(&force, &mut column[ancestor.idx_v..ancestor.idx_v + ancestor.nv()]);
-                let Some(p) = ancestor.parent else { break };
-                force = data.li_m_i[j].act_force(&force);
-                j = p;
-            }
+            data.column_forces[joint.idx_v + k] = joint.kind.inertia_column(&data.composite[i], k);
         }
+        let rows = joint.idx_v..joint.idx_v + joint.nv();
+        joint.kind.project_forces(&data.column_forces[subtree.clone()], |k, values| {
+            let col = subtree.start + k;
+            m[col * nv + rows.start..col * nv + rows.end].copy_from_slice(values);
+        });
         if let Some(p) = joint.parent {
-            let carried = data.li_m_i[i].act_inertia(&data.composite[i]);
+            let x = &data.li_m_i[i];
+            for force in &mut data.column_forces[subtree] {
+                *force = x.act_force(force);
+            }
+            let carried = x.act_inertia(&data.composite[i]);
             data.composite[p] += carried;
         }
     }

@@ -48,6 +48,10 @@ impl ModelBuilder {
     /// Adds a joint under `parent` (`None`: the world) at `placement` in the parent joint's
     /// frame, and a [`FrameKind::Joint`] frame of the same name. Axes are normalised.
     /// Returns the joint's index.
+    ///
+    /// Joints are added depth first, as a URDF is walked: the parent is the last joint added
+    /// or one of its ancestors. Each subtree then occupies one run of v, which the algorithms
+    /// rely on.
     pub fn add_joint(
         &mut self,
         parent: Option<usize>,
@@ -60,6 +64,7 @@ impl ModelBuilder {
             return Err(Error::Model(format!("two joints are named '{name}'")));
         }
         self.check_parent(parent, name)?;
+        self.check_depth_first(parent, name)?;
         check_finite_placement(&placement, &format!("joint '{name}'"))?;
         if limits.lower.is_nan() || limits.upper.is_nan() || limits.lower > limits.upper {
             return Err(Error::Model(format!(
@@ -149,8 +154,15 @@ impl ModelBuilder {
             dof_parent.push(parent_dof);
             dof_parent.extend((joint.idx_v..joint.idx_v + joint.nv() - 1).map(Some));
         }
+        let mut subtree_nv: Vec<usize> = self.joints.iter().map(Joint::nv).collect();
+        for (i, joint) in self.joints.iter().enumerate().rev() {
+            if let Some(p) = joint.parent {
+                subtree_nv[p] += subtree_nv[i];
+            }
+        }
         let last = self.joints.last();
         Ok(Model {
+            subtree_nv,
             name: self.name,
             nq: last.map_or(0, |j| j.idx_q + j.nq()),
             nv: last.map_or(0, |j| j.idx_v + j.nv()),
@@ -161,6 +173,22 @@ impl ModelBuilder {
             gravity: self.gravity,
             dof_parent,
         })
+    }
+
+    /// The parent of a new joint must lie on the path from the last joint added to the world.
+    fn check_depth_first(&self, parent: Option<usize>, child: &str) -> Result<()> {
+        let Some(p) = parent else { return Ok(()) };
+        let mut on_path = self.joints.len().checked_sub(1);
+        while let Some(j) = on_path {
+            if j == p {
+                return Ok(());
+            }
+            on_path = self.joints[j].parent;
+        }
+        Err(Error::Model(format!(
+            "joint '{child}' is added under '{}' after that joint's subtree was left: add joints depth first",
+            self.joints.get(p).map_or("?", |j| j.name.as_str())
+        )))
     }
 
     fn check_parent(&self, parent: Option<usize>, child: &str) -> Result<()> {

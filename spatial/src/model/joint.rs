@@ -148,13 +148,22 @@ impl JointKind {
         }
     }
 
+    /// The projections `S^T f` of many forces, handed to `out` with each force's index: the
+    /// joint's kind is matched once for all of them.
+    pub(crate) fn project_forces(&self, forces: &[crate::algebra::Force], mut out: impl FnMut(usize, &[f64])) {
+        match self {
+            JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
+                forces.iter().enumerate().for_each(|(k, f)| out(k, &[axis.dot(&f.angular)]));
+            }
+            JointKind::Prismatic { axis } => forces.iter().enumerate().for_each(|(k, f)| out(k, &[axis.dot(&f.linear)])),
+            JointKind::FreeFlyer => forces.iter().enumerate().for_each(|(k, f)| out(k, f.to_vector().as_slice())),
+        }
+    }
+
     /// The projection `S^T f` of a force onto the joint's velocity space, written to `out`
     /// (`out.len() == nv`).
     pub fn project_force(&self, f: &crate::algebra::Force, out: &mut [f64]) {
-        match self {
-            JointKind::FreeFlyer => out.copy_from_slice(f.to_vector().as_slice()),
-            _ => out[0] = self.subspace_column(0).dot(f),
-        }
+        self.project_forces(std::slice::from_ref(f), |_, values| out.copy_from_slice(values));
     }
 }
 

@@ -89,6 +89,9 @@ pub struct Model {
     /// For each velocity index, the velocity index of the nearest ancestor degree of freedom
     /// (`None` at a root): the sparsity pattern of the mass matrix.
     dof_parent: Vec<Option<usize>>,
+    /// For each joint, the number of velocity coordinates of its subtree (itself included):
+    /// they follow its own, since joints are added depth first.
+    subtree_nv: Vec<usize>,
 }
 
 impl Model {
@@ -200,6 +203,13 @@ impl Model {
     /// For each velocity index, the nearest ancestor velocity index (`None` at a root).
     pub fn dof_parent(&self) -> &[Option<usize>] {
         &self.dof_parent
+    }
+
+    /// The velocity coordinates of joint `joint`'s subtree (itself included): a run of v that
+    /// starts at the joint's own.
+    pub(crate) fn subtree_dofs(&self, joint: usize) -> std::ops::Range<usize> {
+        let start = self.joints[joint].idx_v;
+        start..start + self.subtree_nv[joint]
     }
 
     /// Whether the first joint is a free-flyer, i.e. the model has a floating base.
