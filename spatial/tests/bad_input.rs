@@ -954,3 +954,15 @@ fn a_data_made_for_another_model_is_refused() {
     let e = spatial::update_frame_placements(&model, &mut data).unwrap_err();
     assert!(matches!(e, Error::DataMismatch { .. }), "{e:?}");
 }
+
+#[test]
+fn a_joint_added_under_a_subtree_already_left_is_refused() {
+    let mut b = ModelBuilder::new("order");
+    let axis = JointKind::Revolute { axis: Vector3::z() };
+    let a = b.add_joint(None, "a", axis, SE3::identity(), JointLimits::default()).unwrap();
+    let _child = b.add_joint(Some(a), "a_child", axis, SE3::identity(), JointLimits::default()).unwrap();
+    b.add_joint(None, "b", axis, SE3::identity(), JointLimits::default()).unwrap();
+    let e = b.add_joint(Some(a), "late", axis, SE3::identity(), JointLimits::default()).unwrap_err();
+    assert!(matches!(e, Error::Model(_)), "{e:?}");
+    assert_names(&e, &["late", "'a'", "depth first"]);
+}
