@@ -1,0 +1,431 @@
+//! Eq. 15: the ground-reaction-force QP, on clarabel.
+//!
+//! Variables are the forces of the stance feet in a contact frame whose third axis is the
+//! terrain normal, so that the friction pyramid `|f_x|, |f_y| <= mu / sqrt(2) f_z` and the
+//! bounds `f_min <= f_z <= f_max` are the same constant rows whatever the terrain. The cost is
+//! the paper's `(A f - b)^T S (A f - b) + f^T W f`, with `A` the grasp matrix of the stance
+//! feet about the centre of mass and `b` the desired wrench; clarabel minimises
+//! `1/2 x^T P x + q^T x`, so `P = A^T S A + W` and `q = -A^T S b` (the factor 2 drops out).
+//!
+//! One clarabel solver exists per contact pattern (the 15 non-empty subsets of the four feet),
+//! all built by [`GrfQp::new`]. A tick only writes new values into `P` and `q` of the
+//! pattern's solver (`update_P`, `update_q`: the sparsity never changes, and presolve and
+//! equilibration are off so that clarabel accepts the updates) and solves.
+//!
+//! clarabel solves for the forces in units of `max_normal_force`, which keeps the problem data
+//! near unity whatever the vehicle's weight (equilibration, which would do this, is off):
+//! with `f = F x`, the cost becomes `1/2 x^T P x + (q / F)^T x` (the same minimiser) and the
+//! bounds `x_z <= 1`, `-x_z <= -f_min / F`.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+use spatial::Force;
+
+use crate::{Error, Result};
+
+/// The number of feet the QP knows of (a quadruped).
+pub const FEET: usize = 4;
+/// Variables when all feet stand.
+const MAX_VARS: usize = 3 * FEET;
+/// Constraint rows per stance foot: four pyramid faces and two normal-force bounds.
+const ROWS_PER_FOOT: usize = 6;
+
+/// The weights and limits of the force QP. Defaults are ours (the paper gives none): see the
+/// field docs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct QpSettings {
+    /// Diagonal of `S`, linear rows first (force in N, then moment about the centre of mass in
+    /// N m). Default `[1, 1, 1, 10, 10, 10]`: a moment error of 1 N m costs as much as a force
+    /// error of about 3 N, which matches lever arms of about 0.3 m.
+    pub wrench_weights: [f64; 6],
+    /// Diagonal of `W` per contact-frame axis (tangential, tangential, normal), per foot.
+    /// Default `1e-4` on each: just enough to make the problem strictly convex when the
+    /// stance feet cannot produce every wrench (two diagonal feet cannot produce a moment
+    /// about the diagonal), small enough that feasible wrenches are reproduced to about
+    /// 0.01 %.
+    pub force_weights: [f64; 3],
+    /// The friction coefficient `mu` the controller assumes. Default 0.6.
+    pub friction: f64,
+    /// Minimum normal force of a stance foot (N), so that no stance foot unloads. Default 10.
+    pub min_normal_force: f64,
+    /// Maximum normal force of a stance foot (N). Default 2500: about twice the static load of
+    /// one foot when a diagonal pair carries the 270 kg loaded vehicle (1324 N).
+    pub max_normal_force: f64,
+    /// clarabel's absolute and relative gap and feasibility tolerances. Default 1e-6.
+    pub tolerance: f64,
+    /// clarabel's iteration limit. Default 50 (the problems here take 4 to 15).
+    pub max_iterations: u32,
+    /// clarabel's iterative refinement of each KKT solve. Default off: with the forces scaled
+    /// to units of `max_normal_force` these 6- to 12-variable systems are well conditioned,
+    /// the answers agree to the tolerance either way, and refinement costs a quarter of the
+    /// solve time.
+    pub iterative_refinement: bool,
+}
+
+impl Default for QpSettings {
+    fn default() -> Self {
+        Self {
+            wrench_weights: [1.0, 1.0, 1.0, 10.0, 10.0, 10.0],
+            force_weights: [1e-4; 3],
+            friction: 0.6,
+            min_normal_force: 10.0,
+            max_normal_force: 2500.0,
+            tolerance: 1e-6,
+            max_iterations: 50,
+            iterative_refinement: false,
+        }
+    }
+}
+
+impl QpSettings {
+    /// Checks that every weight is positive and the limits are consistent.
+    pub fn validate(&self) -> Result<()> {
+        let positive = |what: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 { Ok(()) } else { Err(Error::BadSetting { what, value }) }
+        };
+        for &w in &self.wrench_weights {
+            positive("wrench_weights", w)?;
+        }
+        for &w in &self.force_weights {
+            positive("force_weights", w)?;
+        }
+        positive("friction", self.friction)?;
+        positive("tolerance", self.tolerance)?;
+        positive("max_iterations", f64::from(self.max_iterations))?;
+        if !(self.min_normal_force >= 0.0 && self.min_normal_force < self.max_normal_force && self.max_normal_force.is_finite()) {
+            return Err(Error::BadSetting { what: "min_normal_force < max_normal_force", value: self.min_normal_force });
+        }
+        Ok(())
+    }
+
+    /// The pyramid's slope `mu / sqrt(2)`.
+    fn pyramid_slope(&self) -> f64 {
+        self.friction / std::f64::consts::SQRT_2
+    }
+}
+
+/// One tick's force-distribution problem.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactProblem {
+    /// The desired wrench on the robot at the centre of mass, world axes (eq. 14).
+    pub wrench: Force,
+    /// The centre of mass in the world.
+    pub com: Vector3<f64>,
+    /// Contact points of the feet in the world (swing feet are ignored).
+    pub feet: [Vector3<f64>; FEET],
+    /// Which feet are in stance.
+    pub stance: [bool; FEET],
+    /// The contact frame in world axes: columns are two tangents and the terrain normal.
+    pub frame: Matrix3<f64>,
+}
+
+/// Why the QP's answer was replaced by the safe distribution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FallbackReason {
+    /// The problem held a NaN or an infinity; the solver was not called.
+    NonFiniteInput,
+    /// clarabel found the constraints infeasible (it should not: the bounds are consistent).
+    Infeasible,
+    /// clarabel hit its iteration limit.
+    IterationLimit,
+    /// clarabel stopped on a numerical error or lack of progress.
+    NumericalError,
+    /// clarabel refused the data update (a bug: the sparsity pattern is fixed).
+    UpdateRejected,
+}
+
+/// What the last solve returned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QpStatus {
+    /// Solved to the tolerances.
+    Solved,
+    /// Solved to clarabel's reduced tolerances; the forces are used.
+    AlmostSolved,
+    /// No foot in stance: all forces are zero and nothing was solved.
+    NoContact,
+    /// The safe distribution was used instead (see [`GrfQp::solve`]).
+    Fallback(FallbackReason),
+}
+
+/// The forces of one solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GrfSolution {
+    /// Force of the ground on each foot, world axes; exactly zero for swing feet.
+    pub forces: [Vector3<f64>; FEET],
+    /// How the forces were obtained.
+    pub status: QpStatus,
+    /// clarabel's iterations (0 when it was not called).
+    pub iterations: u32,
+    /// The wrench these forces produce at the centre of mass, world axes.
+    pub achieved: Force,
+}
+
+impl GrfSolution {
+    fn zero() -> Self {
+        Self { forces: [Vector3::zeros(); FEET], status: QpStatus::NoContact, iterations: 0, achieved: Force::zero() }
+    }
+}
+
+/// The solver of one contact pattern and the buffers its updates are written from.
+struct PatternSolver {
+    /// The stance feet, in increasing order; only the first `count` entries are used.
+    feet: [usize; FEET],
+    count: usize,
+    solver: DefaultSolver<f64>,
+    /// Upper triangle of `P`, column by column (the dense pattern clarabel was built with).
+    p_values: Vec<f64>,
+    q: Vec<f64>,
+}
+
+impl PatternSolver {
+    fn new(pattern: usize, settings: &QpSettings) -> Result<Self> {
+        let mut feet = [0; FEET];
+        let mut count = 0;
+        for foot in (0..FEET).filter(|f| pattern & (1 << f) != 0) {
+            feet[count] = foot;
+            count += 1;
+        }
+        let n = 3 * count;
+        let p = dense_upper_triangle(n);
+        let (a, b) = constraints(count, settings);
+        let q = vec![0.0; n];
+        let cones = [SupportedConeT::NonnegativeConeT(ROWS_PER_FOOT * count)];
+        let mut solver =
+            DefaultSolver::new(&p, &q, &a, &b, &cones, solver_settings(settings)?).map_err(|_| Error::SolverSetup { pattern })?;
+        // A first solve creates clarabel's internal bookkeeping (its timers), so that the
+        // control loop's first tick costs what every other tick costs.
+        solver.solve();
+        Ok(Self { feet, count, solver, p_values: p.nzval, q })
+    }
+
+    /// The last solution's contact-frame forces, projected onto the constraints, by foot
+    /// (zero for feet not in this pattern).
+    fn forces(&self, settings: &QpSettings) -> [Vector3<f64>; FEET] {
+        let x = &self.solver.solution.x;
+        let mut local = [Vector3::zeros(); FEET];
+        for (i, &foot) in self.feet[..self.count].iter().enumerate() {
+            let scaled = Vector3::new(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+            local[foot] = project(settings, scaled * settings.max_normal_force);
+        }
+        local
+    }
+
+    /// Global variable index (3 foot + axis) of local variable `i`.
+    fn global(&self, i: usize) -> usize {
+        3 * self.feet[i / 3] + i % 3
+    }
+}
+
+/// The force QP of eq. 15 with its 15 prebuilt solvers.
+pub struct GrfQp {
+    settings: QpSettings,
+    /// Indexed by contact pattern (bit `i` for foot `i`); entry 0 (no contact) is `None`.
+    patterns: Vec<Option<PatternSolver>>,
+    solution: GrfSolution,
+}
+
+impl std::fmt::Debug for GrfQp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GrfQp").field("settings", &self.settings).field("solution", &self.solution).finish_non_exhaustive()
+    }
+}
+
+impl GrfQp {
+    /// Validates `settings` and builds (and solves once) one solver for every non-empty
+    /// contact pattern: about 1 ms. Afterwards only clarabel's own timer allocates, one small
+    /// block per solve (clarabel 0.11.1).
+    pub fn new(settings: QpSettings) -> Result<Self> {
+        settings.validate()?;
+        let mut patterns = Vec::with_capacity(1 << FEET);
+        patterns.push(None);
+        for pattern in 1..1 << FEET {
+            patterns.push(Some(PatternSolver::new(pattern, &settings)?));
+        }
+        Ok(Self { settings, patterns, solution: GrfSolution::zero() })
+    }
+
+    /// The settings the solvers were built with.
+    pub fn settings(&self) -> &QpSettings {
+        &self.settings
+    }
+
+    /// The last solution.
+    pub fn solution(&self) -> &GrfSolution {
+        &self.solution
+    }
+
+    /// Distributes `problem.wrench` over the stance feet.
+    ///
+    /// Whatever happens, the returned forces satisfy the friction pyramid and the normal-force
+    /// bounds exactly (clarabel's answer, feasible to its tolerance, is projected onto them),
+    /// and swing feet get exactly zero. If the problem is not finite or clarabel does not
+    /// solve it, the **safe distribution** is returned and the status says why: the desired
+    /// force along the terrain normal, clamped to the stance feet's total bounds, shared
+    /// equally, with no tangential force (the minimum normal force on each foot if that
+    /// desired force is not finite). It holds the robot up without slipping, and nothing
+    /// else.
+    pub fn solve(&mut self, problem: &ContactProblem) -> &GrfSolution {
+        let pattern = (0..FEET).filter(|&f| problem.stance[f]).fold(0, |p, f| p | (1 << f));
+        let settings = &self.settings;
+        self.solution = match self.patterns[pattern].as_mut() {
+            None => GrfSolution::zero(),
+            Some(_) if !is_finite(problem) => fallback(settings, problem, FallbackReason::NonFiniteInput),
+            Some(solver) => match run(solver, problem, settings) {
+                Ok((status, iterations)) => in_world(problem, &solver.forces(settings), status, iterations),
+                Err(reason) => fallback(settings, problem, reason),
+            },
+        };
+        &self.solution
+    }
+}
+
+/// The safe distribution (see [`GrfQp::solve`]).
+fn fallback(settings: &QpSettings, problem: &ContactProblem, reason: FallbackReason) -> GrfSolution {
+    let count = stance_count(problem) as f64;
+    let (low, high) = (settings.min_normal_force, settings.max_normal_force);
+    let wanted = problem.wrench.linear.dot(&problem.frame.column(2));
+    let each = if wanted.is_finite() { (wanted / count).clamp(low, high) } else { low };
+    let mut local = [Vector3::zeros(); FEET];
+    for foot in (0..FEET).filter(|&f| problem.stance[f]) {
+        local[foot] = Vector3::new(0.0, 0.0, each);
+    }
+    in_world(problem, &local, QpStatus::Fallback(reason), 0)
+}
+
+/// Clamps a contact-frame force onto the bounds and the pyramid.
+fn project(settings: &QpSettings, f: Vector3<f64>) -> Vector3<f64> {
+    let normal = f.z.clamp(settings.min_normal_force, settings.max_normal_force);
+    let limit = settings.pyramid_slope() * normal;
+    Vector3::new(f.x.clamp(-limit, limit), f.y.clamp(-limit, limit), normal)
+}
+
+/// Maps contact-frame forces to the world and computes the wrench they produce.
+fn in_world(problem: &ContactProblem, local: &[Vector3<f64>; FEET], status: QpStatus, iterations: u32) -> GrfSolution {
+    let forces = local.map(|f| problem.frame * f);
+    let mut stacked = SVector::<f64, MAX_VARS>::zeros();
+    for (foot, f) in local.iter().enumerate() {
+        stacked.fixed_rows_mut::<3>(3 * foot).copy_from(f);
+    }
+    let achieved = Force::from_vector(&(grasp_matrix(problem) * stacked));
+    GrfSolution { forces, status, iterations, achieved }
+}
+
+/// The grasp matrix `A` of eq. 15 (6 x 12, linear rows first): column block `i` maps the
+/// contact-frame force of foot `i` to the wrench it produces at the centre of mass in world
+/// axes, `[R_c; [p_i - c]x R_c]`; the blocks of swing feet are zero. It is eq. 14's
+/// `X_G^T J_1^T` for point feet.
+pub fn grasp_matrix(problem: &ContactProblem) -> SMatrix<f64, 6, MAX_VARS> {
+    let mut a = SMatrix::<f64, 6, MAX_VARS>::zeros();
+    for foot in (0..FEET).filter(|&f| problem.stance[f]) {
+        let lever = spatial::algebra::skew(&(problem.feet[foot] - problem.com));
+        a.fixed_view_mut::<3, 3>(0, 3 * foot).copy_from(&problem.frame);
+        a.fixed_view_mut::<3, 3>(3, 3 * foot).copy_from(&(lever * problem.frame));
+    }
+    a
+}
+
+/// Writes this tick's `P` and `q` into the pattern's solver and solves.
+fn run(
+    p: &mut PatternSolver,
+    problem: &ContactProblem,
+    settings: &QpSettings,
+) -> std::result::Result<(QpStatus, u32), FallbackReason> {
+    let a = grasp_matrix(problem);
+    let s = Vector6::from(settings.wrench_weights);
+    let sa = SMatrix::<f64, 6, MAX_VARS>::from_fn(|r, c| s[r] * a[(r, c)]);
+    let hessian = a.transpose() * sa;
+    let gradient = -(sa.transpose() * problem.wrench.to_vector());
+    let n = 3 * p.count;
+    let mut k = 0;
+    for j in 0..n {
+        let gj = p.global(j);
+        for i in 0..=j {
+            let regularisation = if i == j { settings.force_weights[j % 3] } else { 0.0 };
+            p.p_values[k] = hessian[(p.global(i), gj)] + regularisation;
+            k += 1;
+        }
+        p.q[j] = gradient[gj] / settings.max_normal_force;
+    }
+    p.solver.update_P(&p.p_values).map_err(|_| FallbackReason::UpdateRejected)?;
+    p.solver.update_q(&p.q).map_err(|_| FallbackReason::UpdateRejected)?;
+    p.solver.solve();
+    let iterations = p.solver.solution.iterations;
+    match p.solver.solution.status {
+        SolverStatus::Solved => Ok((QpStatus::Solved, iterations)),
+        SolverStatus::AlmostSolved => Ok((QpStatus::AlmostSolved, iterations)),
+        SolverStatus::PrimalInfeasible
+        | SolverStatus::DualInfeasible
+        | SolverStatus::AlmostPrimalInfeasible
+        | SolverStatus::AlmostDualInfeasible => Err(FallbackReason::Infeasible),
+        SolverStatus::MaxIterations | SolverStatus::MaxTime => Err(FallbackReason::IterationLimit),
+        _ => Err(FallbackReason::NumericalError),
+    }
+}
+
+fn stance_count(problem: &ContactProblem) -> usize {
+    problem.stance.iter().filter(|&&s| s).count()
+}
+
+fn is_finite(problem: &ContactProblem) -> bool {
+    let feet = (0..FEET).filter(|&f| problem.stance[f]).all(|f| problem.feet[f].iter().all(|x| x.is_finite()));
+    feet && problem.wrench.to_vector().iter().chain(problem.com.iter()).chain(problem.frame.iter()).all(|x| x.is_finite())
+}
+
+/// An `n x n` upper-triangular CSC matrix with every entry stored (identity values), so that
+/// any later `P` fits its sparsity pattern.
+fn dense_upper_triangle(n: usize) -> CscMatrix<f64> {
+    let mut colptr = Vec::with_capacity(n + 1);
+    let mut rowval = Vec::with_capacity(n * (n + 1) / 2);
+    let mut nzval = Vec::with_capacity(n * (n + 1) / 2);
+    colptr.push(0);
+    for j in 0..n {
+        for i in 0..=j {
+            rowval.push(i);
+            nzval.push(if i == j { 1.0 } else { 0.0 });
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(n, n, colptr, rowval, nzval)
+}
+
+/// The constant rows `A x <= b` of `count` stance feet: per foot
+/// `f_x - k f_z <= 0`, `-f_x - k f_z <= 0`, the same for `f_y`, `f_z <= f_max`,
+/// `-f_z <= -f_min`, with `k = mu / sqrt(2)`.
+fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>) {
+    let k = settings.pyramid_slope();
+    let rows = ROWS_PER_FOOT * count;
+    let mut dense = vec![vec![0.0; 3 * count]; rows];
+    let mut b = vec![0.0; rows];
+    for foot in 0..count {
+        let (r, c) = (ROWS_PER_FOOT * foot, 3 * foot);
+        for (face, (axis, sign)) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)].into_iter().enumerate() {
+            dense[r + face][c + axis] = sign;
+            dense[r + face][c + 2] = -k;
+        }
+        dense[r + 4][c + 2] = 1.0;
+        b[r + 4] = 1.0;
+        dense[r + 5][c + 2] = -1.0;
+        b[r + 5] = -settings.min_normal_force / settings.max_normal_force;
+    }
+    (CscMatrix::from(&dense), b)
+}
+
+/// clarabel's settings: quiet; no presolve (clarabel refuses `update_P`/`update_q` after one);
+/// no equilibration (its scaling is computed once, from the placeholder data of the setup, so
+/// it would not fit the updated data: the forces are scaled by hand instead); our tolerances.
+fn solver_settings(settings: &QpSettings) -> Result<DefaultSettings<f64>> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .equilibrate_enable(false)
+        .tol_gap_abs(settings.tolerance)
+        .tol_gap_rel(settings.tolerance)
+        .tol_feas(settings.tolerance)
+        .max_iter(settings.max_iterations)
+        .iterative_refinement_enable(settings.iterative_refinement)
+        .build()
+        .map_err(|_| Error::BadSetting { what: "clarabel settings", value: settings.tolerance })
+}

@@ -1,0 +1,34 @@
+//! # centroidal
+//!
+//! The torso half of the paper's controller (sections 3 and 4.1 of
+//! `seed/trotting-control-paper.txt`):
+//!
+//! - [`TorsoModel`]: the torso as one rigid body (mass, centre of mass, inertia at the centre
+//!   of mass) taken from a `spatial` [`Model`](spatial::Model); its mass can be replaced by an
+//!   identified one. Its centroidal momentum matrix and drift are eqs. 11-12 for a torso whose
+//!   legs are neglected, as the paper's eq. 8 neglects them.
+//! - [`desired_wrench`]: eq. 14, the contact wrench that gives the torso desired accelerations.
+//! - [`GrfQp`]: eq. 15, the ground reaction forces of the stance feet that best reproduce that
+//!   wrench within friction pyramids and normal-force bounds, on clarabel, with one solver per
+//!   contact pattern built once and updated every tick.
+//! - [`stance_leg_torques`]: eq. 16, the joint torques that make a foot push on the ground.
+//!
+//! Conventions are Pinocchio's: six-dimensional quantities are linear first (the paper writes
+//! angular first), gravity is `(0, 0, -9.81)`, and a wrench is a [`spatial::Force`] whose
+//! `linear` part is the force and whose `angular` part is the moment about the torso's centre
+//! of mass, both in world axes. A ground reaction force is the force the ground applies **on
+//! the robot**.
+
+#![warn(missing_docs)]
+
+mod error;
+mod grf_qp;
+mod model;
+mod torques;
+mod wrench;
+
+pub use error::{Error, Result};
+pub use grf_qp::{ContactProblem, FEET, FallbackReason, GrfQp, GrfSolution, QpSettings, QpStatus, grasp_matrix};
+pub use model::TorsoModel;
+pub use torques::stance_leg_torques;
+pub use wrench::{TorsoAcceleration, desired_wrench, set_force_along};

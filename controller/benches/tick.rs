@@ -1,0 +1,65 @@
+//! One control tick of CD+SMC in trot (QP included), the VMC baseline's tick, and the QP
+//! alone, on the paper's vehicle. The goal for CD+SMC is at most 25 us.
+
+use std::hint::black_box;
+
+use controller::{Command, Controller, ControllerKind, Params, RobotState, Terrain};
+use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::{UnitQuaternion, Vector3};
+use spatial::urdf::{self, Root};
+
+/// A trotting vehicle a little off its nominal posture.
+fn state() -> RobotState {
+    let posture = [0.02, 0.371267, -0.755545];
+    RobotState {
+        time: 0.0,
+        base_position: Vector3::new(0.0, 0.0, 0.68),
+        base_orientation: UnitQuaternion::from_euler_angles(0.01, -0.02, 0.05),
+        base_linear_velocity: Vector3::new(0.7, -0.15, 0.01),
+        base_angular_velocity: Vector3::new(0.05, -0.1, 0.02),
+        joint_positions: std::array::from_fn(|i| posture[i % 3] + 0.01 * i as f64),
+        joint_velocities: std::array::from_fn(|i| 0.1 * (i as f64 - 6.0)),
+        contacts: None,
+        terrain: Terrain::default(),
+    }
+}
+
+fn ticks(c: &mut Criterion) {
+    let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
+    let command = Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::default() };
+    for (name, kind) in [("tick CD+SMC trot", ControllerKind::CentroidalSmc), ("tick VMC trot", ControllerKind::Vmc)] {
+        let mut controller = Controller::new(model.clone(), Params::default(), kind).unwrap();
+        let mut s = state();
+        // 1 kHz control: the gait cycles through both diagonal pairs as the benchmark runs.
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                s.time += 0.001;
+                black_box(controller.tick(black_box(&s), &command).map(|o| o.torques[0]).unwrap())
+            })
+        });
+    }
+}
+
+fn qp(c: &mut Criterion) {
+    use centroidal::{ContactProblem, GrfQp, QpSettings};
+    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.687));
+    let mut problem = ContactProblem {
+        wrench: spatial::Force::new(Vector3::new(600.0, -150.0, 1471.5), Vector3::new(10.0, -20.0, 5.0)),
+        com: Vector3::zeros(),
+        feet,
+        stance: [true, false, false, true],
+        frame: nalgebra::Matrix3::identity(),
+    };
+    let mut k = 0u32;
+    c.bench_function("QP two feet", |b| {
+        b.iter(|| {
+            k += 1;
+            problem.wrench.linear.x = 600.0 + f64::from(k % 100);
+            black_box(qp.solve(black_box(&problem)).iterations)
+        })
+    });
+}
+
+criterion_group!(benches, ticks, qp);
+criterion_main!(benches);

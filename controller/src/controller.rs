@@ -1,0 +1,362 @@
+//! The two controllers behind one API: CD+SMC (the paper's method) and VMC (its baseline).
+//! They share the gait schedule, the swing legs and the stance-torque mapping, and differ in
+//! the torso: centroidal dynamics with the sliding-mode height force, the identified mass and
+//! the force QP, against virtual spring-dampers with a fixed mass and least squares.
+
+use centroidal::{ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along, stance_leg_torques};
+use nalgebra::{Matrix3, Vector3};
+use spatial::{Force, Model};
+
+use crate::gait::{GaitMode, GaitScheduler, LegPhase};
+use crate::robot::Robot;
+use crate::smc::{HeightControl, HeightSmc, HeightTracking};
+use crate::stance::{TorsoFrame, task_space_acceleration};
+use crate::state::{Command, JOINTS, LEGS, RobotState};
+use crate::swing::{FootTarget, FootholdInputs, foothold, swing_target, swing_torques, virtual_force};
+use crate::{Error, Params, Result, vmc};
+
+/// Which controller drives the torso.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// Centroidal dynamics with adaptive sliding-mode height control (the paper's CD+SMC).
+    CentroidalSmc,
+    /// Virtual model control with a fixed nominal mass (the paper's baseline).
+    Vmc,
+}
+
+/// What a tick computed besides the torques.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Diagnostics {
+    /// The state's time (s).
+    pub time: f64,
+    /// The gait's mode.
+    pub mode: GaitMode,
+    /// Each leg's scheduled phase.
+    pub phases: [LegPhase; LEGS],
+    /// The feet given ground forces: scheduled stance and, with contact flags, in contact.
+    pub stance: [bool; LEGS],
+    /// Torso height above the terrain along its normal (m).
+    pub height: f64,
+    /// The wrench asked of the ground (world axes, at the centre of mass).
+    pub desired_wrench: Force,
+    /// The ground forces distributed to the feet (on the robot, world axes).
+    pub forces: [Vector3<f64>; LEGS],
+    /// The force QP's status (CD+SMC only).
+    pub qp_status: Option<QpStatus>,
+    /// clarabel's iterations this tick.
+    pub qp_iterations: u32,
+    /// The mass the torso model used (kg): the identified one with the sliding-mode
+    /// controller, the fixed one otherwise.
+    pub mass_estimate: f64,
+    /// The sliding-mode step (zero when it is not used).
+    pub height_control: HeightControl,
+    /// The target of each foot (swing trajectory, or landing point of a scheduled stance
+    /// foot out of contact); the foot position itself for feet in stance.
+    pub foot_targets: [FootTarget; LEGS],
+    /// Whether any torque was clamped to its effort limit.
+    pub saturated: bool,
+}
+
+/// A tick's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Output {
+    /// Joint torques (N m): FL, FR, RL, RR, each hip roll, hip pitch, knee.
+    pub torques: [f64; JOINTS],
+    /// What went into them.
+    pub diagnostics: Diagnostics,
+}
+
+/// The trotting controller. Build it once; [`Controller::tick`] then allocates nothing of its
+/// own (clarabel 0.11.1 allocates one small block inside each QP solve, in its timers).
+pub struct Controller {
+    kind: ControllerKind,
+    params: Params,
+    robot: Robot,
+    torso: TorsoModel,
+    qp: GrfQp,
+    smc: HeightSmc,
+    gait: GaitScheduler,
+    /// Where each foot lifted off, for its swing trajectory.
+    lift_off: [Vector3<f64>; LEGS],
+    last_time: Option<f64>,
+    output: Output,
+}
+
+impl std::fmt::Debug for Controller {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Controller").field("kind", &self.kind).field("output", &self.output).finish_non_exhaustive()
+    }
+}
+
+impl Controller {
+    /// A controller of `kind` for `model` (a free-flyer quadruped whose legs `params.robot`
+    /// names), standing.
+    pub fn new(model: Model, params: Params, kind: ControllerKind) -> Result<Self> {
+        params.validate()?;
+        let mut torso = TorsoModel::from_model(&model)?;
+        torso.set_mass(params.smc.initial_mass)?;
+        let robot = Robot::new(model, &params.robot)?;
+        let output = initial_output(kind, &params);
+        Ok(Self {
+            kind,
+            qp: GrfQp::new(params.qp.clone())?,
+            smc: HeightSmc::new(params.smc.clone())?,
+            gait: GaitScheduler::new(params.gait.clone()),
+            lift_off: [Vector3::zeros(); LEGS],
+            last_time: None,
+            output,
+            torso,
+            robot,
+            params,
+        })
+    }
+
+    /// Which controller this is.
+    pub fn kind(&self) -> ControllerKind {
+        self.kind
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        self.robot.model()
+    }
+
+    /// The last tick's output.
+    pub fn output(&self) -> &Output {
+        &self.output
+    }
+
+    /// Back to standing, with the mass estimate at its initial value and no time history.
+    pub fn reset(&mut self) -> Result<()> {
+        self.gait.reset();
+        self.smc.reset();
+        self.torso.set_mass(self.params.smc.initial_mass)?;
+        self.last_time = None;
+        self.output = initial_output(self.kind, &self.params);
+        Ok(())
+    }
+
+    /// One control step: the joint torques for `state` under `command`. Refuses non-finite
+    /// input and a time earlier than the last tick's, leaving the last output in place.
+    pub fn tick(&mut self, state: &RobotState, command: &Command) -> Result<&Output> {
+        state.check()?;
+        command.check()?;
+        let dt = self.advance_clock(state.time)?;
+        self.robot.update(state)?;
+        let rotation = state.base_orientation.to_rotation_matrix().into_inner();
+        let frame = TorsoFrame::new(
+            &rotation,
+            &state.base_position,
+            &state.base_linear_velocity,
+            &state.base_angular_velocity,
+            &state.terrain,
+        );
+        let previous = self.output.diagnostics.phases;
+        let phases = *self.gait.update(state.time, command.trot);
+        let stance: [bool; LEGS] = std::array::from_fn(|leg| phases[leg].is_stance() && state.contacts.is_none_or(|c| c[leg]));
+        let d = &mut self.output.diagnostics;
+        (d.time, d.mode, d.phases, d.stance, d.height) = (state.time, self.gait.mode(), phases, stance, frame.height);
+        self.free_legs(state, &frame, command, &previous, &stance);
+        let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
+        self.stance_legs(state, &frame, &rotation, wrench, &stance);
+        self.clamp_torques();
+        Ok(&self.output)
+    }
+
+    /// Seconds since the last tick, at most `max_dt` (0 on the first tick).
+    fn advance_clock(&mut self, time: f64) -> Result<f64> {
+        let dt = match self.last_time {
+            None => 0.0,
+            Some(previous) if time < previous => return Err(Error::TimeWentBackwards { previous, now: time }),
+            Some(previous) => (time - previous).min(self.params.robot.max_dt),
+        };
+        self.last_time = Some(time);
+        Ok(dt)
+    }
+
+    /// Torques of the legs without ground force: swing legs follow their trajectory, and
+    /// scheduled stance legs out of contact reach for their landing point (eqs. 17-18).
+    fn free_legs(
+        &mut self,
+        state: &RobotState,
+        frame: &TorsoFrame,
+        command: &Command,
+        previous: &[LegPhase; LEGS],
+        stance: &[bool; LEGS],
+    ) {
+        let p = &self.params.swing;
+        let phases = self.output.diagnostics.phases;
+        for leg in 0..LEGS {
+            let kin = self.robot.legs()[leg];
+            if stance[leg] {
+                self.output.diagnostics.foot_targets[leg] = FootTarget { position: kin.position, velocity: kin.velocity };
+                continue;
+            }
+            let target = match phases[leg] {
+                LegPhase::Swing { progress } => {
+                    if previous[leg].is_stance() {
+                        self.lift_off[leg] = kin.position;
+                    }
+                    let time_to_touchdown = (1.0 - progress) * self.gait.swing_duration();
+                    let landing = self.landing_point(state, frame, command, leg, time_to_touchdown);
+                    swing_target(&self.lift_off[leg], &landing, &frame.normal(), p.height, progress, self.gait.swing_duration())
+                }
+                LegPhase::Stance { .. } => {
+                    FootTarget { position: self.landing_point(state, frame, command, leg, 0.0), velocity: Vector3::zeros() }
+                }
+            };
+            let force = virtual_force(&target, &kin.position, &kin.velocity, p);
+            let compensation = if p.compensate_dynamics { kin.bias } else { Vector3::zeros() };
+            set_leg(&mut self.output.torques, leg, swing_torques(&kin.jacobian, &force) + compensation);
+            self.output.diagnostics.foot_targets[leg] = target;
+        }
+    }
+
+    /// The foothold of `leg` (module `swing`), with the foot centre one radius above ground.
+    fn landing_point(
+        &self,
+        state: &RobotState,
+        frame: &TorsoFrame,
+        command: &Command,
+        leg: usize,
+        time_to_touchdown: f64,
+    ) -> Vector3<f64> {
+        let nominal = self.robot.nominal_feet()[leg];
+        let hip = state.base_position + frame.axes * Vector3::new(nominal.x, nominal.y, 0.0);
+        let normal = frame.normal();
+        let velocity = state.base_linear_velocity - state.base_linear_velocity.dot(&normal) * normal;
+        let inputs = FootholdInputs {
+            hip,
+            velocity,
+            desired_velocity: frame.desired_velocity(command),
+            time_to_touchdown,
+            stance_duration: self.gait.stance_duration(),
+        };
+        frame.above_ground(&foothold(&inputs, &self.params.swing), self.params.swing.foot_radius)
+    }
+
+    /// The wrench the ground should apply on the torso, by the controller's method.
+    fn torso_wrench(
+        &mut self,
+        state: &RobotState,
+        frame: &TorsoFrame,
+        command: &Command,
+        rotation: &Matrix3<f64>,
+        dt: f64,
+    ) -> Result<Force> {
+        let gravity = self.robot.model().gravity();
+        let d = &mut self.output.diagnostics;
+        let wrench = match self.kind {
+            ControllerKind::Vmc => {
+                d.mass_estimate = self.params.vmc.nominal_mass;
+                vmc::virtual_wrench(&self.params.vmc, frame, command, &gravity)
+            }
+            ControllerKind::CentroidalSmc => {
+                let acc = task_space_acceleration(&self.params.torso, frame, command);
+                let mut wrench = desired_wrench(&self.torso, rotation, &state.base_angular_velocity, &acc, &gravity);
+                d.mass_estimate = self.torso.mass();
+                if self.params.smc.enabled {
+                    // Eq. 38 with this tick's estimate replaces the height row; eq. 39's new
+                    // estimate is the mass of the next tick's model (section 5.2).
+                    let tracking = HeightTracking {
+                        height: frame.height,
+                        rate: frame.velocity.z,
+                        desired: command.height,
+                        ..Default::default()
+                    };
+                    d.height_control = self.smc.update(&tracking, state.terrain.slope, gravity.norm(), dt);
+                    set_force_along(&mut wrench, &frame.normal(), d.height_control.force);
+                    self.torso.set_mass(self.smc.mass())?;
+                }
+                wrench
+            }
+        };
+        self.output.diagnostics.desired_wrench = wrench;
+        Ok(wrench)
+    }
+
+    /// Distributes `wrench` to the stance feet (QP or least squares) and sets their torques
+    /// (eq. 16).
+    fn stance_legs(
+        &mut self,
+        state: &RobotState,
+        frame: &TorsoFrame,
+        rotation: &Matrix3<f64>,
+        wrench: Force,
+        stance: &[bool; LEGS],
+    ) {
+        let legs = *self.robot.legs();
+        let contact_offset = frame.normal() * self.params.swing.foot_radius;
+        let problem = ContactProblem {
+            wrench,
+            com: self.torso.com_in_world(&state.base_position, rotation),
+            feet: legs.map(|l| l.position - contact_offset),
+            stance: *stance,
+            frame: frame.axes,
+        };
+        let d = &mut self.output.diagnostics;
+        d.forces = match self.kind {
+            ControllerKind::CentroidalSmc => {
+                let solution = self.qp.solve(&problem);
+                (d.qp_status, d.qp_iterations) = (Some(solution.status), solution.iterations);
+                solution.forces
+            }
+            ControllerKind::Vmc => vmc::distribute(&problem, &self.params.qp),
+        };
+        for leg in (0..LEGS).filter(|&l| stance[l]) {
+            let force = self.output.diagnostics.forces[leg];
+            set_leg(&mut self.output.torques, leg, stance_leg_torques(&legs[leg].jacobian, &force));
+        }
+    }
+
+    /// Clamps to the model's effort limits (a zero or missing limit means none).
+    fn clamp_torques(&mut self) {
+        let mut saturated = false;
+        if self.params.robot.clamp_torques {
+            for (tau, &limit) in self.output.torques.iter_mut().zip(self.robot.effort()) {
+                if limit > 0.0 && tau.abs() > limit {
+                    *tau = tau.clamp(-limit, limit);
+                    saturated = true;
+                }
+            }
+        }
+        self.output.diagnostics.saturated = saturated;
+    }
+}
+
+/// Writes one leg's three torques.
+fn set_leg(torques: &mut [f64; JOINTS], leg: usize, value: Vector3<f64>) {
+    torques[3 * leg..3 * leg + 3].copy_from_slice(value.as_slice());
+}
+
+/// The output before the first tick: no torque, standing, the initial or fixed mass.
+fn initial_output(kind: ControllerKind, params: &Params) -> Output {
+    let mass = match kind {
+        ControllerKind::CentroidalSmc => params.smc.initial_mass,
+        ControllerKind::Vmc => params.vmc.nominal_mass,
+    };
+    Output { torques: [0.0; JOINTS], diagnostics: initial_diagnostics(mass) }
+}
+
+fn initial_diagnostics(mass: f64) -> Diagnostics {
+    Diagnostics {
+        time: 0.0,
+        mode: GaitMode::Standing,
+        phases: [LegPhase::Stance { progress: 0.0 }; LEGS],
+        stance: [true; LEGS],
+        height: 0.0,
+        desired_wrench: Force::zero(),
+        forces: [Vector3::zeros(); LEGS],
+        qp_status: None,
+        qp_iterations: 0,
+        mass_estimate: mass,
+        height_control: HeightControl::default(),
+        foot_targets: [FootTarget::default(); LEGS],
+        saturated: false,
+    }
+}

@@ -1,0 +1,159 @@
+//! The robot as the controller sees it: the `spatial` model with the legs found by name, and
+//! the per-tick kinematics (foot positions, velocities, leg Jacobians, leg dynamics) computed
+//! into preallocated buffers.
+
+use nalgebra::{Matrix3, Matrix6xX, UnitQuaternion, Vector3};
+use spatial::{Data, Model, ReferenceFrame};
+
+use crate::params::RobotParams;
+use crate::state::{JOINTS, LEGS, RobotState};
+use crate::{Error, Result};
+
+/// Kinematics of one leg at the current state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct LegKinematics {
+    /// Foot centre in the world.
+    pub position: Vector3<f64>,
+    /// Foot centre velocity in the world.
+    pub velocity: Vector3<f64>,
+    /// Linear LOCAL_WORLD_ALIGNED Jacobian of the foot, leg joint columns only.
+    pub jacobian: Matrix3<f64>,
+    /// The leg rows of `C(q, v) v + g(q)`.
+    pub bias: Vector3<f64>,
+}
+
+/// The model, its workspace and the leg layout.
+pub(crate) struct Robot {
+    model: Model,
+    data: Data,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    jacobian: Matrix6xX<f64>,
+    feet: [usize; LEGS],
+    /// q index of each controller joint (legs in order, three joints each).
+    joint_q: [usize; JOINTS],
+    /// v index of each controller joint.
+    joint_v: [usize; JOINTS],
+    /// Foot centres in the torso frame at the nominal posture.
+    nominal_feet: [Vector3<f64>; LEGS],
+    effort: [f64; JOINTS],
+    legs: [LegKinematics; LEGS],
+}
+
+impl Robot {
+    /// Finds the legs of `params` in `model` and computes the nominal foot positions.
+    pub fn new(model: Model, params: &RobotParams) -> Result<Self> {
+        if !model.has_floating_base() {
+            return Err(Error::Model("the first joint must be a free-flyer".into()));
+        }
+        let mut joint_q = [0; JOINTS];
+        let mut joint_v = [0; JOINTS];
+        let mut effort = [0.0; JOINTS];
+        for (k, (leg, joint)) in params.legs.iter().flat_map(|l| params.joints.iter().map(move |j| (l, j))).enumerate() {
+            let name = format!("{leg}_{joint}");
+            let j = &model.joints()[model.joint_index(&name).map_err(|_| Error::Model(format!("no joint named '{name}'")))?];
+            if j.nv() != 1 || j.nq() != 1 {
+                return Err(Error::Model(format!("joint '{name}' is not a revolute or prismatic joint")));
+            }
+            (joint_q[k], joint_v[k], effort[k]) = (j.idx_q, j.idx_v, j.limits.effort);
+        }
+        let mut feet = [0; LEGS];
+        for (leg, foot) in params.legs.iter().zip(&mut feet) {
+            let name = format!("{leg}_{}", params.foot);
+            *foot = model.frame_index(&name).map_err(|_| Error::Model(format!("no frame named '{name}'")))?;
+        }
+        let (nq, nv) = (model.nq(), model.nv());
+        let mut robot = Self {
+            data: Data::new(&model),
+            q: vec![0.0; nq],
+            v: vec![0.0; nv],
+            jacobian: Matrix6xX::zeros(nv),
+            model,
+            feet,
+            joint_q,
+            joint_v,
+            nominal_feet: [Vector3::zeros(); LEGS],
+            effort,
+            legs: [LegKinematics::default(); LEGS],
+        };
+        robot.nominal_feet = robot.feet_at_posture(&params.nominal_posture)?;
+        Ok(robot)
+    }
+
+    /// Foot centres in the torso frame with every leg at `posture`.
+    fn feet_at_posture(&mut self, posture: &[f64; 3]) -> Result<[Vector3<f64>; LEGS]> {
+        spatial::neutral(&self.model, &mut self.q)?;
+        for (k, &iq) in self.joint_q.iter().enumerate() {
+            self.q[iq] = posture[k % 3];
+        }
+        spatial::forward_kinematics(&self.model, &mut self.data, &self.q)?;
+        let mut out = [Vector3::zeros(); LEGS];
+        for (o, &foot) in out.iter_mut().zip(&self.feet) {
+            *o = spatial::frame_placement(&self.model, &self.data, foot)?.translation;
+        }
+        Ok(out)
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Foot centres in the torso frame at the nominal posture.
+    pub fn nominal_feet(&self) -> &[Vector3<f64>; LEGS] {
+        &self.nominal_feet
+    }
+
+    /// Effort limit of each controller joint.
+    pub fn effort(&self) -> &[f64; JOINTS] {
+        &self.effort
+    }
+
+    /// The kinematics of the last update.
+    pub fn legs(&self) -> &[LegKinematics; LEGS] {
+        &self.legs
+    }
+
+    /// Computes every leg's kinematics at `state`, without allocating.
+    pub fn update(&mut self, state: &RobotState) -> Result<()> {
+        self.write_generalized(state);
+        spatial::nonlinear_effects(&self.model, &mut self.data, &self.q, &self.v)?;
+        spatial::compute_joint_jacobians(&self.model, &mut self.data, &self.q)?;
+        for leg in 0..LEGS {
+            spatial::frame_jacobian(
+                &self.model,
+                &self.data,
+                self.feet[leg],
+                ReferenceFrame::LocalWorldAligned,
+                &mut self.jacobian,
+            )?;
+            let position = spatial::frame_placement(&self.model, &self.data, self.feet[leg])?.translation;
+            let linear = self.jacobian.fixed_rows::<3>(0);
+            let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
+            let bias = self.data.nle();
+            self.legs[leg] = LegKinematics {
+                position,
+                velocity: linear * nalgebra::DVectorView::from_slice(&self.v, self.v.len()),
+                jacobian: Matrix3::from_fn(|r, c| linear[(r, columns[c])]),
+                bias: Vector3::from_fn(|r, _| bias[columns[r]]),
+            };
+        }
+        Ok(())
+    }
+
+    /// Fills Pinocchio-layout `q` and `v` (base twist in the base frame) from `state`.
+    fn write_generalized(&mut self, state: &RobotState) {
+        let rotation = state.base_orientation.to_rotation_matrix();
+        let (v_base, w_base) =
+            (rotation.inverse() * state.base_linear_velocity, rotation.inverse() * state.base_angular_velocity);
+        let quaternion: &UnitQuaternion<f64> = &state.base_orientation;
+        self.q[..3].copy_from_slice(state.base_position.as_slice());
+        self.q[3..7].copy_from_slice(quaternion.coords.as_slice());
+        self.v[..3].copy_from_slice(v_base.as_slice());
+        self.v[3..6].copy_from_slice(w_base.as_slice());
+        for k in 0..JOINTS {
+            self.q[self.joint_q[k]] = state.joint_positions[k];
+            self.v[self.joint_v[k]] = state.joint_velocities[k];
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! The baseline: virtual model control of the torso (Pratt's VMC, the paper's comparison).
+//!
+//! Virtual spring-dampers act on the torso in the terrain-heading frame: a spring-damper on
+//! the height, torsional spring-dampers on roll and pitch, and dampers on the yaw rate and on
+//! the forward and lateral speed errors; gravity is compensated with a **fixed** nominal mass
+//! and nothing adapts. The virtual wrench is shared among the stance feet by weighted least
+//! squares with the QP's weights `S` and `W` but without its constraints (the pseudo-inverse
+//! of classical VMC, regularised so that two feet can carry it); a foot asked to pull is given
+//! no force at all, since the ground cannot pull.
+
+use centroidal::{ContactProblem, FEET, QpSettings, grasp_matrix};
+use nalgebra::{SMatrix, SVector, Vector3};
+use spatial::Force;
+
+use crate::params::VmcParams;
+use crate::stance::TorsoFrame;
+use crate::state::Command;
+
+/// The virtual wrench on the torso (world axes, at the centre of mass): the spring-dampers of
+/// the module docs plus `-m_nominal g`.
+pub fn virtual_wrench(params: &VmcParams, frame: &TorsoFrame, command: &Command, gravity: &Vector3<f64>) -> Force {
+    let (v, w) = (&frame.velocity, &frame.angular_velocity);
+    let force = Vector3::new(
+        params.forward * (command.forward_speed - v.x),
+        params.lateral * (command.lateral_speed - v.y),
+        params.height[0] * (command.height - frame.height) - params.height[1] * v.z,
+    );
+    let moment = Vector3::new(
+        -params.roll[0] * frame.roll - params.roll[1] * w.x,
+        -params.pitch[0] * frame.pitch - params.pitch[1] * w.y,
+        params.yaw_rate * (command.yaw_rate - w.z),
+    );
+    Force::new(frame.axes * force - params.nominal_mass * gravity, frame.axes * moment)
+}
+
+/// Shares `problem.wrench` among the stance feet: the minimiser of
+/// `(A f - b)^T S (A f - b) + f^T W f`, then the force of a foot asked to pull set to zero. Returns the
+/// forces on the robot in world axes (zero for swing feet).
+pub fn distribute(problem: &ContactProblem, settings: &QpSettings) -> [Vector3<f64>; FEET] {
+    let a = grasp_matrix(problem);
+    let s = SVector::<f64, 6>::from(settings.wrench_weights);
+    let sa = SMatrix::<f64, 6, 12>::from_fn(|r, c| s[r] * a[(r, c)]);
+    let mut hessian = a.transpose() * sa;
+    for i in 0..12 {
+        // Swing feet's blocks are zero: their unit diagonal pins their forces at zero.
+        hessian[(i, i)] += if problem.stance[i / 3] { settings.force_weights[i % 3] } else { 1.0 };
+    }
+    let rhs = sa.transpose() * problem.wrench.to_vector();
+    let local = hessian.cholesky().map_or(SVector::zeros(), |c| c.solve(&rhs));
+    std::array::from_fn(|foot| {
+        let f = local.fixed_rows::<3>(3 * foot);
+        let pushing = if problem.stance[foot] && f.z > 0.0 { 1.0 } else { 0.0 };
+        problem.frame * (f * pushing)
+    })
+}

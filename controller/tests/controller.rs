@@ -1,0 +1,194 @@
+//! The two controllers through their one API, on the paper's vehicle held in given states
+//! (closed-loop tests on the plant come with `sim`).
+
+use centroidal::QpStatus;
+use controller::gait::{GaitMode, LegPhase};
+use controller::{Command, Controller, ControllerKind, Error, Params, RobotState, Terrain};
+use nalgebra::{UnitQuaternion, Vector3};
+use spatial::Model;
+use spatial::urdf::{self, Root};
+
+const G: f64 = 9.81;
+const POSTURE: [f64; 3] = [0.0, 0.371267, -0.755545];
+
+fn vehicle() -> Model {
+    urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap()
+}
+
+/// The vehicle standing still in the nominal posture with its torso 0.687 m above the ground.
+fn standing(time: f64) -> RobotState {
+    RobotState {
+        time,
+        base_position: Vector3::new(0.0, 0.0, 0.687),
+        base_orientation: UnitQuaternion::identity(),
+        base_linear_velocity: Vector3::zeros(),
+        base_angular_velocity: Vector3::zeros(),
+        joint_positions: std::array::from_fn(|i| POSTURE[i % 3]),
+        joint_velocities: [0.0; 12],
+        contacts: None,
+        terrain: Terrain::default(),
+    }
+}
+
+fn controller(kind: ControllerKind) -> Controller {
+    Controller::new(vehicle(), Params::default(), kind).unwrap()
+}
+
+#[test]
+fn the_nominal_posture_puts_the_foot_centres_0_657_m_below_the_torso() {
+    let model = vehicle();
+    let mut data = spatial::Data::new(&model);
+    let mut q = vec![0.0; model.nq()];
+    spatial::neutral(&model, &mut q).unwrap();
+    for k in 0..12 {
+        q[7 + k] = POSTURE[k % 3];
+    }
+    spatial::forward_kinematics(&model, &mut data, &q).unwrap();
+    for leg in ["FL", "FR", "RL", "RR"] {
+        let p = spatial::frame_placement(&model, &data, model.frame_index(&format!("{leg}_foot")).unwrap()).unwrap().translation;
+        assert!((p.z + 0.657).abs() < 1e-5 && (p.y.abs() - 0.26).abs() < 1e-12 && (p.x.abs() - 0.475).abs() < 1e-5, "{leg}: {p}");
+    }
+}
+
+#[test]
+fn standing_still_the_wrench_is_the_estimated_weight_shared_by_four_feet() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let out = *c.tick(&standing(0.0), &Command::default()).unwrap();
+    let d = &out.diagnostics;
+    assert_eq!(d.mode, GaitMode::Standing);
+    assert_eq!(d.qp_status, Some(QpStatus::Solved));
+    assert!((d.height - 0.687).abs() < 1e-12);
+    assert!((d.desired_wrench.linear - Vector3::new(0.0, 0.0, 150.0 * G)).norm() < 1e-6, "{:?}", d.desired_wrench);
+    assert!(d.desired_wrench.angular.norm() < 1e-6);
+    for f in &d.forces {
+        assert!((f.z - 150.0 * G / 4.0).abs() < 1.0 && f.xy().norm() < 0.1, "{f}");
+    }
+    assert_eq!(d.mass_estimate, 150.0);
+    // Eq. 16's signs: the foot is ahead of the knee, so pushing it down takes a positive knee
+    // torque (about +y); a left foot is outboard of its roll axis, so pushing it down takes a
+    // negative hip-roll torque (about +x), and a right foot a positive one.
+    assert!(out.torques[2] > 0.0 && out.torques[0] < 0.0 && out.torques[3] > 0.0, "{:?}", out.torques);
+}
+
+#[test]
+fn vmc_standing_compensates_its_fixed_mass() {
+    let mut c = controller(ControllerKind::Vmc);
+    let d = c.tick(&standing(0.0), &Command::default()).unwrap().diagnostics;
+    assert!((d.desired_wrench.linear.z - 210.0 * G).abs() < 1e-6);
+    assert_eq!(d.qp_status, None);
+    assert_eq!(d.mass_estimate, 210.0);
+    assert!((d.forces.iter().map(|f| f.z).sum::<f64>() - 210.0 * G).abs() < 1.0);
+}
+
+#[test]
+fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
+    for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
+        let mut c = controller(kind);
+        // Slow enough that the forces asked stay inside the friction pyramids.
+        let trot = Command { forward_speed: 0.3, lateral_speed: -0.1, trot: true, ..Command::default() };
+        c.tick(&standing(0.0), &trot).unwrap();
+        let out = *c.tick(&standing(0.1), &trot).unwrap();
+        let d = &out.diagnostics;
+        assert!(matches!(d.phases[0], LegPhase::Swing { .. }) && matches!(d.phases[3], LegPhase::Swing { .. }));
+        assert_eq!(d.stance, [false, true, true, false]);
+        assert!(d.forces[0] == Vector3::zeros() && d.forces[3] == Vector3::zeros(), "{kind:?}");
+        // Both stance feet push; the rear one more, since the forward acceleration asked
+        // (k_x * 0.3 m/s) pitches the torso nose-up.
+        assert!(d.forces[1].z > 200.0 && d.forces[2].z > d.forces[1].z, "{kind:?} {:?} {:?}", d.forces, d.desired_wrench);
+        // 40 % through the swing the target is up in the air and moving forward.
+        assert!(d.foot_targets[0].position.z > 0.03 + 0.05 && d.foot_targets[0].velocity.x > 0.0, "{:?}", d.foot_targets[0]);
+        if kind == ControllerKind::CentroidalSmc {
+            assert_eq!(d.qp_status, Some(QpStatus::Solved));
+            // Two diagonal feet cannot make a moment about their diagonal, so a horizontal
+            // force across it (which has one, through the torso's height) is traded against
+            // that moment by the weights S; the force along the diagonal and the vertical one
+            // are reproduced.
+            let f: Vector3<f64> = d.forces.iter().sum();
+            let diagonal = (d.foot_targets[1].position - d.foot_targets[2].position).normalize();
+            assert!((f.z - d.desired_wrench.linear.z).abs() < 1.0, "{f} vs {:?}", d.desired_wrench.linear);
+            assert!((f - d.desired_wrench.linear).dot(&diagonal).abs() < 1.0, "{f} vs {:?}", d.desired_wrench.linear);
+        }
+    }
+}
+
+#[test]
+fn a_low_torso_raises_the_mass_estimate_and_pushes_harder() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let mut low = standing(0.0);
+    low.base_position.z = 0.667;
+    low.joint_positions = std::array::from_fn(|i| [0.0, 0.45, -0.9][i % 3]);
+    c.tick(&low, &Command::default()).unwrap();
+    let mut last = 0.0;
+    for k in 1..=50 {
+        low.time = k as f64 * 0.002;
+        last = c.tick(&low, &Command::default()).unwrap().diagnostics.desired_wrench.linear.z;
+    }
+    let d = c.output().diagnostics;
+    assert!(d.mass_estimate > 150.0, "{}", d.mass_estimate);
+    assert!(d.height_control.surface < 0.0 && last > 150.0 * G, "{last}");
+}
+
+#[test]
+fn contact_flags_take_feet_out_of_the_qp() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let mut s = standing(0.0);
+    s.contacts = Some([true, true, false, true]);
+    let d = c.tick(&s, &Command::default()).unwrap().diagnostics;
+    assert_eq!(d.stance, [true, true, false, true]);
+    assert_eq!(d.forces[2], Vector3::zeros());
+    // The foot out of contact reaches for the ground below its hip.
+    assert!((d.foot_targets[2].position - Vector3::new(-0.475, 0.26, 0.03)).norm() < 1e-3, "{:?}", d.foot_targets[2]);
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let mut s = standing(1.0);
+    c.tick(&s, &Command::default()).unwrap();
+    s.time = 0.5;
+    assert!(matches!(c.tick(&s, &Command::default()), Err(Error::TimeWentBackwards { .. })));
+    s.time = 2.0;
+    s.joint_velocities[4] = f64::NAN;
+    assert!(matches!(c.tick(&s, &Command::default()), Err(Error::NonFinite { .. })));
+    s.joint_velocities[4] = 0.0;
+    let command = Command { forward_speed: f64::INFINITY, ..Command::default() };
+    assert!(matches!(c.tick(&s, &command), Err(Error::NonFinite { .. })));
+    c.reset().unwrap();
+    s.time = 0.0;
+    assert!(c.tick(&s, &Command::default()).is_ok(), "after a reset time may start again");
+    assert!(RobotState::from_generalized(0.0, &[0.0; 10], &[0.0; 18]).is_err());
+}
+
+#[test]
+fn from_generalized_turns_the_base_twist_into_world_axes() {
+    let rotation = UnitQuaternion::from_euler_angles(0.0, 0.0, std::f64::consts::FRAC_PI_2);
+    let mut q = vec![0.0; 19];
+    q[2] = 0.687;
+    q[3..7].copy_from_slice(rotation.coords.as_slice());
+    q[8] = 0.3;
+    let mut v = vec![0.0; 18];
+    v[0] = 1.0; // forward in the base frame, which faces +y
+    v[5] = 0.2;
+    v[6] = -0.4;
+    let s = RobotState::from_generalized(3.0, &q, &v).unwrap();
+    assert!((s.base_linear_velocity - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
+    assert!((s.base_angular_velocity - Vector3::new(0.0, 0.0, 0.2)).norm() < 1e-12);
+    assert_eq!((s.joint_positions[1], s.joint_velocities[0], s.time), (0.3, -0.4, 3.0));
+}
+
+#[test]
+fn the_parameters_default_to_the_papers_and_read_from_json() {
+    let p = Params::default();
+    assert_eq!((p.smc.lambda, p.smc.eta, p.smc.disturbance_bound, p.smc.gamma), (30.0, 1500.0, 30.0, 150.0));
+    assert_eq!((p.gait.period, p.gait.duty, p.smc.initial_mass), (0.5, 0.5, 150.0));
+    let json = serde_json::to_string(&p).unwrap();
+    assert_eq!(serde_json::from_str::<Params>(&json).unwrap(), p);
+    let partial: Params = serde_json::from_str(r#"{"smc": {"gamma": 50}, "swing": {"height": 0.1}}"#).unwrap();
+    assert_eq!((partial.smc.gamma, partial.smc.lambda, partial.swing.height), (50.0, 30.0, 0.1));
+    assert!(serde_json::from_str::<Params>(r#"{"smc": {"gama": 50}}"#).is_err(), "a misspelt field is refused");
+    let bad = Params { gait: controller::GaitParams { duty: 1.0, ..Default::default() }, ..Params::default() };
+    assert!(Controller::new(vehicle(), bad, ControllerKind::Vmc).is_err());
+    let mut renamed = Params::default();
+    renamed.robot.foot = "toe".into();
+    assert!(matches!(Controller::new(vehicle(), renamed, ControllerKind::Vmc), Err(Error::Model(_))));
+}

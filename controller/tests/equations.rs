@@ -1,0 +1,262 @@
+//! Each equation on its own: the sliding-mode controller (eqs. 26-27, 36-39), the gait
+//! schedule, the swing profile and foothold rule (eqs. 17-18), the task-space PD (eq. 13),
+//! and the VMC baseline's wrench and distribution.
+
+use centroidal::{ContactProblem, QpSettings};
+use controller::gait::{GaitMode, GaitScheduler, LegPhase};
+use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
+use controller::stance::{TorsoFrame, task_space_acceleration};
+use controller::swing::{FootholdInputs, foothold, lift, smoothstep, swing_target};
+use controller::{Command, GaitParams, SmcParams, SwingParams, Terrain, TorsoGains, VmcParams, vmc};
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use spatial::Force;
+
+const G: f64 = 9.81;
+
+#[test]
+fn sat_is_the_identity_inside_and_the_sign_outside() {
+    for (y, expected) in [(0.0, 0.0), (0.5, 0.5), (-0.99, -0.99), (1.0, 1.0), (2.5, 1.0), (-7.0, -1.0)] {
+        assert_eq!(sat(y), expected, "sat({y})");
+    }
+}
+
+#[test]
+fn s_delta_is_zero_inside_the_layer_and_the_distance_to_it_outside() {
+    let phi = 0.02;
+    for s in [0.0, 0.01, -0.019, 0.02, -0.02] {
+        assert_eq!(boundary_distance(s, phi), 0.0, "s = {s}");
+    }
+    assert!((boundary_distance(0.05, phi) - 0.03).abs() < 1e-15);
+    assert!((boundary_distance(-0.5, phi) + 0.48).abs() < 1e-15);
+}
+
+fn tracking(height: f64, rate: f64) -> HeightTracking {
+    HeightTracking { height, rate, desired: 0.687, ..Default::default() }
+}
+
+#[test]
+fn a_sinking_vehicle_raises_the_estimate_and_a_rising_one_lowers_it() {
+    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let step = smc.update(&tracking(0.65, -0.1), 0.0, G, 0.001);
+    assert!(step.surface < 0.0 && step.distance < 0.0);
+    assert!(step.mass > 150.0, "sinking: {}", step.mass);
+    // Eq. 39 by hand: gamma * (lambda z~' - g) * s_delta * dt.
+    let s: f64 = -0.1 + 30.0 * (0.65 - 0.687);
+    let expected = 150.0 + 0.001 * 150.0 * (30.0 * -0.1 - G) * (s + 0.02);
+    assert!((step.mass - expected).abs() < 1e-9, "{} vs {expected}", step.mass);
+    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    assert!(smc.update(&tracking(0.72, 0.1), 0.0, G, 0.001).mass < 150.0, "rising");
+}
+
+#[test]
+fn the_estimate_is_frozen_inside_the_boundary_layer() {
+    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    assert!((smc.boundary_layer() - 0.02).abs() < 1e-15, "phi = D / eta = 30 / 1500");
+    // s = z~' + 30 z~ = 0.01 - 0.006 = 0.004, inside |s| < 0.02.
+    for _ in 0..1000 {
+        let step = smc.update(&tracking(0.6868, 0.01), 0.0, G, 0.001);
+        assert_eq!(step.distance, 0.0);
+    }
+    assert_eq!(smc.mass(), 150.0);
+}
+
+#[test]
+fn at_the_desired_height_the_force_is_the_estimated_weight_along_the_normal() {
+    let mut smc = HeightSmc::new(SmcParams { initial_mass: 200.0, ..SmcParams::default() }).unwrap();
+    let slope: f64 = 0.2;
+    let step = smc.update(&tracking(0.687, 0.0), slope, G, 0.001);
+    assert!((step.force - 200.0 * G * slope.cos()).abs() < 1e-9);
+    // Eq. 38 away from it: F_z = -(lambda z~' - g) m_e - eta s.
+    let step = smc.update(&tracking(0.68, 0.05), 0.0, G, 0.0);
+    let (e, de) = (0.68 - 0.687, 0.05);
+    let expected = -(30.0 * de - G) * 200.0 - 1500.0 * (de + 30.0 * e);
+    assert!((step.force - expected).abs() < 1e-9);
+}
+
+#[test]
+fn the_estimate_stays_in_its_range() {
+    let params = SmcParams { mass_range: [100.0, 300.0], ..SmcParams::default() };
+    let mut smc = HeightSmc::new(params).unwrap();
+    for _ in 0..100 {
+        smc.update(&tracking(0.2, -5.0), 0.0, G, 0.02);
+    }
+    assert_eq!(smc.mass(), 300.0);
+    // Too high and rising slowly (lambda z~' < g, so the regressor is still about -g).
+    for _ in 0..100 {
+        smc.update(&tracking(1.5, 0.1), 0.0, G, 0.02);
+    }
+    assert_eq!(smc.mass(), 100.0);
+    assert!(HeightSmc::new(SmcParams { initial_mass: 50.0, mass_range: [100.0, 300.0], ..SmcParams::default() }).is_err());
+}
+
+/// The sliding-mode controller alone on eq. 35's plant, a point mass of 270 kg (torso, legs
+/// and the 60 kg load) with a bounded disturbance: the height converges to z_d and the
+/// estimate to the true mass, within the boundary layer's band
+/// `|m_e - m| <= phi eta / g = D / g`.
+#[test]
+fn on_a_point_mass_the_height_and_the_mass_converge() {
+    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let (mass, dt) = (270.0, 0.0005);
+    let (mut z, mut dz) = (0.687, 0.0);
+    let mut worst_late_error: f64 = 0.0;
+    for k in 0..20000 {
+        let t = k as f64 * dt;
+        let disturbance = 20.0 * (7.0 * t).sin();
+        let step = smc.update(&tracking(z, dz), 0.0, G, dt);
+        let ddz = (step.force - mass * G - disturbance) / mass;
+        dz += ddz * dt;
+        z += dz * dt;
+        if t > 5.0 {
+            worst_late_error = worst_late_error.max((z - 0.687).abs());
+        }
+    }
+    println!("point mass: m_e = {:.2} kg, worst height error after 5 s = {:.2e} m", smc.mass(), worst_late_error);
+    assert!((smc.mass() - mass).abs() < 30.0 / G + 1.0, "m_e = {}", smc.mass());
+    assert!(worst_late_error < 1e-3, "{worst_late_error}");
+}
+
+#[test]
+fn the_trot_alternates_diagonal_pairs() {
+    let mut gait = GaitScheduler::new(GaitParams::default());
+    assert!(gait.update(0.0, false).iter().all(LegPhase::is_stance));
+    assert_eq!(gait.mode(), GaitMode::Standing);
+    let phases = *gait.update(1.0, true); // the cycle starts now: FL and RR lift first
+    assert_eq!(gait.mode(), GaitMode::Trotting);
+    assert!(matches!(phases[0], LegPhase::Swing { progress } if progress == 0.0));
+    assert!(!phases[3].is_stance() && phases[1].is_stance() && phases[2].is_stance());
+    let phases = *gait.update(1.1, true);
+    assert!(matches!(phases[3], LegPhase::Swing { progress } if (progress - 0.4).abs() < 1e-12));
+    let phases = *gait.update(1.3, true);
+    assert!(phases[0].is_stance() && phases[3].is_stance() && !phases[1].is_stance() && !phases[2].is_stance());
+    assert!(matches!(phases[0], LegPhase::Stance { progress } if (progress - 0.2).abs() < 1e-12));
+}
+
+#[test]
+fn stopping_finishes_the_swing_in_progress_then_stands() {
+    let mut gait = GaitScheduler::new(GaitParams::default());
+    gait.update(0.0, true);
+    gait.update(0.1, true);
+    let phases = *gait.update(0.2, false); // FL/RR are 80 % through their swing
+    assert_eq!(gait.mode(), GaitMode::Stopping);
+    assert!(!phases[0].is_stance() && phases[1].is_stance());
+    let phases = *gait.update(0.24, false);
+    assert!(!phases[0].is_stance() && gait.mode() == GaitMode::Stopping);
+    let phases = *gait.update(0.26, false); // FL/RR have landed; FR/RL must not lift
+    assert!(phases.iter().all(LegPhase::is_stance));
+    assert_eq!(gait.mode(), GaitMode::Standing);
+    assert!(gait.update(0.5, false).iter().all(LegPhase::is_stance));
+}
+
+#[test]
+fn a_longer_duty_gives_four_foot_support_phases() {
+    let mut gait = GaitScheduler::new(GaitParams { duty: 0.6, ..GaitParams::default() });
+    gait.update(0.0, true);
+    let phases = *gait.update(0.22, true); // FL/RR swing for 0.2 s: all four are down
+    assert!(phases.iter().all(LegPhase::is_stance), "{phases:?}");
+}
+
+#[test]
+fn the_swing_profile_starts_and_ends_at_rest() {
+    assert_eq!(smoothstep(0.0), (0.0, 0.0));
+    assert_eq!(smoothstep(1.0), (1.0, 0.0));
+    assert_eq!(lift(0.0), (0.0, 0.0));
+    assert_eq!(lift(1.0).0, 0.0);
+    assert!((lift(0.5).0 - 1.0).abs() < 1e-15 && lift(0.5).1.abs() < 1e-12);
+    // Derivatives against finite differences.
+    let h = 1e-6;
+    for t in [0.1, 0.3, 0.5, 0.77, 0.9] {
+        assert!(((smoothstep(t + h).0 - smoothstep(t - h).0) / (2.0 * h) - smoothstep(t).1).abs() < 1e-6);
+        assert!(((lift(t + h).0 - lift(t - h).0) / (2.0 * h) - lift(t).1).abs() < 1e-6);
+    }
+    let (start, end, up) = (Vector3::new(0.4, 0.26, 0.03), Vector3::new(0.6, 0.26, 0.03), Vector3::z());
+    let mid = swing_target(&start, &end, &up, 0.08, 0.5, 0.25);
+    assert!((mid.position - Vector3::new(0.5, 0.26, 0.11)).norm() < 1e-12);
+    assert!((mid.velocity.x - 1.875 * 0.2 / 0.25).abs() < 1e-12, "peak speed {}", mid.velocity.x);
+    let last = swing_target(&start, &end, &up, 0.08, 1.0, 0.25);
+    assert!((last.position - end).norm() < 1e-12 && last.velocity.norm() < 1e-12);
+}
+
+#[test]
+fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
+    let params = SwingParams::default();
+    let hip = Vector3::new(1.0, 0.26, 0.0);
+    let still = FootholdInputs {
+        hip,
+        velocity: Vector3::zeros(),
+        desired_velocity: Vector3::zeros(),
+        time_to_touchdown: 0.1,
+        stance_duration: 0.25,
+    };
+    assert_eq!(foothold(&still, &params), hip);
+    let moving = FootholdInputs { velocity: Vector3::new(0.6, 0.0, 0.0), desired_velocity: Vector3::new(0.8, 0.0, 0.0), ..still };
+    // 0.6 * 0.1 carried + 0.8 * 0.125 half stride + 0.05 * (0.6 - 0.8) error.
+    let expected = hip + Vector3::new(0.06 + 0.1 - 0.01, 0.0, 0.0);
+    assert!((foothold(&moving, &params) - expected).norm() < 1e-12);
+    let fast = FootholdInputs {
+        desired_velocity: Vector3::new(3.0, 0.0, 0.0),
+        velocity: Vector3::new(3.0, 0.0, 0.0),
+        time_to_touchdown: 0.0,
+        ..still
+    };
+    assert!(((foothold(&fast, &params) - hip).norm() - params.max_step).abs() < 1e-12, "the step is limited");
+}
+
+fn level_frame(roll: f64, pitch: f64, velocity: Vector3<f64>, omega: Vector3<f64>, height: f64) -> TorsoFrame {
+    let r = Rotation3::from_euler_angles(roll, pitch, 0.3).into_inner();
+    TorsoFrame::new(&r, &Vector3::new(0.0, 0.0, height), &velocity, &omega, &Terrain::default())
+}
+
+#[test]
+fn the_task_space_pd_pushes_back_on_every_error() {
+    let gains = TorsoGains::default();
+    let command = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, ..Command::default() };
+    let frame = level_frame(0.05, -0.04, Vector3::zeros(), Vector3::zeros(), 0.687);
+    assert!((frame.roll - 0.05).abs() < 1e-12 && (frame.pitch + 0.04).abs() < 1e-12);
+    let acc = task_space_acceleration(&gains, &frame, &command);
+    let local_ang = frame.axes.transpose() * acc.angular;
+    let local_lin = frame.axes.transpose() * acc.linear;
+    assert!((local_ang.x + 1500.0 * 0.05).abs() < 1e-9 && (local_ang.y - 600.0 * 0.04).abs() < 1e-9);
+    assert!((local_ang.z - 10.0 * 0.1).abs() < 1e-9, "eq. 13's first y row is the yaw-rate loop");
+    assert!((local_lin - Vector3::new(10.0 * 0.8, 10.0 * -0.2, 0.0)).norm() < 1e-9);
+}
+
+#[test]
+fn on_a_slope_the_frame_follows_the_ground() {
+    let slope: f64 = 0.1;
+    let terrain = Terrain { height: 0.5, slope };
+    // A torso pitched parallel to the slope (nose up is a negative pitch about y).
+    let r = Rotation3::from_euler_angles(0.0, -slope, 0.0).into_inner();
+    let frame = TorsoFrame::new(
+        &r,
+        &Vector3::new(2.0, 0.0, 1.2),
+        &Vector3::new(slope.cos(), 0.0, slope.sin()),
+        &Vector3::zeros(),
+        &terrain,
+    );
+    assert!(frame.roll.abs() < 1e-12 && frame.pitch.abs() < 1e-12, "parallel to the slope is level");
+    assert!((frame.velocity - Vector3::new(1.0, 0.0, 0.0)).norm() < 1e-12, "moving up the slope at 1 m/s");
+    assert!((frame.height - 0.7 * slope.cos()).abs() < 1e-12);
+    let ahead = frame.above_ground(&Vector3::new(3.0, 0.0, 0.0), 0.0);
+    assert!((ahead.z - (0.5 + slope.tan())).abs() < 1e-12, "the ground rises ahead");
+}
+
+#[test]
+fn vmc_compensates_a_fixed_weight_and_distributes_it() {
+    let params = VmcParams::default();
+    let frame = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.687);
+    let gravity = Vector3::new(0.0, 0.0, -G);
+    let w = vmc::virtual_wrench(&params, &frame, &Command::default(), &gravity);
+    assert!((w.linear - Vector3::new(0.0, 0.0, 210.0 * G)).norm() < 1e-9 && w.angular.norm() < 1e-9);
+    let sagging = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.657);
+    let w_sag = vmc::virtual_wrench(&params, &sagging, &Command::default(), &gravity);
+    assert!((w_sag.linear.z - 210.0 * G - 20000.0 * 0.03).abs() < 1e-6, "the spring adds k dz");
+
+    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.687));
+    let problem =
+        ContactProblem { wrench: w, com: Vector3::zeros(), feet, stance: [true, false, false, true], frame: Matrix3::identity() };
+    let forces = vmc::distribute(&problem, &QpSettings::default());
+    assert!(forces[1] == Vector3::zeros() && forces[2] == Vector3::zeros());
+    assert!((forces[0].z + forces[3].z - 210.0 * G).abs() < 0.5 && (forces[0].z - forces[3].z).abs() < 0.5);
+    let pull = ContactProblem { wrench: Force::new(Vector3::new(0.0, 0.0, -500.0), Vector3::zeros()), ..problem };
+    assert!(vmc::distribute(&pull, &QpSettings::default()).iter().all(|f| *f == Vector3::zeros()), "the ground cannot pull");
+}

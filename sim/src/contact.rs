@@ -1,0 +1,266 @@
+//! Compliant contact: a Hunt-Crossley normal force that never pulls, and Coulomb friction with
+//! a regularised stick phase (a tangential spring-damper to an anchor point, capped by
+//! `mu f_n`, the anchor dragged along when the cap is reached).
+//!
+//! Contacts are points on bodies, each with a radius (a sphere; zero for a box corner) and a
+//! deepest penetration its geometry allows, checked against the terrain's planes
+//! ([`GroundContacts`]) or against the torso's top face (the payload module).
+
+use serde::{Deserialize, Serialize};
+use spatial::Vector3;
+
+use crate::error::{Result, SimError, invalid};
+use crate::integrator::Articulation;
+use crate::terrain::{MAX_PLANES, Plane, Terrain};
+
+/// The parameters of one pair of contacting materials.
+///
+/// Normal force `f_n = max(0, k d^p (1 + c d_dot))` for a penetration `d` growing at `d_dot`;
+/// tangential force `f_t = -k_t s - b_t u_t`, with `s` the tangential displacement from the
+/// anchor and `u_t` the sliding velocity, capped at `mu f_n` (then the anchor slides).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ContactParams {
+    /// `k`, the stiffness (N/m^p).
+    pub stiffness: f64,
+    /// `p`, the exponent of the penetration (1.5: Hertz, a sphere on a plane).
+    pub exponent: f64,
+    /// `c`, the Hunt-Crossley damping (s/m): the damping force is `c` times the spring force
+    /// per m/s of penetration rate, so it vanishes with the penetration.
+    pub damping: f64,
+    /// `mu`, the Coulomb friction coefficient.
+    pub friction: f64,
+    /// `k_t`, the stiffness of the stick spring (N/m).
+    pub tangential_stiffness: f64,
+    /// `b_t`, the damping of the stick spring (N s/m).
+    pub tangential_damping: f64,
+}
+
+impl Default for ContactParams {
+    /// The ground: see the crate documentation for the reasoning behind each number.
+    fn default() -> Self {
+        ContactParams {
+            stiffness: 8.0e6,
+            exponent: 1.5,
+            damping: 2.0,
+            friction: 0.8,
+            tangential_stiffness: 5.0e5,
+            tangential_damping: 1.0e3,
+        }
+    }
+}
+
+impl ContactParams {
+    /// The load on the torso: the same compliance as the ground, less friction (a crate on a
+    /// metal deck).
+    pub fn load_default() -> Self {
+        ContactParams { friction: 0.5, ..ContactParams::default() }
+    }
+
+    /// Checks every parameter, naming the field under `field`.
+    pub(crate) fn validate(&self, field: &str) -> Result<()> {
+        let checks = [
+            ("stiffness", self.stiffness, self.stiffness > 0.0),
+            ("exponent", self.exponent, self.exponent >= 1.0),
+            ("damping", self.damping, self.damping >= 0.0),
+            ("friction", self.friction, self.friction >= 0.0),
+            ("tangential_stiffness", self.tangential_stiffness, self.tangential_stiffness > 0.0),
+            ("tangential_damping", self.tangential_damping, self.tangential_damping >= 0.0),
+        ];
+        for (name, value, ok) in checks {
+            if !(ok && value.is_finite()) {
+                return Err(invalid(format!("{field}.{name}"), format!("{value} is out of range")));
+            }
+        }
+        Ok(())
+    }
+
+    /// The force on the body at one touching point (world frame). `anchor` is the stick
+    /// point on the surface, `None` at first touch; it is updated when the contact slips.
+    pub(crate) fn force(&self, touch: &Touch, anchor: &mut Option<Vector3>) -> Vector3 {
+        let n = touch.normal;
+        let separating = touch.velocity.dot(&n);
+        // The Hertz exponent without `powf`, which costs as much as the rest of the law.
+        let d = touch.depth;
+        let spring = self.stiffness * if self.exponent == 1.5 { d * d.sqrt() } else { d.powf(self.exponent) };
+        // Clamped at zero: when the surfaces separate faster than 1/c, damping would pull.
+        let normal = (spring * (1.0 - self.damping * separating)).max(0.0);
+        let sliding = touch.velocity - n * separating;
+        let from_anchor = touch.point - *anchor.get_or_insert(touch.point);
+        let displacement = from_anchor - n * from_anchor.dot(&n);
+        let trial = -displacement * self.tangential_stiffness - sliding * self.tangential_damping;
+        let cap = self.friction * normal;
+        let tangential = if trial.norm_squared() <= cap * cap {
+            trial
+        } else {
+            // Slip: the force sits on the cone, and the anchor is dragged to where the spring
+            // alone would carry it, so that sticking resumes smoothly when sliding stops.
+            let on_cone = trial * (cap / trial.norm());
+            *anchor = Some(touch.point + on_cone / self.tangential_stiffness);
+            on_cone
+        };
+        n * normal + tangential
+    }
+}
+
+/// The geometry of one touching point, in the world frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Touch {
+    /// Penetration depth (m, > 0).
+    pub depth: f64,
+    /// Unit normal of the surface pushed against, pointing out of it.
+    pub normal: Vector3,
+    /// Where the force acts: the deepest point of the body's geometry.
+    pub point: Vector3,
+    /// Velocity of the body's material point there, relative to the surface.
+    pub velocity: Vector3,
+}
+
+/// What a contact point is, for reports and sensor flags.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointKind {
+    /// A collision sphere of the model (the feet of the vehicle).
+    Sphere,
+    /// A sphere added by the scenario (the knees of the vehicle).
+    ExtraSphere,
+    /// A corner of a collision box (the torso).
+    BoxCorner,
+}
+
+/// A point of a body that can touch the ground.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactPoint {
+    /// A name for reports: the link name, with the corner number for box corners.
+    pub name: String,
+    /// What the point is.
+    pub kind: PointKind,
+    /// The joint whose body carries it.
+    pub joint: usize,
+    /// The centre in that joint's frame (m).
+    pub local: Vector3,
+    /// The sphere's radius (m); 0 for a corner.
+    pub radius: f64,
+    /// The deepest penetration the geometry allows (m): beyond it the run stops.
+    pub max_depth: f64,
+}
+
+/// One ground contact point's result over the last control period.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactReport {
+    /// The point's name.
+    pub name: String,
+    /// What the point is.
+    pub kind: PointKind,
+    /// The ground's force on the body, averaged over the control period's sub-steps (N,
+    /// world frame).
+    pub force: Vector3,
+    /// Whether the point touched the ground at the end of the period.
+    pub in_contact: bool,
+}
+
+/// The contact points of one body against the terrain, their stick anchors and reports.
+#[derive(Clone, Debug)]
+pub(crate) struct GroundContacts {
+    points: Vec<ContactPoint>,
+    anchors: Vec<[Option<Vector3>; MAX_PLANES]>,
+    reports: Vec<ContactReport>,
+}
+
+impl GroundContacts {
+    pub fn new(points: Vec<ContactPoint>) -> Self {
+        let reports = points
+            .iter()
+            .map(|p| ContactReport { name: p.name.clone(), kind: p.kind, force: Vector3::zeros(), in_contact: false })
+            .collect();
+        GroundContacts { anchors: vec![[None; MAX_PLANES]; points.len()], points, reports }
+    }
+
+    pub fn points(&self) -> &[ContactPoint] {
+        &self.points
+    }
+
+    pub fn reports(&self) -> &[ContactReport] {
+        &self.reports
+    }
+
+    /// Starts a control period: the averaged forces restart from zero.
+    pub fn begin_period(&mut self) {
+        for r in &mut self.reports {
+            r.force = Vector3::zeros();
+        }
+    }
+
+    /// Computes the ground's force on every point of `body` (whose kinematics must be
+    /// current), applies it, and adds `weight` times it to the period's average.
+    pub fn apply(&mut self, body: &mut Articulation, terrain: &Terrain, params: &ContactParams, weight: f64, time: f64) -> Result<()> {
+        let planes = terrain.planes();
+        for ((point, anchors), report) in self.points.iter().zip(&mut self.anchors).zip(&mut self.reports) {
+            let center = body.placement(point.joint).act_point(&point.local);
+            let depths = terrain.penetrations(&planes, &center, point.radius);
+            report.in_contact = false;
+            for ((depth, anchor), plane) in depths.iter().zip(anchors.iter_mut()).zip(&planes) {
+                let (Some(depth), Some(plane)) = (depth, plane) else {
+                    *anchor = None;
+                    continue;
+                };
+                if *depth > point.max_depth {
+                    return Err(too_deep(&point.name, *depth, point.max_depth, time));
+                }
+                let touch = ground_touch(body, point, &center, *depth, plane);
+                let force = params.force(&touch, anchor);
+                body.apply_force(point.joint, &touch.point, &force);
+                report.force += force * weight;
+                report.in_contact = true;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The touch of a point's sphere on a plane: the force acts at the sphere's deepest point.
+fn ground_touch(body: &Articulation, point: &ContactPoint, center: &Vector3, depth: f64, plane: &Plane) -> Touch {
+    let at = center - plane.normal * point.radius;
+    Touch { depth, normal: plane.normal, point: at, velocity: body.point_velocity(point.joint, &at) }
+}
+
+/// The divergence error of a contact pressed deeper than its geometry allows.
+pub(crate) fn too_deep(name: &str, depth: f64, max: f64, time: f64) -> SimError {
+    SimError::Divergence {
+        time,
+        reason: format!("contact '{name}' penetrates {depth:.4} m, deeper than the {max:.4} m its geometry allows"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn touch(depth: f64, velocity: Vector3, point: Vector3) -> Touch {
+        Touch { depth, normal: Vector3::z(), point, velocity }
+    }
+
+    #[test]
+    fn the_normal_force_never_pulls() {
+        let p = ContactParams::default();
+        let mut anchor = None;
+        let f = p.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
+        assert_eq!(f.z, 0.0);
+        let f = p.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor);
+        assert!((f.z - p.stiffness * 1e-3f64.powf(1.5)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn friction_sticks_below_the_cap_and_drags_the_anchor_above_it() {
+        let p = ContactParams::default();
+        let mut anchor = Some(Vector3::zeros());
+        let normal = p.stiffness * 1e-3f64.powf(1.5);
+        let small = Vector3::new(0.1 * p.friction * normal / p.tangential_stiffness, 0.0, 0.0);
+        let f = p.force(&touch(1e-3, Vector3::zeros(), small), &mut anchor);
+        assert!((f.x + 0.1 * p.friction * normal).abs() < 1e-9 && anchor == Some(Vector3::zeros()));
+        let f = p.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor);
+        assert!((f.x + p.friction * normal).abs() < 1e-9, "{f:?}");
+        let moved = anchor.unwrap();
+        assert!((small.x * 100.0 - moved.x - p.friction * normal / p.tangential_stiffness).abs() < 1e-12);
+    }
+}

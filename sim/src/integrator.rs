@@ -1,0 +1,162 @@
+//! Time stepping of one articulated system: a `spatial` model with its state `(q, v)`, the
+//! external forces applied to its bodies, and the semi-implicit Euler step on the
+//! configuration manifold.
+//!
+//! The step is `a = ABA(q, v, tau + sum J_c^T f_c)`, `v += dt a`, `q = integrate(q, v dt)`:
+//! symplectic Euler, first order, with the velocity updated first so that the position moves
+//! with the new velocity. It is the scheme MuJoCo calls `Euler`. A higher-order scheme would
+//! not pay for itself here: the step is set by the contact stiffness (see the crate
+//! documentation), not by accuracy, and contacts are not smooth.
+
+use spatial::{Data, Force, Model, Motion, SE3, Vector3};
+
+use crate::error::{Result, check_finite};
+
+/// A model, its state, and the buffers a step needs (allocated once).
+#[derive(Clone, Debug)]
+pub(crate) struct Articulation {
+    model: Model,
+    data: Data,
+    /// Configuration, Pinocchio's layout.
+    pub q: Vec<f64>,
+    /// Velocity, Pinocchio's layout (free-flyer twist in the base frame).
+    pub v: Vec<f64>,
+    /// Generalized force of the coming step, set by the caller; external forces are added to
+    /// it by [`Articulation::advance`].
+    pub tau: Vec<f64>,
+    /// External force on each joint's body, in the world frame about the world origin.
+    wrenches: Vec<Force>,
+    q_next: Vec<f64>,
+    displacement: Vec<f64>,
+    /// How errors name the velocity (`"v"`, `"load v"`).
+    label: &'static str,
+}
+
+impl Articulation {
+    /// A system at rest at `q`; errors name its velocity `label`.
+    pub fn new(model: Model, q: Vec<f64>, label: &'static str) -> Result<Self> {
+        let (nv, nj) = (model.nv(), model.joints().len());
+        let mut body = Articulation {
+            data: Data::new(&model),
+            v: vec![0.0; nv],
+            tau: vec![0.0; nv],
+            wrenches: vec![Force::zero(); nj],
+            q_next: q.clone(),
+            displacement: vec![0.0; nv],
+            label,
+            q,
+            model,
+        };
+        body.forward_kinematics()?;
+        Ok(body)
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Computes the placement and twist of every body at the current state.
+    pub fn forward_kinematics(&mut self) -> Result<()> {
+        spatial::forward_kinematics_velocity(&self.model, &mut self.data, &self.q, &self.v)?;
+        Ok(())
+    }
+
+    /// World placement of a joint's body (current kinematics).
+    pub fn placement(&self, joint: usize) -> &SE3 {
+        &self.data.joint_placements()[joint]
+    }
+
+    /// World velocity of the material point of `joint`'s body now at the world point `p`.
+    pub fn point_velocity(&self, joint: usize, p: &Vector3) -> Vector3 {
+        let x = self.placement(joint);
+        let twist = &self.data.joint_velocities()[joint];
+        let omega = x.rotation * twist.angular;
+        x.rotation * twist.linear + omega.cross(&(p - x.translation))
+    }
+
+    /// The kinetic energy `v^T M v / 2` (J), from the current kinematics.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.model.joints().iter().zip(self.data.joint_velocities()).map(|(j, v)| j.inertia.kinetic_energy(v)).sum()
+    }
+
+    /// Applies the world force `f` at the world point `p` of `joint`'s body for the coming step.
+    pub fn apply_force(&mut self, joint: usize, p: &Vector3, f: &Vector3) {
+        self.wrenches[joint] += Force::new(*f, p.cross(f));
+    }
+
+    /// One semi-implicit Euler step of `dt` with the generalized force `tau` plus the applied
+    /// external forces, which are then cleared. Kinematics must be current.
+    pub fn advance(&mut self, dt: f64, time: f64) -> Result<()> {
+        self.add_external_forces();
+        let a = spatial::aba(&self.model, &mut self.data, &self.q, &self.v, &self.tau)?;
+        for ((v, a), d) in self.v.iter_mut().zip(a.iter()).zip(&mut self.displacement) {
+            *v += dt * a;
+            *d = dt * *v;
+        }
+        check_finite(self.label, &self.v, time)?;
+        spatial::integrate(&self.model, &self.q, &self.displacement, &mut self.q_next)?;
+        std::mem::swap(&mut self.q, &mut self.q_next);
+        Ok(())
+    }
+
+    /// Moves the body along the twist `v` (its own layout) for `dt` without dynamics: a body
+    /// carried by something outside the simulation. External forces are dropped.
+    pub fn carry(&mut self, dt: f64) -> Result<()> {
+        self.wrenches.fill(Force::zero());
+        for (d, v) in self.displacement.iter_mut().zip(&self.v) {
+            *d = dt * v;
+        }
+        spatial::integrate(&self.model, &self.q, &self.displacement, &mut self.q_next)?;
+        std::mem::swap(&mut self.q, &mut self.q_next);
+        Ok(())
+    }
+
+    /// `tau += J^T f` for all applied forces: the world force on each subtree, projected on
+    /// the world motion subspace of its root joint (one pass from the leaves, no Jacobian).
+    fn add_external_forces(&mut self) {
+        for (i, joint) in self.model.joints().iter().enumerate().rev() {
+            let wrench = self.wrenches[i];
+            let placement = &self.data.joint_placements()[i];
+            for k in 0..joint.nv() {
+                let axis: Motion = placement.act_motion(&joint.kind.subspace_column(k));
+                self.tau[joint.idx_v + k] += axis.dot(&wrench);
+            }
+            if let Some(parent) = joint.parent {
+                self.wrenches[parent] += wrench;
+            }
+            self.wrenches[i] = Force::zero();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `J^T f` by the subtree pass equals the frame Jacobian's transpose applied to `f`.
+    #[test]
+    fn external_forces_map_through_the_jacobian_transpose() {
+        let xml = include_str!("../../models/vehicle.urdf");
+        let model = spatial::urdf::from_str(xml, spatial::urdf::Root::FreeFlyer).unwrap();
+        let mut q = vec![0.0; model.nq()];
+        spatial::neutral(&model, &mut q).unwrap();
+        q[8] = 0.4;
+        q[9] = -0.7;
+        q[3..7].copy_from_slice(&[0.1, -0.2, 0.05, (1.0f64 - 0.0525).sqrt()]);
+        let mut body = Articulation::new(model.clone(), q.clone(), "v").unwrap();
+        let foot = model.frame_index("FL_foot").unwrap();
+        let joint = model.frames()[foot].parent_joint.unwrap();
+        let p = (body.placement(joint) * &model.frames()[foot].placement).translation;
+        let f = Vector3::new(10.0, -20.0, 300.0);
+        body.apply_force(joint, &p, &f);
+        body.add_external_forces();
+        let mut data = Data::new(&model);
+        let mut jac = nalgebra::Matrix6xX::zeros(model.nv());
+        spatial::compute_frame_jacobian(&model, &mut data, &q, foot, spatial::ReferenceFrame::LocalWorldAligned, &mut jac).unwrap();
+        let expected = jac.fixed_rows::<3>(0).transpose() * f;
+        for (k, (a, b)) in body.tau.iter().zip(expected.iter()).enumerate() {
+            assert!((a - b).abs() < 1e-9, "dof {k}: {a} vs {b}");
+        }
+    }
+}

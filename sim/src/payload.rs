@@ -1,0 +1,296 @@
+//! The payload: a free rigid box that is dropped onto the torso's top face, bounces, slides and
+//! settles there, and is lifted off at a scripted time.
+//!
+//! Its dynamics are Newton-Euler of a free body: it is a one-body `spatial` model with a
+//! free-flyer, stepped by the same semi-implicit Euler as the robot. It touches the torso
+//! through points sampled on its bottom and top faces (a grid, corners included) pressing on
+//! the plane of the torso's top face inside that face's rectangle, with the same compliant law
+//! as the ground; the reaction is applied to the torso at the same point. Its eight corners
+//! touch the ground, so a load that slides off lies on the ground. The torso's side faces are
+//! not modelled: a point that enters the torso box from the side, deeper than half the
+//! torso's height, is ignored rather than popped up through the top.
+
+use nalgebra::UnitQuaternion;
+use spatial::{Geometry, GeometryRole, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, SE3, Shape, Vector3};
+
+use crate::contact::{ContactParams, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep};
+use crate::error::{Result, SimError};
+use crate::integrator::Articulation;
+use crate::scenario::LoadDrop;
+use crate::terrain::Terrain;
+
+/// The torso's top face: a rectangle on its body, with its outward normal along the face
+/// frame's z.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct TopFace {
+    /// The joint whose body is the torso.
+    pub joint: usize,
+    /// The face frame (origin at the face's centre) in the joint's frame.
+    pub placement: SE3,
+    /// Half side lengths along the face frame's x and y (m).
+    pub half: [f64; 2],
+    /// Half the torso's height: the deepest penetration the face can push back.
+    pub max_depth: f64,
+}
+
+impl TopFace {
+    /// The +z face of the first collision box on the free-flyer's body, if any.
+    pub fn of(model: &Model) -> Option<TopFace> {
+        let base = model.joints().iter().position(|j| j.kind == JointKind::FreeFlyer)?;
+        model.geometries().iter().find_map(|g| {
+            let frame = &model.frames()[g.frame];
+            match (&g.shape, g.role, frame.parent_joint) {
+                (Shape::Box { size }, GeometryRole::Collision, Some(j)) if j == base => Some(TopFace {
+                    joint: j,
+                    placement: frame.placement * g.placement * SE3::from_translation(Vector3::new(0.0, 0.0, size.z / 2.0)),
+                    half: [size.x / 2.0, size.y / 2.0],
+                    max_depth: size.z / 2.0,
+                }),
+                _ => None,
+            }
+        })
+    }
+
+    /// The face frame in the world, from the robot's current kinematics.
+    fn in_world(&self, robot: &Articulation) -> SE3 {
+        robot.placement(self.joint) * &self.placement
+    }
+}
+
+/// The load, from its drop to its removal.
+#[derive(Clone, Debug)]
+pub(crate) struct Payload {
+    body: Articulation,
+    size: Vector3,
+    /// Points on the bottom and top faces, in the box frame.
+    face_points: Vec<Vector3>,
+    /// Stick anchors of the face points on the torso, in the face frame.
+    anchors: Vec<Option<Vector3>>,
+    ground: GroundContacts,
+    /// When the lift ends, once the removal has started.
+    lift_until: Option<f64>,
+    /// The load's force on the torso, averaged over the control period (N, world).
+    force_on_torso: Vector3,
+    touching: bool,
+}
+
+impl Payload {
+    /// A load above the torso's top face, as `drop` says, at the robot's current kinematics.
+    pub fn drop_onto(drop: &LoadDrop, face: &TopFace, robot: &Articulation, grid: usize, gravity: Vector3) -> Result<Payload> {
+        let top = face.in_world(robot);
+        let heading = top.rotation * Vector3::x();
+        let yaw = heading.y.atan2(heading.x) + drop.yaw;
+        let level = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+        let along = level * Vector3::new(drop.offset[0], drop.offset[1], 0.0);
+        let size = Vector3::from(drop.size);
+        let center = top.translation + along + Vector3::z() * (drop.drop_height + size.z / 2.0);
+        let velocity = drop.velocity.map_or_else(|| robot.point_velocity(face.joint, &center), Vector3::from);
+        let mut q = center.as_slice().to_vec();
+        q.extend_from_slice(&[level.i, level.j, level.k, level.w]);
+        let mut body = Articulation::new(box_model(drop.mass, &size, gravity)?, q, "load v")?;
+        let in_body = level.inverse() * velocity;
+        body.v[..3].copy_from_slice(in_body.as_slice());
+        let face_points = face_grid(&size, grid);
+        Ok(Payload {
+            body,
+            size,
+            anchors: vec![None; face_points.len()],
+            face_points,
+            ground: GroundContacts::new(corner_points(&size)),
+            lift_until: None,
+            force_on_torso: Vector3::zeros(),
+            touching: false,
+        })
+    }
+
+    /// Starts the lift: from now on the load moves straight up at `speed`, whatever pushes it.
+    pub fn lift(&mut self, speed: f64, until: f64) {
+        let up = self.pose().rotation.transpose() * Vector3::new(0.0, 0.0, speed);
+        self.body.v.fill(0.0);
+        self.body.v[..3].copy_from_slice(up.as_slice());
+        self.lift_until = Some(until);
+    }
+
+    /// Whether the lift is over and the load should be removed.
+    pub fn is_gone(&self, time: f64) -> bool {
+        self.lift_until.is_some_and(|until| time >= until)
+    }
+
+    /// Starts a control period: the averaged force restarts from zero.
+    pub fn begin_period(&mut self) {
+        self.force_on_torso = Vector3::zeros();
+        self.ground.begin_period();
+    }
+
+    /// Computes the load's kinematics and its contacts with the torso and the ground, and
+    /// applies the forces to both bodies. `weight` scales forces into the period's average.
+    pub fn apply_contacts(
+        &mut self,
+        robot: &mut Articulation,
+        face: &TopFace,
+        terrain: &Terrain,
+        params: &LoadParams,
+        weight: f64,
+        time: f64,
+    ) -> Result<()> {
+        self.body.forward_kinematics()?;
+        self.ground.apply(&mut self.body, terrain, params.ground, weight, time)?;
+        self.press_on_torso(robot, face, params.load, weight, time)
+    }
+
+    /// The face points against the plane of the torso's top face, inside its rectangle.
+    fn press_on_torso(&mut self, robot: &mut Articulation, face: &TopFace, params: &ContactParams, weight: f64, time: f64) -> Result<()> {
+        let top = face.in_world(robot);
+        let normal = top.rotation * Vector3::z();
+        let box_pose = *self.body.placement(0);
+        self.touching = false;
+        for (local, anchor) in self.face_points.iter().zip(&mut self.anchors) {
+            let p = box_pose.act_point(local);
+            let on_face = top.act_inv_point(&p);
+            let depth = -on_face.z;
+            let over = on_face.x.abs() <= face.half[0] && on_face.y.abs() <= face.half[1];
+            // A point deeper than the face can push back came in through a side (ignored),
+            // unless it was pressing already: then it was pushed through (a divergence).
+            if !over || depth <= 0.0 || (depth > face.max_depth && anchor.is_none()) {
+                *anchor = None;
+                continue;
+            }
+            if depth > face.max_depth {
+                return Err(too_deep("load on torso", depth, face.max_depth, time));
+            }
+            let velocity = self.body.point_velocity(0, &p) - robot.point_velocity(face.joint, &p);
+            let mut in_world = anchor.map(|a| top.act_point(&a));
+            let force = params.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
+            *anchor = in_world.map(|a| top.act_inv_point(&a));
+            self.body.apply_force(0, &p, &force);
+            robot.apply_force(face.joint, &p, &-force);
+            self.force_on_torso -= force * weight;
+            self.touching = true;
+        }
+        Ok(())
+    }
+
+    /// One step: dynamics while it is free, carried up while it is lifted.
+    pub fn advance(&mut self, dt: f64, time: f64) -> Result<()> {
+        self.body.tau.fill(0.0);
+        if self.lift_until.is_some() { self.body.carry(dt) } else { self.body.advance(dt, time) }
+    }
+
+    /// The kinetic energy (J), from the current kinematics.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.body.kinetic_energy()
+    }
+
+    /// The load's mass (kg).
+    pub fn mass(&self) -> f64 {
+        self.body.model().total_mass()
+    }
+
+    /// The box's pose now (from its configuration: the kinematics lag by a sub-step).
+    fn pose(&self) -> SE3 {
+        JointKind::FreeFlyer.transform(&self.body.q)
+    }
+
+    /// What the plant reports about the load.
+    pub fn state(&self) -> LoadState {
+        let x = self.pose();
+        LoadState {
+            position: x.translation,
+            orientation: x.quaternion(),
+            size: self.size,
+            mass: self.mass(),
+            v: self.body.v.clone(),
+            force_on_torso: self.force_on_torso,
+            on_torso: self.touching,
+            lifting: self.lift_until.is_some(),
+        }
+    }
+
+    /// The load's averaged force on the torso and whether it touches it now.
+    pub fn torso_contact(&self) -> (Vector3, bool) {
+        (self.force_on_torso, self.touching)
+    }
+
+    /// The load's ground contacts over the last control period.
+    pub fn ground_reports(&self) -> &[ContactReport] {
+        self.ground.reports()
+    }
+}
+
+/// The contact parameters the load needs.
+pub(crate) struct LoadParams<'a> {
+    pub ground: &'a ContactParams,
+    pub load: &'a ContactParams,
+}
+
+/// A snapshot of the load.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadState {
+    /// Centre of the box in the world (m).
+    pub position: Vector3,
+    /// Orientation, box to world.
+    pub orientation: UnitQuaternion<f64>,
+    /// Side lengths (m).
+    pub size: Vector3,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Its twist in the box frame, linear first.
+    pub v: Vec<f64>,
+    /// Its force on the torso, averaged over the last control period (N, world).
+    pub force_on_torso: Vector3,
+    /// Whether it touches the torso's top face (`load_on`).
+    pub on_torso: bool,
+    /// Whether it is being lifted off.
+    pub lifting: bool,
+}
+
+/// A homogeneous box on a free-flyer: its one body's frame is the box's centre.
+fn box_model(mass: f64, size: &Vector3, gravity: Vector3) -> Result<Model> {
+    let (a, b, c) = (size.x * size.x, size.y * size.y, size.z * size.z);
+    let inertia = Matrix3::from_diagonal(&Vector3::new(b + c, a + c, a + b)) * (mass / 12.0);
+    let mut builder = ModelBuilder::new("load");
+    let root = builder.add_joint(None, "load_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?;
+    let frame = builder.add_body(Some(root), "load", SE3::identity(), Inertia::new(mass, Vector3::zeros(), inertia))?;
+    let shape = Shape::Box { size: *size };
+    builder.add_geometry(Geometry { link: "load".into(), frame, placement: SE3::identity(), shape, role: GeometryRole::Collision })?;
+    builder.gravity(gravity);
+    builder.build().map_err(SimError::from)
+}
+
+/// The eight corners, touching the ground.
+fn corner_points(size: &Vector3) -> Vec<ContactPoint> {
+    let max_depth = size.min() / 2.0;
+    box_corners(size)
+        .enumerate()
+        .map(|(k, local)| ContactPoint {
+            name: format!("load corner {k}"),
+            kind: PointKind::BoxCorner,
+            joint: 0,
+            local,
+            radius: 0.0,
+            max_depth,
+        })
+        .collect()
+}
+
+/// The corners of a box of `size` centred at the origin.
+pub(crate) fn box_corners(size: &Vector3) -> impl Iterator<Item = Vector3> + '_ {
+    (0..8).map(move |k| {
+        let sign = |bit: usize| if k & bit == 0 { -0.5 } else { 0.5 };
+        Vector3::new(sign(1) * size.x, sign(2) * size.y, sign(4) * size.z)
+    })
+}
+
+/// An `n` x `n` grid on the bottom and on the top face, corners included.
+fn face_grid(size: &Vector3, n: usize) -> Vec<Vector3> {
+    let at = |k: usize, side: f64| side * (k as f64 / (n - 1) as f64 - 0.5);
+    let mut points = Vec::with_capacity(2 * n * n);
+    for z in [-0.5 * size.z, 0.5 * size.z] {
+        for i in 0..n {
+            for j in 0..n {
+                points.push(Vector3::new(at(i, size.x), at(j, size.y), z));
+            }
+        }
+    }
+    points
+}

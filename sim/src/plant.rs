@@ -1,0 +1,476 @@
+//! The plant: the robot, the ground, the payload and the scripted events, stepped one control
+//! period at a time with the torques a controller gives.
+
+use nalgebra::UnitQuaternion;
+use spatial::{JointKind, Model, Shape, Vector3};
+
+use crate::contact::{ContactPoint, ContactReport, GroundContacts, PointKind};
+use crate::error::{Result, SimError, check_finite, invalid};
+use crate::integrator::Articulation;
+use crate::payload::{LoadParams, LoadState, Payload, TopFace, box_corners};
+use crate::scenario::{ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached};
+use crate::sensor::{Observation, Sensor};
+use crate::terrain::Terrain;
+
+/// What happened over the last control period.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// Simulated time at the end of the period (s).
+    pub time: f64,
+    /// The torques applied to the actuated joints, after clamping to the effort limits (N m).
+    pub torque: Vec<f64>,
+    /// Whether each actuated joint's command was clamped.
+    pub saturated: Vec<bool>,
+    /// The load's force on the torso, averaged over the period (N, world); zero without load.
+    pub load_force: Vector3,
+    /// Whether the load touches the torso's top face at the end of the period.
+    pub load_on: bool,
+}
+
+/// The load's drops and removals in time order, the next one to fire, and the torso face
+/// the load lands on.
+#[derive(Clone, Debug)]
+struct LoadSchedule {
+    face: TopFace,
+    events: Vec<LoadEvent>,
+    next: usize,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum LoadEvent {
+    Drop(LoadDrop),
+    Removal(LoadRemoval),
+}
+
+/// The simulator. Build it from a [`Scenario`], then alternate [`Plant::observe`] and
+/// [`Plant::step`].
+///
+/// ```
+/// let mut plant = sim::Plant::new(&sim::Scenario::default())?;
+/// let hold = vec![0.0; plant.actuated_joints().len()];
+/// for _ in 0..10 {
+///     let _seen = plant.observe(); // what a state estimator would give
+///     plant.step(&hold)?;          // one control period with these joint torques
+/// }
+/// assert!((plant.time() - 10.0 * plant.control_period()).abs() < 1e-12);
+/// # Ok::<(), sim::SimError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Plant {
+    robot: Articulation,
+    /// Index in v of the first actuated coordinate (6 for a floating base, else 0).
+    actuated: usize,
+    actuated_names: Vec<String>,
+    effort: Vec<f64>,
+    damping: Vec<f64>,
+    friction: Vec<f64>,
+    friction_velocity: f64,
+    terrain: Terrain,
+    contact: ContactSpec,
+    ground: GroundContacts,
+    loads: Option<LoadSchedule>,
+    payload: Option<Payload>,
+    pushes: Vec<Push>,
+    sensor: Sensor,
+    dt: f64,
+    substeps: usize,
+    divergence_speed: f64,
+    substep_count: u64,
+    report: Report,
+}
+
+impl LoadEvent {
+    fn time(&self) -> f64 {
+        match self {
+            LoadEvent::Drop(d) => d.time,
+            LoadEvent::Removal(r) => r.time,
+        }
+    }
+}
+
+impl Plant {
+    /// The plant of a scenario, with the model it names.
+    pub fn new(scenario: &Scenario) -> Result<Plant> {
+        Plant::with_model(scenario.model.load()?, scenario)
+    }
+
+    /// The plant of a scenario with a model given in code (`scenario.model` then only picks
+    /// the default posture and extra spheres).
+    pub fn with_model(model: Model, scenario: &Scenario) -> Result<Plant> {
+        scenario.validate()?;
+        let model = model.with_gravity(Vector3::from(scenario.gravity.0));
+        let floating = model.has_floating_base();
+        if let Some(j) = model.joints().iter().skip(1).find(|j| j.kind == JointKind::FreeFlyer) {
+            return Err(invalid("model", format!("joint '{}' is a free-flyer below the root, which the plant does not support", j.name)));
+        }
+        let actuated = if floating { 6 } else { 0 };
+        let q = initial_configuration(&model, scenario)?;
+        let mut robot = Articulation::new(model, q, "v")?;
+        set_initial_velocity(&mut robot, scenario, actuated)?;
+        robot.forward_kinematics()?;
+        let extra = scenario.contact.extra_spheres.clone().unwrap_or_else(|| scenario.model.default_extra_spheres());
+        let ground = GroundContacts::new(robot_points(robot.model(), &extra)?);
+        let loads = load_schedule(scenario, TopFace::of(robot.model()))?;
+        if let Some(k) = scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating) {
+            return Err(invalid(format!("events[{k}]"), "a push needs a floating base"));
+        }
+        let (effort, damping, friction) = joint_parameters(robot.model(), scenario, actuated);
+        let (nq, nv) = (robot.model().nq(), robot.model().nv());
+        let feet = ground.points().iter().filter(|p| p.kind == PointKind::Sphere).count();
+        let integration = &scenario.integration;
+        let mut plant = Plant {
+            actuated_names: actuated_names(robot.model()),
+            report: Report {
+                time: 0.0,
+                torque: vec![0.0; nv - actuated],
+                saturated: vec![false; nv - actuated],
+                load_force: Vector3::zeros(),
+                load_on: false,
+            },
+            robot,
+            actuated,
+            effort,
+            damping,
+            friction,
+            friction_velocity: scenario.joints.friction_velocity,
+            terrain: scenario.terrain,
+            contact: scenario.contact.clone(),
+            ground,
+            loads,
+            payload: None,
+            pushes: pushes(scenario),
+            sensor: Sensor::new(scenario.sensor, floating, nq, nv, feet),
+            dt: integration.control_period / integration.substeps as f64,
+            substeps: integration.substeps,
+            divergence_speed: integration.divergence_speed,
+            substep_count: 0,
+        };
+        plant.measure();
+        Ok(plant)
+    }
+
+    /// Advances one control period with the joint torques `torque` (one per actuated joint,
+    /// in model order), clamped to the model's effort limits.
+    pub fn step(&mut self, torque: &[f64]) -> Result<&Report> {
+        self.command(torque)?;
+        self.ground.begin_period();
+        if let Some(p) = &mut self.payload {
+            p.begin_period();
+        }
+        let weight = 1.0 / self.substeps as f64;
+        for _ in 0..self.substeps {
+            self.substep(weight)?;
+        }
+        self.report.time = self.time();
+        (self.report.load_force, self.report.load_on) = self.payload.as_ref().map_or((Vector3::zeros(), false), |p| p.torso_contact());
+        self.measure();
+        Ok(&self.report)
+    }
+
+    /// Checks and clamps the command into the report.
+    fn command(&mut self, torque: &[f64]) -> Result<()> {
+        let n = self.report.torque.len();
+        if torque.len() != n {
+            return Err(SimError::Dimension { what: "torque", expected: n, got: torque.len() });
+        }
+        check_finite("torque", torque, self.time())?;
+        let report = &mut self.report;
+        for (((applied, saturated), asked), limit) in report.torque.iter_mut().zip(&mut report.saturated).zip(torque).zip(&self.effort) {
+            *applied = asked.clamp(-limit, *limit);
+            *saturated = asked.abs() > *limit;
+        }
+        Ok(())
+    }
+
+    /// One semi-implicit Euler sub-step of every body; `weight` averages the contact forces
+    /// over the period.
+    fn substep(&mut self, weight: f64) -> Result<()> {
+        let t = self.time();
+        self.robot.forward_kinematics()?;
+        self.fire_load_events(t)?;
+        self.set_joint_torques();
+        self.ground.apply(&mut self.robot, &self.terrain, &self.contact.ground, weight, t)?;
+        if let (Some(payload), Some(loads)) = (&mut self.payload, &self.loads) {
+            let params = LoadParams { ground: &self.contact.ground, load: &self.contact.load };
+            payload.apply_contacts(&mut self.robot, &loads.face, &self.terrain, &params, weight, t)?;
+        }
+        self.check_energy(t)?;
+        self.apply_pushes(t);
+        self.robot.advance(self.dt, t)?;
+        if let Some(payload) = &mut self.payload {
+            payload.advance(self.dt, t)?;
+        }
+        self.substep_count += 1;
+        Ok(())
+    }
+
+    /// Drops, lifts and removes the load when their time has come.
+    fn fire_load_events(&mut self, t: f64) -> Result<()> {
+        if self.payload.as_ref().is_some_and(|p| p.is_gone(t)) {
+            self.payload = None;
+        }
+        let Some(loads) = &mut self.loads else { return Ok(()) };
+        while let Some(&event) = loads.events.get(loads.next).filter(|e| reached(t, e.time(), self.dt)) {
+            match event {
+                LoadEvent::Drop(drop) => {
+                    let gravity = self.robot.model().gravity();
+                    self.payload = Some(Payload::drop_onto(&drop, &loads.face, &self.robot, self.contact.load_grid, gravity)?);
+                }
+                LoadEvent::Removal(r) => {
+                    if let Some(p) = &mut self.payload {
+                        p.lift(r.lift_speed, r.time + r.lift_duration);
+                    }
+                }
+            }
+            loads.next += 1;
+        }
+        Ok(())
+    }
+
+    /// The command plus joint damping and regularised Coulomb friction.
+    fn set_joint_torques(&mut self) {
+        let a = self.actuated;
+        self.robot.tau[..a].fill(0.0);
+        for k in 0..self.report.torque.len() {
+            let rate = self.robot.v[a + k];
+            let friction = if self.friction[k] > 0.0 { self.friction[k] * (rate / self.friction_velocity).tanh() } else { 0.0 };
+            self.robot.tau[a + k] = self.report.torque[k] - self.damping[k] * rate - friction;
+        }
+    }
+
+    /// Stops the run when the kinetic energy exceeds that of everything moving at the
+    /// divergence speed.
+    fn check_energy(&self, t: f64) -> Result<()> {
+        let (load_energy, load_mass) = self.payload.as_ref().map_or((0.0, 0.0), |p| (p.kinetic_energy(), p.mass()));
+        let energy = self.robot.kinetic_energy() + load_energy;
+        let bound = 0.5 * (self.robot.model().total_mass() + load_mass) * self.divergence_speed.powi(2);
+        if energy.is_finite() && energy <= bound {
+            return Ok(());
+        }
+        Err(SimError::Divergence {
+            time: t,
+            reason: format!("kinetic energy {energy:.4e} J exceeds {bound:.4e} J, everything moving at {} m/s", self.divergence_speed),
+        })
+    }
+
+    fn apply_pushes(&mut self, t: f64) {
+        for push in self.pushes.iter().filter(|p| p.acts_at(t, self.dt)) {
+            let at = self.robot.placement(0).act_point(&Vector3::from(push.point));
+            self.robot.apply_force(0, &at, &Vector3::from(push.force));
+        }
+    }
+
+    /// Feeds the sensor with the true state.
+    fn measure(&mut self) {
+        let feet = self.ground.reports().iter().filter(|r| r.kind == PointKind::Sphere).map(|r| r.in_contact);
+        let time = self.time();
+        self.sensor.measure(time, &self.robot.q, &self.robot.v, feet);
+    }
+
+    /// What the controller sees now (after the sensor's noise and delay).
+    pub fn observe(&self) -> &Observation {
+        self.sensor.latest()
+    }
+
+    /// The report of the last control period.
+    pub fn report(&self) -> &Report {
+        &self.report
+    }
+
+    /// Simulated time (s), counted in sub-steps so that it does not drift.
+    pub fn time(&self) -> f64 {
+        self.substep_count as f64 * self.dt
+    }
+
+    /// The control period (s).
+    pub fn control_period(&self) -> f64 {
+        self.dt * self.substeps as f64
+    }
+
+    /// The sub-step (s).
+    pub fn substep_length(&self) -> f64 {
+        self.dt
+    }
+
+    /// The robot's model (with the scenario's gravity).
+    pub fn model(&self) -> &Model {
+        self.robot.model()
+    }
+
+    /// The true configuration.
+    pub fn q(&self) -> &[f64] {
+        &self.robot.q
+    }
+
+    /// The true velocity.
+    pub fn v(&self) -> &[f64] {
+        &self.robot.v
+    }
+
+    /// Names of the actuated joints, the order of [`Plant::step`]'s torques.
+    pub fn actuated_joints(&self) -> &[String] {
+        &self.actuated_names
+    }
+
+    /// The robot's ground contact points.
+    pub fn contact_points(&self) -> &[ContactPoint] {
+        self.ground.points()
+    }
+
+    /// The robot's ground contacts over the last control period, in the order of
+    /// [`Plant::contact_points`].
+    pub fn ground_contacts(&self) -> &[ContactReport] {
+        self.ground.reports()
+    }
+
+    /// The load's ground contacts over the last control period (empty without load).
+    pub fn load_ground_contacts(&self) -> &[ContactReport] {
+        self.payload.as_ref().map_or(&[], |p| p.ground_reports())
+    }
+
+    /// The load, while there is one.
+    pub fn load(&self) -> Option<LoadState> {
+        self.payload.as_ref().map(Payload::state)
+    }
+
+    /// The terrain.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// The base origin's height above the terrain below it (m); `None` without a floating
+    /// base.
+    pub fn base_height(&self) -> Option<f64> {
+        let q = &self.robot.q;
+        (self.actuated == 6).then(|| q[2] - self.terrain.height_at(q[0], q[1]))
+    }
+}
+
+/// The configuration at t = 0: the base above the terrain (floating base), then the scenario's
+/// posture, the model's default one, or the neutral configuration.
+pub(crate) fn initial_configuration(model: &Model, scenario: &Scenario) -> Result<Vec<f64>> {
+    let mut q = vec![0.0; model.nq()];
+    spatial::neutral(model, &mut q)?;
+    let s = &scenario.initial;
+    let start = if model.has_floating_base() { 7 } else { 0 };
+    if start == 7 {
+        let [x, y] = s.base_xy;
+        let z = scenario.terrain.height_at(x, y) + s.base_height;
+        let r = UnitQuaternion::from_euler_angles(s.base_rpy[0], s.base_rpy[1], s.base_rpy[2]);
+        q[..7].copy_from_slice(&[x, y, z, r.i, r.j, r.k, r.w]);
+    }
+    let posture = s.joint_positions.as_deref().or_else(|| scenario.model.default_posture().filter(|p| p.len() == q.len() - start));
+    if let Some(posture) = posture {
+        if posture.len() != q.len() - start {
+            return Err(invalid("initial.joint_positions", format!("has {} values, the model needs {}", posture.len(), q.len() - start)));
+        }
+        q[start..].copy_from_slice(posture);
+    }
+    Ok(q)
+}
+
+/// The base twist (floating base) and joint rates at t = 0.
+fn set_initial_velocity(robot: &mut Articulation, scenario: &Scenario, actuated: usize) -> Result<()> {
+    let s = &scenario.initial;
+    if actuated == 6 {
+        robot.v[..6].copy_from_slice(&s.base_velocity);
+    }
+    if let Some(rates) = &s.joint_velocities {
+        let n = robot.v.len() - actuated;
+        if rates.len() != n {
+            return Err(invalid("initial.joint_velocities", format!("has {} values, the model needs {n}", rates.len())));
+        }
+        robot.v[actuated..].copy_from_slice(rates);
+    }
+    Ok(())
+}
+
+/// Collision spheres, the corners of collision boxes, and the extra spheres. Cylinders and
+/// meshes are not contact geometry here.
+fn robot_points(model: &Model, extra: &[ExtraSphere]) -> Result<Vec<ContactPoint>> {
+    let mut points = Vec::new();
+    for g in model.geometries().iter().filter(|g| g.role == spatial::GeometryRole::Collision) {
+        let frame = &model.frames()[g.frame];
+        let Some(joint) = frame.parent_joint else { continue };
+        let pose = frame.placement * g.placement;
+        match g.shape {
+            Shape::Sphere { radius } => points.push(ContactPoint {
+                name: g.link.clone(),
+                kind: PointKind::Sphere,
+                joint,
+                local: pose.translation,
+                radius,
+                max_depth: radius,
+            }),
+            Shape::Box { size } => points.extend(box_corners(&size).enumerate().map(|(k, corner)| ContactPoint {
+                name: format!("{} corner {k}", g.link),
+                kind: PointKind::BoxCorner,
+                joint,
+                local: pose.act_point(&corner),
+                radius: 0.0,
+                max_depth: size.min() / 2.0,
+            })),
+            Shape::Cylinder { .. } | Shape::Mesh { .. } => {}
+        }
+    }
+    for (k, s) in extra.iter().enumerate() {
+        let field = format!("contact.extra_spheres[{k}].frame");
+        let index = model.frame_index(&s.frame).map_err(|e| invalid(&field, e.to_string()))?;
+        let frame = &model.frames()[index];
+        let joint = frame.parent_joint.ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", s.frame)))?;
+        let local = frame.placement.act_point(&Vector3::from(s.offset));
+        points.push(ContactPoint {
+            name: s.frame.clone(),
+            kind: PointKind::ExtraSphere,
+            joint,
+            local,
+            radius: s.radius,
+            max_depth: s.radius,
+        });
+    }
+    Ok(points)
+}
+
+/// The load events in time order, with the face they need: the top of a collision box on the
+/// floating base's body.
+fn load_schedule(scenario: &Scenario, face: Option<TopFace>) -> Result<Option<LoadSchedule>> {
+    let mut events = Vec::new();
+    for (k, event) in scenario.events_in_order() {
+        let load_event = match *event {
+            Event::LoadDrop(drop) => LoadEvent::Drop(drop),
+            Event::LoadRemoval(removal) => LoadEvent::Removal(removal),
+            Event::Push(_) => continue,
+        };
+        if face.is_none() {
+            return Err(invalid(format!("events[{k}]"), "the load needs a floating base whose body has a collision box (its top face)"));
+        }
+        events.push(load_event);
+    }
+    Ok(face.filter(|_| !events.is_empty()).map(|face| LoadSchedule { face, events, next: 0 }))
+}
+
+/// Effort limits, damping and friction of the actuated coordinates.
+fn joint_parameters(model: &Model, scenario: &Scenario, actuated: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let effort = model.effort_limit()[actuated..].to_vec();
+    let per_dof = |pick: fn(&spatial::Joint) -> f64, scenario_value: Option<f64>| -> Vec<f64> {
+        model
+            .joints()
+            .iter()
+            .filter(|j| j.kind != JointKind::FreeFlyer)
+            .flat_map(|j| std::iter::repeat_n(scenario_value.unwrap_or(pick(j)), j.nv()))
+            .collect()
+    };
+    let damping = per_dof(|j| j.damping, scenario.joints.damping);
+    let friction = per_dof(|j| j.friction, scenario.joints.friction);
+    (effort, damping, friction)
+}
+
+/// The joints the controller drives, in model order.
+fn actuated_names(model: &Model) -> Vec<String> {
+    model.joints().iter().filter(|j| j.kind != JointKind::FreeFlyer).map(|j| j.name.clone()).collect()
+}
+
+/// The pushes of the scenario.
+fn pushes(scenario: &Scenario) -> Vec<Push> {
+    scenario.events.iter().filter_map(|e| if let Event::Push(p) = e { Some(*p) } else { None }).collect()
+}

@@ -1,0 +1,63 @@
+//! The step allocates nothing once the plant exists (and the load has been dropped: a drop
+//! builds the load's model once). A counting global allocator, per thread, checks it.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use sim::{Plant, Scenario, VEHICLE_STANDING};
+
+struct CountingAllocator;
+
+thread_local! {
+    // Const-initialised without a destructor: safe to touch from inside the allocator.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+// SAFETY: every call is forwarded unchanged to `System`; the counter has no effect on memory.
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+#[test]
+fn a_step_allocates_nothing() {
+    let scenario = Scenario::from_json(
+        r#"{"terrain": {"type": "flat_then_slope", "start": 0.3, "angle": 0.1}, "joints": {"friction": 1.0},
+            "sensor": {"noise": {"joint_position": 0.001, "base_orientation": 0.001}, "delay_ticks": 2},
+            "events": [{"type": "load_drop", "time": 0.0, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.05},
+                       {"type": "push", "time": 0.1, "duration": 0.1, "force": [100, 0, 0]},
+                       {"type": "load_removal", "time": 0.3}]}"#,
+    )
+    .unwrap();
+    let mut plant = Plant::new(&scenario).unwrap();
+    let mut tau = [0.0; 12];
+    let mut step = |plant: &mut Plant| {
+        let obs = plant.observe();
+        for (k, t) in tau.iter_mut().enumerate() {
+            *t = 2000.0 * (VEHICLE_STANDING[k] - obs.q[7 + k]) - 50.0 * obs.v[6 + k];
+        }
+        plant.step(&tau).unwrap();
+    };
+    step(&mut plant); // the drop
+    let before = ALLOCATIONS.with(Cell::get);
+    for _ in 0..1000 {
+        step(&mut plant);
+    }
+    let made = ALLOCATIONS.with(Cell::get) - before;
+    println!("1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations");
+    assert_eq!(made, 0);
+}

@@ -1,0 +1,93 @@
+//! Bad input and faults: every error names its culprit, nothing runs on garbage.
+
+mod common;
+
+use sim::{Plant, Scenario, SimError};
+
+fn plant() -> Plant {
+    Plant::new(&Scenario::default()).unwrap()
+}
+
+#[test]
+fn a_non_finite_torque_is_refused_with_its_index() {
+    let mut plant = plant();
+    let mut tau = vec![0.0; 12];
+    tau[3] = f64::NAN;
+    let err = plant.step(&tau).unwrap_err();
+    println!("{err}");
+    assert!(matches!(err, SimError::NonFinite { what: "torque", index: 3, .. }), "{err:?}");
+    tau[3] = 0.0;
+    tau[7] = f64::INFINITY;
+    assert!(matches!(plant.step(&tau).unwrap_err(), SimError::NonFinite { index: 7, .. }));
+    let err = plant.step(&[0.0; 11]).unwrap_err();
+    println!("{err}");
+    assert!(matches!(err, SimError::Dimension { expected: 12, got: 11, .. }));
+}
+
+#[test]
+fn a_non_finite_initial_state_is_refused_with_its_field_and_index() {
+    let mut scenario = Scenario::default();
+    scenario.initial.joint_positions = Some(vec![0.0, 0.1, f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    assert!(err.to_string().contains("initial.joint_positions[2]"), "{err}");
+    scenario.initial.joint_positions = Some(vec![0.0; 5]);
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    assert!(err.to_string().contains("initial.joint_positions") && err.to_string().contains("12"), "{err}");
+}
+
+#[test]
+fn a_torque_beyond_the_effort_limit_is_clamped_and_reported() {
+    let mut plant = plant();
+    let mut tau = vec![0.0; 12];
+    tau[2] = 900.0; // FL knee, limit 500 N m
+    let report = plant.step(&tau).unwrap();
+    println!("asked 900 N m of the FL knee: applied {} N m, saturated {:?}", report.torque[2], report.saturated);
+    assert_eq!(report.torque[2], 500.0);
+    assert_eq!(report.saturated.iter().filter(|s| **s).count(), 1);
+    assert!(report.saturated[2]);
+}
+
+#[test]
+fn a_blow_up_stops_the_run_with_the_time() {
+    // A push no robot survives: the kinetic energy passes the divergence bound.
+    let scenario = common::scenario(r#"{"events": [{"type": "push", "time": 0.1, "duration": 1.0, "force": [0, 0, 1e6]}]}"#);
+    let mut plant = Plant::new(&scenario).unwrap();
+    let err = (0..2000).find_map(|_| plant.step(&[0.0; 12]).err()).expect("the run should stop");
+    println!("{err}");
+    assert!(matches!(&err, SimError::Divergence { time, reason } if *time > 0.1 && reason.contains("kinetic energy")), "{err:?}");
+}
+
+#[test]
+fn a_contact_pressed_through_its_geometry_stops_the_run_with_the_time() {
+    // Ground a thousand times too soft for the vehicle: its feet would have to sink 14 cm,
+    // past their 3 cm radius.
+    let scenario = common::scenario(r#"{"contact": {"ground": {"stiffness": 1e4}}}"#);
+    let mut plant = Plant::new(&scenario).unwrap();
+    let err = (0..2000).find_map(|_| plant.step(&[0.0; 12]).err()).expect("the run should stop");
+    println!("{err}");
+    assert!(matches!(&err, SimError::Divergence { time, reason } if *time > 0.0 && reason.contains("_foot")), "{err:?}");
+}
+
+#[test]
+fn a_bad_scenario_file_names_the_field() {
+    let cases = [
+        (r#"{"terrain": {"type": "flat", "hieght": 1.0}}"#, "hieght"),
+        (r#"{"integration": {"substeps": 0}}"#, "integration.substeps"),
+        (r#"{"events": [{"type": "load_drop", "time": 1, "mass": -60, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}]}"#, "events[0].mass"),
+        (r#"{"events": [{"type": "load_removal", "time": 1}]}"#, "events[0].time"),
+        (r#"{"contact": {"ground": {"friction": -0.1}}}"#, "contact.ground.friction"),
+        (r#"{"contact": {"extra_spheres": [{"frame": "FL_knee_cap", "radius": 0.04}]}}"#, "contact.extra_spheres[0].frame"),
+        (r#"{"initial": {"base_height": "high"}}"#, "base_height"),
+        (r#"{"terrain": {"type": "incline", "angle": 2.0}}"#, "terrain.angle"),
+        (r#"{"events": [{"type": "push", "time": 1, "duration": 1, "force": [0, 0, 9], "pont": [0, 0, 0]}]}"#, "pont"),
+        (r#"{"events": [{"type": "lift", "time": 1}]}"#, "lift"),
+        (r#"{"sensor": {"delay_ticks": 2, "noise": {"joint_position": -1}}}"#, "sensor.noise.joint_position"),
+    ];
+    for (json, field) in cases {
+        let err = Scenario::from_json(json).and_then(|s| Plant::new(&s)).unwrap_err();
+        println!("{json}\n  -> {err}");
+        assert!(err.to_string().contains(field), "{json}: {err}");
+    }
+}
