@@ -12,7 +12,7 @@ use crate::robot::Robot;
 use crate::smc::{HeightControl, HeightSmc, HeightTracking};
 use crate::stance::{TorsoFrame, task_space_acceleration};
 use crate::state::{Command, JOINTS, LEGS, RobotState};
-use crate::swing::{FootTarget, FootholdInputs, foothold, swing_target, swing_torques, virtual_force};
+use crate::swing::{FootTarget, FootholdInputs, foothold, inertial_torques, swing_target, swing_torques, virtual_force};
 use crate::{Error, Params, Result, vmc};
 
 /// Which controller drives the torso.
@@ -78,8 +78,13 @@ pub struct Controller {
     gait: GaitScheduler,
     /// Where each foot lifted off, for its swing trajectory.
     lift_off: [Vector3<f64>; LEGS],
+    /// Where each swing foot is headed: the swing's last target, from which a foot that
+    /// has not touched down at the end of its swing reaches down.
+    landing: [Vector3<f64>; LEGS],
     last_time: Option<f64>,
     output: Output,
+    /// Set by [`Controller::inject_qp_fault`]: corrupt the next tick's contact problem.
+    qp_fault: bool,
 }
 
 impl std::fmt::Debug for Controller {
@@ -103,8 +108,10 @@ impl Controller {
             smc: HeightSmc::new(params.smc.clone())?,
             gait: GaitScheduler::new(params.gait.clone()),
             lift_off: [Vector3::zeros(); LEGS],
+            landing: [Vector3::zeros(); LEGS],
             last_time: None,
             output,
+            qp_fault: false,
             torso,
             robot,
             params,
@@ -129,6 +136,14 @@ impl Controller {
     /// The last tick's output.
     pub fn output(&self) -> &Output {
         &self.output
+    }
+
+    /// Fault injection, for tests: the next tick with a foot in stance hands the force QP its
+    /// contact problem with a NaN in the desired wrench, as a corrupted estimate would, so that
+    /// the QP refuses it and the safe distribution is used ([`Diagnostics::qp_status`] says
+    /// `Fallback(NonFiniteInput)`). One tick only; no effect on VMC, which has no QP.
+    pub fn inject_qp_fault(&mut self) {
+        self.qp_fault = true;
     }
 
     /// Back to standing, with the mass estimate at its initial value and no time history.
@@ -158,7 +173,7 @@ impl Controller {
         );
         let previous = self.output.diagnostics.phases;
         let phases = *self.gait.update(state.time, command.trot);
-        let stance: [bool; LEGS] = std::array::from_fn(|leg| phases[leg].is_stance() && state.contacts.is_none_or(|c| c[leg]));
+        let stance = self.touchdowns(&phases, state.contacts);
         let d = &mut self.output.diagnostics;
         (d.time, d.mode, d.phases, d.stance, d.height) = (state.time, self.gait.mode(), phases, stance, frame.height);
         self.free_legs(state, &frame, command, &previous, &stance);
@@ -166,6 +181,19 @@ impl Controller {
         self.stance_legs(state, &frame, &rotation, wrench, &stance);
         self.clamp_torques();
         Ok(&self.output)
+    }
+
+    /// The feet that get ground force. Without contact flags, the scheduled stance feet.
+    /// With them, the feet on the ground that are in their scheduled stance or past
+    /// `gait.early_touchdown` of their swing (an early touchdown).
+    fn touchdowns(&self, phases: &[LegPhase; LEGS], contacts: Option<[bool; LEGS]>) -> [bool; LEGS] {
+        let early = self.params.gait.early_touchdown;
+        std::array::from_fn(|leg| match (phases[leg], contacts) {
+            (LegPhase::Stance { .. }, None) => true,
+            (LegPhase::Swing { .. }, None) => false,
+            (LegPhase::Stance { .. }, Some(c)) => c[leg],
+            (LegPhase::Swing { progress }, Some(c)) => c[leg] && progress >= early,
+        })
     }
 
     /// Seconds since the last tick, at most `max_dt` (0 on the first tick).
@@ -194,7 +222,8 @@ impl Controller {
         for leg in 0..LEGS {
             let kin = self.robot.legs()[leg];
             if stance[leg] {
-                self.output.diagnostics.foot_targets[leg] = FootTarget { position: kin.position, velocity: kin.velocity };
+                self.output.diagnostics.foot_targets[leg] =
+                    FootTarget { position: kin.position, velocity: kin.velocity, acceleration: Vector3::zeros() };
                 continue;
             }
             let target = match phases[leg] {
@@ -204,15 +233,43 @@ impl Controller {
                     }
                     let time_to_touchdown = (1.0 - progress) * self.gait.swing_duration();
                     let landing = self.landing_point(state, frame, command, leg, time_to_touchdown);
-                    swing_target(&self.lift_off[leg], &landing, &frame.normal(), p.height, progress, self.gait.swing_duration())
+                    self.landing[leg] = landing;
+                    swing_target(
+                        &self.lift_off[leg],
+                        &landing,
+                        &frame.normal(),
+                        p.height,
+                        progress,
+                        self.gait.swing_duration(),
+                        p.travel,
+                    )
                 }
-                LegPhase::Stance { .. } => {
-                    FootTarget { position: self.landing_point(state, frame, command, leg, 0.0), velocity: Vector3::zeros() }
+                LegPhase::Stance { progress } => {
+                    if previous[leg].is_stance() && progress == 0.0 {
+                        // Standing, or a stance that began without a swing: the foot is
+                        // wanted where it would land from here.
+                        self.landing[leg] = self.landing_point(state, frame, command, leg, 0.0);
+                    }
+                    // A late touchdown: the foot reaches down from its landing point along
+                    // the terrain normal until it finds the ground.
+                    let late = progress * self.gait.stance_duration();
+                    let depth = (p.probe_speed * late).min(p.probe_depth);
+                    let speed = if depth < p.probe_depth { p.probe_speed } else { 0.0 };
+                    FootTarget {
+                        position: self.landing[leg] - depth * frame.normal(),
+                        velocity: -speed * frame.normal(),
+                        acceleration: Vector3::zeros(),
+                    }
                 }
             };
             let force = virtual_force(&target, &kin.position, &kin.velocity, p);
             let compensation = if p.compensate_dynamics { kin.bias } else { Vector3::zeros() };
-            set_leg(&mut self.output.torques, leg, swing_torques(&kin.jacobian, &force) + compensation);
+            let inertial = if p.feed_forward {
+                inertial_torques(&kin.jacobian, &kin.inertia, &kin.drift, &target.acceleration, p.feed_forward_damping)
+            } else {
+                Vector3::zeros()
+            };
+            set_leg(&mut self.output.torques, leg, swing_torques(&kin.jacobian, &force) + compensation + inertial);
             self.output.diagnostics.foot_targets[leg] = target;
         }
     }
@@ -302,7 +359,13 @@ impl Controller {
         let d = &mut self.output.diagnostics;
         d.forces = match self.kind {
             ControllerKind::CentroidalSmc => {
-                let solution = self.qp.solve(&problem);
+                let solution = if stance.contains(&true) && std::mem::take(&mut self.qp_fault) {
+                    let mut corrupted = problem;
+                    corrupted.wrench.linear.x = f64::NAN;
+                    self.qp.solve(&corrupted)
+                } else {
+                    self.qp.solve(&problem)
+                };
                 (d.qp_status, d.qp_iterations) = (Some(solution.status), solution.iterations);
                 solution.forces
             }
@@ -310,7 +373,8 @@ impl Controller {
         };
         for leg in (0..LEGS).filter(|&l| stance[l]) {
             let force = self.output.diagnostics.forces[leg];
-            set_leg(&mut self.output.torques, leg, stance_leg_torques(&legs[leg].jacobian, &force));
+            let compensation = if self.params.stance.compensate_dynamics { legs[leg].bias } else { Vector3::zeros() };
+            set_leg(&mut self.output.torques, leg, stance_leg_torques(&legs[leg].jacobian, &force) + compensation);
         }
     }
 

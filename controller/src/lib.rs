@@ -7,7 +7,7 @@
 //!
 //! - [`gait`]: the trot schedule (diagonal pairs), with standing, starting and stopping.
 //! - [`swing`]: footholds (Raibert's rule), lift-and-touchdown profiles, and the swing legs'
-//!   virtual spring-dampers (eqs. 17-18).
+//!   virtual spring-dampers (eqs. 17-18) with an inertial feed-forward.
 //! - [`stance`]: the torso's task-space PD (eq. 13), giving the accelerations that
 //!   [`centroidal`] turns into a wrench (eq. 14), forces (eq. 15) and torques (eq. 16).
 //! - [`smc`]: the adaptive sliding-mode height controller and the mass identification
@@ -53,5 +53,5 @@ pub mod vmc;
 
 pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
-pub use params::{GaitParams, Params, RobotParams, SmcParams, SwingParams, TorsoGains, VmcParams};
+pub use params::{GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams, TorsoGains, VmcParams};
 pub use state::{Command, JOINTS, LEGS, RobotState, Terrain};

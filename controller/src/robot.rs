@@ -20,6 +20,10 @@ pub(crate) struct LegKinematics {
     pub jacobian: Matrix3<f64>,
     /// The leg rows of `C(q, v) v + g(q)`.
     pub bias: Vector3<f64>,
+    /// The leg's block of the joint-space inertia matrix `M(q)`.
+    pub inertia: Matrix3<f64>,
+    /// The foot centre's acceleration at zero joint and base acceleration, `J' v` (world).
+    pub drift: Vector3<f64>,
 }
 
 /// The model, its workspace and the leg layout.
@@ -117,6 +121,20 @@ impl Robot {
     /// Computes every leg's kinematics at `state`, without allocating.
     pub fn update(&mut self, state: &RobotState) -> Result<()> {
         self.write_generalized(state);
+        // The feet's drift accelerations (forward kinematics at zero acceleration) and the
+        // inertia first: the calls below overwrite the twists and accelerations.
+        spatial::forward_kinematics_velocity(&self.model, &mut self.data, &self.q, &self.v)?;
+        for leg in 0..LEGS {
+            let foot = self.feet[leg];
+            let a = spatial::frame_classical_acceleration(&self.model, &self.data, foot, ReferenceFrame::LocalWorldAligned)?;
+            self.legs[leg].drift = a.linear;
+        }
+        spatial::crba(&self.model, &mut self.data, &self.q)?;
+        for leg in 0..LEGS {
+            let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
+            let m = self.data.mass_matrix();
+            self.legs[leg].inertia = Matrix3::from_fn(|r, c| m[(columns[r], columns[c])]);
+        }
         spatial::nonlinear_effects(&self.model, &mut self.data, &self.q, &self.v)?;
         spatial::compute_joint_jacobians(&self.model, &mut self.data, &self.q)?;
         for leg in 0..LEGS {
@@ -131,12 +149,11 @@ impl Robot {
             let linear = self.jacobian.fixed_rows::<3>(0);
             let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
             let bias = self.data.nle();
-            self.legs[leg] = LegKinematics {
-                position,
-                velocity: linear * nalgebra::DVectorView::from_slice(&self.v, self.v.len()),
-                jacobian: Matrix3::from_fn(|r, c| linear[(r, columns[c])]),
-                bias: Vector3::from_fn(|r, _| bias[columns[r]]),
-            };
+            let kin = &mut self.legs[leg];
+            kin.position = position;
+            kin.velocity = linear * nalgebra::DVectorView::from_slice(&self.v, self.v.len());
+            kin.jacobian = Matrix3::from_fn(|r, c| linear[(r, columns[c])]);
+            kin.bias = Vector3::from_fn(|r, _| bias[columns[r]]);
         }
         Ok(())
     }

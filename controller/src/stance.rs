@@ -93,10 +93,15 @@ pub fn task_space_acceleration(gains: &TorsoGains, frame: &TorsoFrame, command: 
         gains.yaw_rate * (command.yaw_rate - w.z),
     );
     let v = &frame.velocity;
-    let linear = Vector3::new(
+    let mut linear = Vector3::new(
         gains.forward * (command.forward_speed - v.x),
         gains.lateral * (command.lateral_speed - v.y),
         gains.height[0] * (command.height - frame.height) - gains.height[1] * v.z,
     );
+    let along_ground = linear.xy().norm();
+    if along_ground > gains.max_acceleration {
+        let scale = gains.max_acceleration / along_ground;
+        (linear.x, linear.y) = (linear.x * scale, linear.y * scale);
+    }
     TorsoAcceleration { linear: frame.axes * linear, angular: frame.axes * angular }
 }

@@ -5,7 +5,9 @@
 //! The paper takes its trajectory from its reference \[33\], which it does not give; this is
 //! our choice. Over the swing, with `t` the fraction done:
 //! - along the ground the foot moves from lift-off to foothold by the quintic smoothstep
-//!   `10 t^3 - 15 t^4 + 6 t^5`, which starts and ends with zero velocity and acceleration;
+//!   `10 t^3 - 15 t^4 + 6 t^5` of `t / travel` (`SwingParams::travel`, 0.75), which starts and
+//!   ends with zero velocity and acceleration: the travel is done before the foot comes down,
+//!   so that a foot that lands a little early lands at rest along the ground;
 //! - along the terrain normal it rises by `h * 64 t^3 (1 - t)^3`, which peaks at `h` (0.08 m)
 //!   at mid-swing and also starts and ends with zero velocity and acceleration, so the foot
 //!   lifts off and touches down vertically and softly.
@@ -18,6 +20,11 @@
 //! and `k_v (v - v_d)` steps towards a velocity error to correct it. The step from the hip is
 //! limited to a maximum length, and the foot centre is placed one foot radius above the
 //! terrain plane.
+//!
+//! The swing torques are eq. 18's `J^T F` of eq. 17's spring-damper, plus the leg's own
+//! `C(q, v) v + g(q)` and its inertia times the trajectory's acceleration
+//! ([`inertial_torques`]): the spring-damper is left to correct errors rather than drag the
+//! foot along.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -30,6 +37,8 @@ pub struct FootTarget {
     pub position: Vector3<f64>,
     /// Velocity (m/s).
     pub velocity: Vector3<f64>,
+    /// Acceleration (m/s^2).
+    pub acceleration: Vector3<f64>,
 }
 
 /// The quintic smoothstep `10 t^3 - 15 t^4 + 6 t^5` and its derivative in `t`, for `t` in
@@ -41,6 +50,11 @@ pub fn smoothstep(t: f64) -> (f64, f64) {
     (value, slope)
 }
 
+/// The smoothstep's second derivative in `t`, `60 t (1 - t) (1 - 2 t)` (0 outside `[0, 1]`).
+pub fn smoothstep_curvature(t: f64) -> f64 {
+    if (0.0..=1.0).contains(&t) { 60.0 * t * (1.0 - t) * (1.0 - 2.0 * t) } else { 0.0 }
+}
+
 /// The lift profile `64 t^3 (1 - t)^3` (1 at mid-swing) and its derivative in `t`.
 pub fn lift(t: f64) -> (f64, f64) {
     let t = t.clamp(0.0, 1.0);
@@ -48,8 +62,20 @@ pub fn lift(t: f64) -> (f64, f64) {
     (64.0 * u * u * u, 192.0 * u * u * (1.0 - 2.0 * t))
 }
 
+/// The lift profile's second derivative in `t`, `384 u ((1 - 2 t)^2 - u)` with
+/// `u = t (1 - t)` (0 outside `[0, 1]`).
+pub fn lift_curvature(t: f64) -> f64 {
+    if !(0.0..=1.0).contains(&t) {
+        return 0.0;
+    }
+    let u = t * (1.0 - t);
+    384.0 * u * ((1.0 - 2.0 * t).powi(2) - u)
+}
+
 /// The swing trajectory at `progress` from `start` (lift-off) to `end` (foothold), lifting
-/// `height` along `normal`, for a swing lasting `duration` seconds.
+/// `height` along `normal`, for a swing lasting `duration` seconds. The travel along the
+/// ground is done by `travel` of the swing (in (0, 1]); the rest is the lift profile's descent
+/// alone, straight down onto the foothold.
 pub fn swing_target(
     start: &Vector3<f64>,
     end: &Vector3<f64>,
@@ -57,11 +83,17 @@ pub fn swing_target(
     height: f64,
     progress: f64,
     duration: f64,
+    travel: f64,
 ) -> FootTarget {
-    let (s, ds) = smoothstep(progress);
+    let (s, ds) = smoothstep(progress / travel);
     let (b, db) = lift(progress);
-    let travel = end - start;
-    FootTarget { position: start + s * travel + height * b * normal, velocity: (ds * travel + height * db * normal) / duration }
+    let (dds, ddb) = (smoothstep_curvature(progress / travel), lift_curvature(progress));
+    let stride = end - start;
+    FootTarget {
+        position: start + s * stride + height * b * normal,
+        velocity: (ds / travel * stride + height * db * normal) / duration,
+        acceleration: (dds / (travel * travel) * stride + height * ddb * normal) / (duration * duration),
+    }
 }
 
 /// The horizontal inputs of the foothold rule, world frame.
@@ -110,4 +142,22 @@ pub fn virtual_force(
 /// foot's linear LOCAL_WORLD_ALIGNED Jacobian restricted to the leg's joints.
 pub fn swing_torques(jacobian: &Matrix3<f64>, force: &Vector3<f64>) -> Vector3<f64> {
     jacobian.transpose() * force
+}
+
+/// The joint torques that give the foot the acceleration `acceleration` through the leg's own
+/// inertia (a computed-torque feed-forward to eq. 17's spring-damper): `M_l qdd` with `qdd`
+/// the joint accelerations for which `J qdd + J' v = acceleration`, found by damped least
+/// squares (`damping`, m) so that they stay bounded as the leg straightens. The torso's own
+/// acceleration is neglected.
+pub fn inertial_torques(
+    jacobian: &Matrix3<f64>,
+    inertia: &Matrix3<f64>,
+    drift: &Vector3<f64>,
+    acceleration: &Vector3<f64>,
+    damping: f64,
+) -> Vector3<f64> {
+    let jt = jacobian.transpose();
+    let normal = jt * jacobian + Matrix3::identity() * (damping * damping);
+    let qdd = normal.cholesky().map_or(Vector3::zeros(), |c| c.solve(&(jt * (acceleration - drift))));
+    inertia * qdd
 }

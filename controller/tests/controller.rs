@@ -84,8 +84,9 @@ fn vmc_standing_compensates_its_fixed_mass() {
 fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = controller(kind);
-        // Slow enough that the forces asked stay inside the friction pyramids.
-        let trot = Command { forward_speed: 0.3, lateral_speed: -0.1, trot: true, ..Command::default() };
+        // Slow enough that the forces asked (k_x = k_y = 20 times the speed error) stay inside
+        // the friction pyramids.
+        let trot = Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..Command::default() };
         c.tick(&standing(0.0), &trot).unwrap();
         let out = *c.tick(&standing(0.1), &trot).unwrap();
         let d = &out.diagnostics;
@@ -93,7 +94,7 @@ fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
         assert_eq!(d.stance, [false, true, true, false]);
         assert!(d.forces[0] == Vector3::zeros() && d.forces[3] == Vector3::zeros(), "{kind:?}");
         // Both stance feet push; the rear one more, since the forward acceleration asked
-        // (k_x * 0.3 m/s) pitches the torso nose-up.
+        // (k_x * 0.15 m/s) pitches the torso nose-up.
         assert!(d.forces[1].z > 200.0 && d.forces[2].z > d.forces[1].z, "{kind:?} {:?} {:?}", d.forces, d.desired_wrench);
         // 40 % through the swing the target is up in the air and moving forward.
         assert!(d.foot_targets[0].position.z > 0.03 + 0.05 && d.foot_targets[0].velocity.x > 0.0, "{:?}", d.foot_targets[0]);
@@ -138,6 +139,73 @@ fn contact_flags_take_feet_out_of_the_qp() {
     assert_eq!(d.forces[2], Vector3::zeros());
     // The foot out of contact reaches for the ground below its hip.
     assert!((d.foot_targets[2].position - Vector3::new(-0.475, 0.26, 0.03)).norm() < 1e-3, "{:?}", d.foot_targets[2]);
+}
+
+#[test]
+fn a_foot_on_the_ground_after_mid_swing_has_touched_down_early_and_gets_ground_force() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let trot = Command { trot: true, ..Command::default() };
+    let mut s = standing(0.0);
+    s.contacts = Some([true; 4]);
+    c.tick(&s, &trot).unwrap();
+    // 20 % into FL and RR's swing, a contact is the lift-off's: the foot stays a swing foot.
+    s.time = 0.05;
+    assert_eq!(c.tick(&s, &trot).unwrap().diagnostics.stance, [false, true, true, false]);
+    // 80 % into it, FL is on the ground early: it joins the stance feet; RR is in the air.
+    s.time = 0.2;
+    s.contacts = Some([true, true, true, false]);
+    let d = c.tick(&s, &trot).unwrap().diagnostics;
+    assert!(matches!(d.phases[0], LegPhase::Swing { .. }));
+    assert_eq!(d.stance, [true, true, true, false]);
+    assert!(d.forces[0].z > 0.0 && d.forces[3] == Vector3::zeros(), "{:?}", d.forces);
+}
+
+#[test]
+fn a_foot_still_in_the_air_when_its_stance_is_due_reaches_down_for_the_ground() {
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let p = c.params().swing.clone();
+    let trot = Command { trot: true, ..Command::default() };
+    let mut s = standing(0.0);
+    s.contacts = Some([true; 4]);
+    c.tick(&s, &trot).unwrap();
+    s.time = 0.249;
+    let landing = c.tick(&s, &trot).unwrap().diagnostics.foot_targets[0];
+    // FL's stance began at 0.25 s; 20 ms later it has not touched down.
+    s.time = 0.27;
+    s.contacts = Some([false, true, true, true]);
+    let d = c.tick(&s, &trot).unwrap().diagnostics;
+    assert!(matches!(d.phases[0], LegPhase::Stance { .. }) && !d.stance[0]);
+    let target = d.foot_targets[0];
+    let late = 0.27 - 0.25;
+    assert!((target.position.xy() - landing.position.xy()).norm() < 1e-3, "{target:?} against {landing:?}");
+    assert!((landing.position.z - target.position.z - p.probe_speed * late).abs() < 2e-3, "{target:?} against {landing:?}");
+    assert!((target.velocity - Vector3::new(0.0, 0.0, -p.probe_speed)).norm() < 1e-12);
+}
+
+#[test]
+fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
+    let mut p = Params::default();
+    let torques = |p: Params| {
+        let mut c = Controller::new(vehicle(), p, ControllerKind::CentroidalSmc).unwrap();
+        c.tick(&standing(0.0), &Command::default()).unwrap().torques
+    };
+    let on = torques(p.clone());
+    p.stance.compensate_dynamics = false;
+    let off = torques(p);
+    // Standing still, the difference is the legs' gravity torques g(q).
+    let model = vehicle();
+    let mut data = spatial::Data::new(&model);
+    let mut q = vec![0.0; model.nq()];
+    spatial::neutral(&model, &mut q).unwrap();
+    q[2] = 0.687;
+    for k in 0..12 {
+        q[7 + k] = POSTURE[k % 3];
+    }
+    let gravity = spatial::generalized_gravity(&model, &mut data, &q).unwrap();
+    for k in 0..12 {
+        assert!((on[k] - off[k] - gravity[6 + k]).abs() < 1e-6, "joint {k}: {} against {}", on[k] - off[k], gravity[6 + k]);
+    }
+    assert!(gravity.rows(6, 12).amax() > 1.0);
 }
 
 #[test]

@@ -6,7 +6,9 @@ use centroidal::{ContactProblem, QpSettings};
 use controller::gait::{GaitMode, GaitScheduler, LegPhase};
 use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
 use controller::stance::{TorsoFrame, task_space_acceleration};
-use controller::swing::{FootholdInputs, foothold, lift, smoothstep, swing_target};
+use controller::swing::{
+    FootholdInputs, foothold, inertial_torques, lift, lift_curvature, smoothstep, smoothstep_curvature, swing_target,
+};
 use controller::{Command, GaitParams, SmcParams, SwingParams, Terrain, TorsoGains, VmcParams, vmc};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use spatial::Force;
@@ -169,11 +171,59 @@ fn the_swing_profile_starts_and_ends_at_rest() {
         assert!(((lift(t + h).0 - lift(t - h).0) / (2.0 * h) - lift(t).1).abs() < 1e-6);
     }
     let (start, end, up) = (Vector3::new(0.4, 0.26, 0.03), Vector3::new(0.6, 0.26, 0.03), Vector3::z());
-    let mid = swing_target(&start, &end, &up, 0.08, 0.5, 0.25);
+    let mid = swing_target(&start, &end, &up, 0.08, 0.5, 0.25, 1.0);
     assert!((mid.position - Vector3::new(0.5, 0.26, 0.11)).norm() < 1e-12);
     assert!((mid.velocity.x - 1.875 * 0.2 / 0.25).abs() < 1e-12, "peak speed {}", mid.velocity.x);
-    let last = swing_target(&start, &end, &up, 0.08, 1.0, 0.25);
+    let last = swing_target(&start, &end, &up, 0.08, 1.0, 0.25, 1.0);
     assert!((last.position - end).norm() < 1e-12 && last.velocity.norm() < 1e-12);
+}
+
+#[test]
+fn the_swing_target_s_velocity_and_acceleration_are_its_derivatives() {
+    let h = 1e-6;
+    for t in [0.05, 0.3, 0.5, 0.77, 0.9] {
+        let fd = (smoothstep(t + h).1 - smoothstep(t - h).1) / (2.0 * h);
+        assert!((fd - smoothstep_curvature(t)).abs() < 1e-5, "smoothstep'' at {t}");
+        let fd = (lift(t + h).1 - lift(t - h).1) / (2.0 * h);
+        assert!((fd - lift_curvature(t)).abs() < 1e-5, "lift'' at {t}");
+    }
+    let (start, end) = (Vector3::new(0.4, 0.26, 0.03), Vector3::new(0.6, 0.2, 0.05));
+    let up = Vector3::new(0.0, 0.1, 1.0).normalize();
+    let (duration, travel) = (0.25, 0.75);
+    let at = |progress: f64| swing_target(&start, &end, &up, 0.08, progress, duration, travel);
+    let dt = 1e-6;
+    for progress in [0.1, 0.4, 0.6, 0.74, 0.8, 0.95] {
+        let (before, now, after) = (at(progress - dt / duration), at(progress), at(progress + dt / duration));
+        assert!(((after.position - before.position) / (2.0 * dt) - now.velocity).norm() < 1e-5, "velocity at {progress}");
+        let acceleration = (after.velocity - before.velocity) / (2.0 * dt);
+        assert!((acceleration - now.acceleration).norm() < 1e-3, "acceleration at {progress}");
+    }
+    // The travel along the ground is done by `travel` of the swing; the rest is straight down.
+    let done = at(travel);
+    let along = |p: Vector3<f64>| p - p.dot(&up) * up;
+    assert!((along(done.position - start) - along(end - start)).norm() < 1e-12);
+    for progress in [0.8, 0.9, 0.99] {
+        let late = at(progress);
+        assert!((along(late.position - end)).norm() < 1e-12 && along(late.velocity).norm() < 1e-12, "{progress}: {late:?}");
+        assert!(late.velocity.dot(&up) < 0.0, "descending at {progress}");
+    }
+    assert!((at(1.0).position - end).norm() < 1e-12 && at(1.0).velocity.norm() < 1e-12);
+}
+
+#[test]
+fn the_inertial_feed_forward_is_the_leg_inertia_times_the_joint_accelerations_asked() {
+    let jacobian = Matrix3::new(0.0, -0.6, -0.3, 0.6, 0.0, 0.0, 0.08, 0.1, 0.25);
+    let inertia = Matrix3::new(1.2, 0.1, 0.05, 0.1, 0.9, 0.2, 0.05, 0.2, 0.3);
+    let (drift, wanted) = (Vector3::new(0.5, -0.2, 3.0), Vector3::new(10.0, 2.0, -30.0));
+    // Undamped, the joint accelerations reproduce the foot's acceleration exactly.
+    let tau = inertial_torques(&jacobian, &inertia, &drift, &wanted, 0.0);
+    let qdd = inertia.try_inverse().unwrap() * tau;
+    assert!((jacobian * qdd + drift - wanted).norm() < 1e-9, "{}", jacobian * qdd + drift);
+    // Damped, they are smaller, and bounded for a singular leg.
+    let damped = inertia.try_inverse().unwrap() * inertial_torques(&jacobian, &inertia, &drift, &wanted, 0.02);
+    assert!(damped.norm() < qdd.norm());
+    let straight = Matrix3::new(0.0, -0.6, -0.3, 0.6, 0.0, 0.0, 0.0, 0.0, 0.0);
+    assert!(inertial_torques(&straight, &inertia, &drift, &wanted, 0.02).iter().all(|x| x.is_finite()));
 }
 
 #[test]
@@ -209,7 +259,8 @@ fn level_frame(roll: f64, pitch: f64, velocity: Vector3<f64>, omega: Vector3<f64
 #[test]
 fn the_task_space_pd_pushes_back_on_every_error() {
     let gains = TorsoGains::default();
-    let command = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, ..Command::default() };
+    // Speeds small enough that the acceleration asked stays under `max_acceleration`.
+    let command = Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..Command::default() };
     let frame = level_frame(0.05, -0.04, Vector3::zeros(), Vector3::zeros(), 0.687);
     assert!((frame.roll - 0.05).abs() < 1e-12 && (frame.pitch + 0.04).abs() < 1e-12);
     let acc = task_space_acceleration(&gains, &frame, &command);
@@ -217,7 +268,12 @@ fn the_task_space_pd_pushes_back_on_every_error() {
     let local_lin = frame.axes.transpose() * acc.linear;
     assert!((local_ang.x + 1500.0 * 0.05).abs() < 1e-9 && (local_ang.y - 600.0 * 0.04).abs() < 1e-9);
     assert!((local_ang.z - 10.0 * 0.1).abs() < 1e-9, "eq. 13's first y row is the yaw-rate loop");
-    assert!((local_lin - Vector3::new(10.0 * 0.8, 10.0 * -0.2, 0.0)).norm() < 1e-9);
+    assert!((local_lin - Vector3::new(gains.forward * 0.1, gains.lateral * -0.05, 0.0)).norm() < 1e-9);
+    // A large speed error asks at most `max_acceleration` along the ground, in its direction.
+    let fast = Command { forward_speed: 0.8, lateral_speed: -0.2, ..Command::default() };
+    let local = frame.axes.transpose() * task_space_acceleration(&gains, &frame, &fast).linear;
+    assert!((local.xy().norm() - gains.max_acceleration).abs() < 1e-9, "{local}");
+    assert!((local.y / local.x - (gains.lateral * -0.2) / (gains.forward * 0.8)).abs() < 1e-9);
 }
 
 #[test]

@@ -167,6 +167,50 @@ impl Plant {
         Ok(&self.report)
     }
 
+    /// Adds an event while the plant runs, as if the scenario had listed it: a load drop, a
+    /// load removal or a push, at `event`'s time (the current time or later). A drop needs no
+    /// load on the robot and a removal needs one, counting the load events still to come; a
+    /// load event must not come before one already scheduled.
+    pub fn schedule(&mut self, event: Event) -> Result<()> {
+        let now = self.time();
+        event.validate_values(&|name| format!("event.{name}"))?;
+        if event.time() < now - 0.5 * self.dt {
+            return Err(invalid("event.time", format!("{} s is in the past (now {now} s)", event.time())));
+        }
+        let load_event = match event {
+            Event::Push(push) => {
+                if self.actuated != 6 {
+                    return Err(invalid("event", "a push needs a floating base"));
+                }
+                self.pushes.push(push);
+                return Ok(());
+            }
+            Event::LoadDrop(drop) => LoadEvent::Drop(drop),
+            Event::LoadRemoval(removal) => LoadEvent::Removal(removal),
+        };
+        if self.loads.is_none() {
+            let face = TopFace::of(self.robot.model())
+                .ok_or_else(|| invalid("event", "the load needs a floating base whose body has a collision box (its top face)"))?;
+            self.loads = Some(LoadSchedule { face, events: Vec::new(), next: 0 });
+        }
+        let loads = self.loads.as_mut().expect("just set");
+        let pending = &loads.events[loads.next..];
+        if let Some(last) = pending.last().filter(|last| last.time() > event.time()) {
+            return Err(invalid("event.time", format!("comes before a load event already scheduled at {} s", last.time())));
+        }
+        let mut load_on = self.payload.as_ref().is_some_and(|p| !p.state().lifting);
+        for e in pending {
+            load_on = matches!(e, LoadEvent::Drop(_));
+        }
+        match load_event {
+            LoadEvent::Drop(_) if load_on => return Err(invalid("event", "a load is already on the robot: remove it first")),
+            LoadEvent::Removal(_) if !load_on => return Err(invalid("event", "there is no load on the robot to remove")),
+            _ => {}
+        }
+        loads.events.push(load_event);
+        Ok(())
+    }
+
     /// Checks and clamps the command into the report.
     fn command(&mut self, torque: &[f64]) -> Result<()> {
         let n = self.report.torque.len();

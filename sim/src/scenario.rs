@@ -322,6 +322,40 @@ impl Event {
             Event::Push(e) => e.time,
         }
     }
+
+    /// Checks the event's own values (not the load's life), naming a field through `field`.
+    pub(crate) fn validate_values(&self, field: &dyn Fn(&str) -> String) -> Result<()> {
+        let t = self.time();
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(invalid(field("time"), format!("{t} s must be finite and non-negative")));
+        }
+        match self {
+            Event::LoadDrop(d) => {
+                positive(&field("mass"), &[d.mass])?;
+                positive(&field("size"), &d.size)?;
+                if !(d.drop_height.is_finite() && d.drop_height >= 0.0) {
+                    return Err(invalid(field("drop_height"), "must be finite and non-negative"));
+                }
+                if !(d.offset.iter().all(|x| x.is_finite()) && d.yaw.is_finite()) {
+                    return Err(invalid(field("offset"), "offset and yaw must be finite"));
+                }
+                if !d.velocity.iter().flatten().all(|x| x.is_finite()) {
+                    return Err(invalid(field("velocity"), "must be finite"));
+                }
+            }
+            Event::LoadRemoval(r) => {
+                positive(&field("lift_speed"), &[r.lift_speed])?;
+                positive(&field("lift_duration"), &[r.lift_duration])?;
+            }
+            Event::Push(p) => {
+                positive(&field("duration"), &[p.duration])?;
+                if !p.force.iter().chain(&p.point).all(|x| x.is_finite()) {
+                    return Err(invalid(field("force"), "force and point must be finite"));
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Push {
@@ -430,42 +464,17 @@ impl Scenario {
         let mut load_on = false;
         for (k, event) in self.events_in_order() {
             let field = |name: &str| format!("events[{k}].{name}");
-            let t = event.time();
-            if !(t.is_finite() && t >= 0.0) {
-                return Err(invalid(field("time"), format!("{t} s must be finite and non-negative")));
-            }
+            event.validate_values(&field)?;
             match event {
-                Event::LoadDrop(d) => {
-                    positive(&field("mass"), &[d.mass])?;
-                    positive(&field("size"), &d.size)?;
-                    if !(d.drop_height.is_finite() && d.drop_height >= 0.0) {
-                        return Err(invalid(field("drop_height"), "must be finite and non-negative"));
-                    }
-                    if !(d.offset.iter().all(|x| x.is_finite()) && d.yaw.is_finite()) {
-                        return Err(invalid(field("offset"), "offset and yaw must be finite"));
-                    }
-                    if !d.velocity.iter().flatten().all(|x| x.is_finite()) {
-                        return Err(invalid(field("velocity"), "must be finite"));
-                    }
-                    if load_on {
-                        return Err(invalid(field("time"), "a load is already on the robot: remove it first"));
-                    }
-                    load_on = true;
+                Event::LoadDrop(_) if load_on => {
+                    return Err(invalid(field("time"), "a load is already on the robot: remove it first"));
                 }
-                Event::LoadRemoval(r) => {
-                    positive(&field("lift_speed"), &[r.lift_speed])?;
-                    positive(&field("lift_duration"), &[r.lift_duration])?;
-                    if !load_on {
-                        return Err(invalid(field("time"), "no load has been dropped before this removal"));
-                    }
-                    load_on = false;
+                Event::LoadRemoval(_) if !load_on => {
+                    return Err(invalid(field("time"), "no load has been dropped before this removal"));
                 }
-                Event::Push(p) => {
-                    positive(&field("duration"), &[p.duration])?;
-                    if !p.force.iter().chain(&p.point).all(|x| x.is_finite()) {
-                        return Err(invalid(field("force"), "force and point must be finite"));
-                    }
-                }
+                Event::LoadDrop(_) => load_on = true,
+                Event::LoadRemoval(_) => load_on = false,
+                Event::Push(_) => {}
             }
         }
         Ok(())

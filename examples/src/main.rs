@@ -1,0 +1,243 @@
+//! `trot`: the paper reproduction's command line. `trot` alone is `trot paper --out out`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use trot::metrics::Summary;
+use trot::run::Ending;
+use trot::spec::{self, Ground, Kind, Load, Push, RunSpec, SmcOverrides};
+
+/// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
+/// dynamics with adaptive sliding-mode height control, CD+SMC) against virtual model control
+/// (VMC), on the `sim` plant.
+///
+/// With no command, `trot` runs `trot paper --out out`: the whole of the paper's section 6, its
+/// figures and report.md.
+#[derive(Parser, Debug)]
+#[command(name = "trot", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// One run: writes trace.csv, summary.json and height, mass and speed plots into --out.
+    ///
+    /// The defaults are the paper's flat-ground experiment (section 6.3): CD+SMC at 0.8 m/s
+    /// forward and -0.2 m/s lateral, 0.687 m high, a 60 kg load from 5 s to 8 s, 12 s. The
+    /// errors in summary.json are measured from t = 1 s on, leaving out the start-up transient;
+    /// the settle times count from each landing and lift-off. Exit status: 0 for a run that
+    /// completed or fell (summary.json says which), 2 for bad input, 1 for an output that cannot
+    /// be written, 3 for a run that diverged (what it had is written).
+    Run(RunArgs),
+    /// The paper's section 6: the parameter sweeps (figures 5-8), the flat-ground load drop
+    /// (figures 10-11) and the slope climb (figure 13), with report.md.
+    Paper(PaperArgs),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum ControllerArg {
+    /// Centroidal dynamics with adaptive sliding-mode height control and mass identification
+    /// (the paper's method).
+    CdSmc,
+    /// Virtual model control with a fixed nominal mass (the paper's baseline).
+    Vmc,
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// The controller.
+    #[arg(long, value_enum, default_value = "cd-smc")]
+    controller: ControllerArg,
+    /// The ground: `flat`, or `slope:DEG`, a slope rising at DEG degrees (negative: falling; at
+    /// most 30 either way) that starts 2 m ahead of the torso's start, after a flat run-up.
+    #[arg(long, default_value = "flat", value_parser = spec::parse_ground, value_name = "flat|slope:DEG")]
+    terrain: Ground,
+    /// Forward speed command in the heading frame, along the ground (m/s, -2 to 2).
+    #[arg(long, default_value_t = 0.8, allow_negative_numbers = true)]
+    vx: f64,
+    /// Lateral speed command (m/s, positive to the left, -1 to 1).
+    #[arg(long, default_value_t = -0.2, allow_negative_numbers = true)]
+    vy: f64,
+    /// Desired torso height above the ground, along its normal (m, 0.45 to 0.72).
+    #[arg(long, default_value_t = spec::PAPER_HEIGHT, allow_negative_numbers = true)]
+    height: f64,
+    /// A load of KG kilograms (0 to 300) that lands on the torso at T0 s and is lifted off at T1 s;
+    /// a T1 past the end of the run means it stays. Repeatable; loads may not overlap. Default:
+    /// 60@5-8 (when the run lasts past 5 s). `--no-load` runs without.
+    #[arg(long = "load", value_name = "KG@T0-T1", value_parser = spec::parse_load, allow_hyphen_values = true)]
+    loads: Vec<Load>,
+    /// No load at all (instead of the default 60 kg from 5 s to 8 s).
+    #[arg(long, conflicts_with = "loads")]
+    no_load: bool,
+    /// A lateral push of NEWTONS (world y: positive to the vehicle's left at the start, at most
+    /// 3000 either way) on the torso's centre from T0 s to T1 s. Repeatable.
+    #[arg(long = "push", value_name = "NEWTONS@T0-T1", value_parser = spec::parse_push, allow_hyphen_values = true)]
+    pushes: Vec<Push>,
+    /// Sliding-surface slope lambda of eq. 36 (1/s, positive). Default: the controller's
+    /// Params::default() (the paper's 30).
+    #[arg(long, allow_negative_numbers = true)]
+    lambda: Option<f64>,
+    /// Switching gain eta of eq. 38 (N s/m, positive). Default: the controller's (the paper's
+    /// 1500).
+    #[arg(long, allow_negative_numbers = true)]
+    eta: Option<f64>,
+    /// Disturbance bound D (N, positive); the boundary layer is D / eta. Default: the
+    /// controller's (the paper's 30).
+    #[arg(long, allow_negative_numbers = true)]
+    d: Option<f64>,
+    /// Adaptation gain gamma_1 of eq. 39 (0 or more; 0 freezes the mass estimate). Default: the
+    /// controller's (the paper's 150).
+    #[arg(long, allow_negative_numbers = true)]
+    gamma1: Option<f64>,
+    /// Simulated time (s, more than 0, at most 600).
+    #[arg(long, default_value_t = 12.0, allow_negative_numbers = true)]
+    duration: f64,
+    /// Seed of the sensor noise (with --noise); the same seed gives the same run.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Sensor noise scale (0 to 10): 0 is a perfect state estimate; 1 adds 1 mm and 1 mrad on the
+    /// base pose, 5 mm/s and 5 mrad/s on its twist, 0.5 mrad and 5 mrad/s on the joints.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    noise: f64,
+    /// Stop the run as diverged when the kinetic energy exceeds that of the whole vehicle and
+    /// load moving at this speed (m/s, more than 0, at most 1000).
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    divergence_speed: f64,
+    /// Write one trace row every N control periods (1 ms each).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    trace_every: u64,
+    /// Skip the PNG plots.
+    #[arg(long)]
+    no_plots: bool,
+    /// The output folder (created if missing).
+    #[arg(long, default_value = "out/run")]
+    out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+struct PaperArgs {
+    /// The output folder (created if missing).
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Threads (default: every core).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=256))]
+    threads: Option<u64>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+impl RunArgs {
+    fn spec(&self) -> RunSpec {
+        let defaults = RunSpec::default();
+        let loads = if self.no_load {
+            Vec::new()
+        } else if self.loads.is_empty() {
+            // The default load only when the run is long enough for it to land.
+            defaults.loads.iter().copied().filter(|l| l.t0 < self.duration).collect()
+        } else {
+            self.loads.clone()
+        };
+        RunSpec {
+            name: "run".into(),
+            controller: match self.controller {
+                ControllerArg::CdSmc => Kind::CdSmc,
+                ControllerArg::Vmc => Kind::Vmc,
+            },
+            ground: self.terrain,
+            vx: self.vx,
+            vy: self.vy,
+            height: self.height,
+            loads,
+            pushes: self.pushes.clone(),
+            smc: SmcOverrides { lambda: self.lambda, eta: self.eta, d: self.d, gamma1: self.gamma1 },
+            duration: self.duration,
+            seed: self.seed,
+            noise: self.noise,
+            divergence_speed: self.divergence_speed,
+            ..defaults
+        }
+    }
+}
+
+fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
+    let spec = args.spec();
+    spec.validate().map_err(|e| (format!("error: {e}"), 2))?;
+    trot::output::prepare_dir(&args.out).map_err(|e| (format!("error: {e}"), 1))?;
+    let bar = trot::paper::progress_bar((spec.duration * 1e3) as u64);
+    let mut reported = 0u64;
+    let result = trot::run::run(&spec, |t| {
+        let ms = (t * 1e3) as u64;
+        bar.inc(ms.saturating_sub(reported));
+        reported = ms;
+    })
+    .map_err(|e| (format!("error: {e}"), 2))?;
+    bar.finish_and_clear();
+    let summary = Summary::of(&result);
+    trot::output::write_run(&args.out, &result.trace, &summary, args.trace_every as usize).map_err(|e| (format!("error: {e}"), 1))?;
+    if !args.no_plots && result.trace.len() > 1 {
+        trot::figures::run_figures(&result, &args.out).map_err(|e| (format!("error: the plots: {e}"), 1))?;
+    }
+    let code = match &result.ending {
+        Ending::Completed => ExitCode::SUCCESS,
+        Ending::Fell { time, reason } => {
+            eprintln!("the vehicle fell at t = {time:.3} s: {reason}; the run stopped there");
+            ExitCode::SUCCESS
+        }
+        Ending::Diverged { time, reason } => {
+            eprintln!("error: the run diverged at t = {time:.3} s: {reason}; wrote what it had up to then");
+            ExitCode::from(3)
+        }
+    };
+    let e = |x: Option<f64>, scale: f64| x.map_or("-".into(), |x| format!("{:.1}", x * scale));
+    eprintln!(
+        "{} {:.1} s simulated: height RMS error {} mm, mean |vx error| {} mm/s, |vy error| {} mm/s, mass estimate {:.0} kg (true {:.0}); \
+         realtime x{:.1}, tick {:.1} us; wrote {}",
+        spec.controller.label(),
+        summary.duration_s,
+        e(summary.height_rms_err_m, 1e3),
+        e(summary.vx_mean_abs_err, 1e3),
+        e(summary.vy_mean_abs_err, 1e3),
+        summary.mass_est_final_kg,
+        summary.mass_true_final_kg,
+        summary.realtime_factor,
+        summary.controller_tick_us_median,
+        args.out.display()
+    );
+    Ok(code)
+}
+
+fn paper_command(args: &PaperArgs) -> Result<ExitCode, (String, u8)> {
+    let threads = args.threads.map_or_else(|| std::thread::available_parallelism().map_or(1, usize::from), |t| t as usize);
+    let outcome = trot::paper::paper(&args.out, threads, args.quiet).map_err(|e| (format!("error: {e}"), 1))?;
+    for c in &outcome.claims {
+        eprintln!("{}", c.line());
+    }
+    eprintln!(
+        "section 6 in {:.1} s ({:.1} s of runs on {} threads); wrote {}",
+        outcome.total_s,
+        outcome.runs_s,
+        outcome.threads,
+        args.out.join("report.md").display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Some(Command::Run(args)) => run_command(args),
+        Some(Command::Paper(args)) => paper_command(args),
+        None => paper_command(&PaperArgs { out: PathBuf::from("out"), threads: None, quiet: false }),
+    };
+    match result {
+        Ok(code) => code,
+        Err((message, code)) => {
+            eprintln!("{message}");
+            ExitCode::from(code)
+        }
+    }
+}

@@ -1,0 +1,157 @@
+//! Bad input to `trot run` and `trot paper`: each case is refused before anything runs, with a
+//! message that names the culprit, and nothing is written.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+fn trot(args: &[&str]) -> (Output, Duration) {
+    let start = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_trot")).args(args).output().expect("the trot binary runs");
+    (out, start.elapsed())
+}
+
+/// A folder under the test's temporary directory that does not exist yet.
+fn fresh_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("trot-bad-input-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// `trot run ARGS --out DIR` fails, names every one of `culprits` on stderr, and creates no
+/// output.
+fn refused(name: &str, args: &[&str], culprits: &[&str]) {
+    let dir = fresh_dir(name);
+    let mut all = vec!["run"];
+    all.extend_from_slice(args);
+    let out_arg = dir.to_str().unwrap().to_string();
+    all.extend(["--out", &out_arg]);
+    let (out, took) = trot(&all);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{name}: {args:?} was accepted; stderr: {stderr}");
+    for c in culprits {
+        assert!(stderr.contains(c), "{name}: the message does not name '{c}': {stderr}");
+    }
+    assert!(!dir.exists(), "{name}: the output folder was created, so something ran");
+    assert!(took < Duration::from_secs(5), "{name}: took {took:?}, as if it ran");
+}
+
+#[test]
+fn a_negative_mass_is_refused() {
+    refused("negative-mass", &["--load", "-60@5-8"], &["--load -60@5-8", "mass"]);
+}
+
+#[test]
+fn a_load_heavier_than_300_kg_is_refused() {
+    refused("heavy", &["--load", "400@5-8"], &["--load 400@5-8", "300"]);
+}
+
+#[test]
+fn a_load_that_leaves_before_it_lands_is_refused() {
+    refused("backwards", &["--load", "60@8-5"], &["--load 60@8-5", "T0 < T1"]);
+}
+
+#[test]
+fn a_load_that_lands_after_the_run_is_refused() {
+    refused("late", &["--load", "60@20-25"], &["--load 60@20-25", "end of the run"]);
+}
+
+#[test]
+fn overlapping_loads_are_refused_naming_both() {
+    refused("overlap", &["--load", "60@5-8", "--load", "30@7-9"], &["--load 60@5-8", "--load 30@7-9", "overlap"]);
+}
+
+#[test]
+fn a_malformed_load_is_refused() {
+    refused("malformed", &["--load", "sixty"], &["--load", "KG@T0-T1"]);
+}
+
+#[test]
+fn a_slope_of_90_degrees_is_refused() {
+    refused("slope90", &["--terrain", "slope:90"], &["--terrain", "90", "30 degrees"]);
+}
+
+#[test]
+fn an_unknown_terrain_is_refused() {
+    refused("hill", &["--terrain", "hill"], &["--terrain", "hill", "slope:DEG"]);
+}
+
+#[test]
+fn a_zero_duration_is_refused() {
+    refused("zero-duration", &["--duration", "0"], &["--duration 0"]);
+}
+
+#[test]
+fn a_negative_duration_is_refused() {
+    refused("negative-duration", &["--duration", "-3"], &["--duration -3"]);
+}
+
+#[test]
+fn speeds_and_heights_out_of_range_are_refused() {
+    refused("vx", &["--vx", "5"], &["--vx 5", "m/s"]);
+    refused("vy", &["--vy", "-3"], &["--vy -3", "m/s"]);
+    refused("height", &["--height", "1.2"], &["--height 1.2", "0.45"]);
+}
+
+#[test]
+fn sliding_mode_parameters_out_of_range_are_refused() {
+    refused("lambda", &["--lambda", "-1"], &["--lambda -1", "positive"]);
+    refused("eta", &["--eta", "0"], &["--eta 0", "positive"]);
+    refused("d", &["--d", "NaN"], &["--d NaN"]);
+    refused("gamma1", &["--gamma1", "-5"], &["--gamma1 -5"]);
+}
+
+#[test]
+fn a_push_out_of_range_is_refused() {
+    refused("push", &["--push", "5000@1-2"], &["--push 5000@1-2", "3000"]);
+    refused("push-window", &["--push", "200@3-2"], &["--push 200@3-2", "T0 < T1"]);
+}
+
+#[test]
+fn an_unknown_controller_is_refused() {
+    refused("controller", &["--controller", "pid"], &["--controller", "pid", "cd-smc", "vmc"]);
+}
+
+#[test]
+fn an_output_folder_that_cannot_be_written_is_named() {
+    // A folder below a regular file cannot be created, even by root.
+    let file = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("trot-not-a-folder-{}", std::process::id()));
+    std::fs::write(&file, "a file").unwrap();
+    let out = file.join("out");
+    for args in [vec!["run", "--duration", "1"], vec!["paper"]] {
+        let mut args = args.clone();
+        args.extend(["--out", out.to_str().unwrap()]);
+        let (result, took) = trot(&args);
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(!result.status.success(), "{args:?}: {stderr}");
+        assert!(stderr.contains(out.to_str().unwrap()) && stderr.contains("cannot write"), "{args:?}: {stderr}");
+        assert!(took < Duration::from_secs(5), "{args:?} took {took:?}");
+    }
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn help_explains_every_flag() {
+    let (out, _) = trot(&["run", "--help"]);
+    let help = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    for flag in [
+        "--controller",
+        "--terrain",
+        "--vx",
+        "--vy",
+        "--height",
+        "--load",
+        "--push",
+        "--lambda",
+        "--eta",
+        "--d",
+        "--gamma1",
+        "--duration",
+        "--seed",
+        "--out",
+    ] {
+        assert!(help.contains(flag), "--help does not mention {flag}:\n{help}");
+    }
+    assert!(help.contains("KG@T0-T1") && help.contains("slope:DEG") && help.contains("m/s"), "{help}");
+}

@@ -1,0 +1,85 @@
+//! The benchmark states shared with the Pinocchio harness (bench/pinocchio/harness.cpp).
+//!
+//! `target/bench/states/<robot>.txt`: a first line `<urdf path> <nq> <nv> <count>` (the path
+//! relative to the repository root), then one line per state holding q, v, a and tau, separated
+//! by spaces. q comes from `spatial::random_configuration` and v, a, tau are uniform in [-1, 1],
+//! all from a fixed seed, so the file is the same on every run and every machine.
+
+#![allow(dead_code)] // each of the bench and the example uses half of it
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use rand::{Rng, SeedableRng};
+
+/// The robots (free-flyer root) and their URDFs, relative to the repository root.
+pub const ROBOTS: [(&str, &str); 5] = [
+    ("solo12", "oracle-tests/urdf/solo12.urdf"),
+    ("hyq", "oracle-tests/urdf/hyq.urdf"),
+    ("anymal_c", "oracle-tests/urdf/anymal_c.urdf"),
+    ("talos", "oracle-tests/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"),
+    ("vehicle", "models/vehicle.urdf"),
+];
+pub const COUNT: usize = 100;
+const SEED: u64 = 20_260_101;
+
+/// One state, each vector of its own length (nq, nv, nv, nv).
+pub struct State {
+    pub q: Vec<f64>,
+    pub v: Vec<f64>,
+    pub a: Vec<f64>,
+    pub tau: Vec<f64>,
+}
+
+pub fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+pub fn states_path(robot: &str) -> PathBuf {
+    repo_root().join("target/bench/states").join(format!("{robot}.txt"))
+}
+
+/// Draws the states of one robot and writes its file.
+pub fn write(robot_index: usize) -> Result<PathBuf, Box<dyn std::error::Error>> {
+    let (robot, urdf) = ROBOTS[robot_index];
+    let model = spatial::urdf::from_path(repo_root().join(urdf), spatial::urdf::Root::FreeFlyer)?;
+    let (nq, nv) = (model.nq(), model.nv());
+    let mut rng = rand::rngs::SmallRng::seed_from_u64(SEED + robot_index as u64);
+    let mut text = format!("{urdf} {nq} {nv} {COUNT}\n");
+    let mut q = vec![0.0; nq];
+    for _ in 0..COUNT {
+        spatial::random_configuration(&model, &mut rng, &mut q)?;
+        let rest = (0..3 * nv).map(|_| rng.random_range(-1.0..=1.0));
+        let line: Vec<String> = q.iter().copied().chain(rest).map(|x| x.to_string()).collect();
+        writeln!(text, "{}", line.join(" "))?;
+    }
+    let path = states_path(robot);
+    std::fs::create_dir_all(path.parent().unwrap())?;
+    std::fs::write(&path, text)?;
+    Ok(path)
+}
+
+/// Reads one robot's file: the URDF path (relative to the repository root) and the states.
+pub fn read(robot: &str) -> Result<(String, Vec<State>), Box<dyn std::error::Error>> {
+    let path = states_path(robot);
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e} (run scripts/bench-compare, or `cargo bench -p spatial --bench write_states`)", path.display()))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().ok_or("empty states file")?.split_whitespace().collect();
+    let [urdf, nq, nv, count] = header[..] else { return Err(format!("bad header in {}", path.display()).into()) };
+    let (nq, nv, count): (usize, usize, usize) = (nq.parse()?, nv.parse()?, count.parse()?);
+    let mut states = Vec::with_capacity(count);
+    for line in lines.take(count) {
+        let x = line.split_whitespace().map(str::parse).collect::<Result<Vec<f64>, _>>()?;
+        if x.len() != nq + 3 * nv {
+            return Err(format!("a state line of {} has {} numbers, not {}", path.display(), x.len(), nq + 3 * nv).into());
+        }
+        let (q, rest) = x.split_at(nq);
+        let (v, rest) = rest.split_at(nv);
+        let (a, tau) = rest.split_at(nv);
+        states.push(State { q: q.to_vec(), v: v.to_vec(), a: a.to_vec(), tau: tau.to_vec() });
+    }
+    if states.len() != count {
+        return Err(format!("{} has {} states, not {count}", path.display(), states.len()).into());
+    }
+    Ok((urdf.to_string(), states))
+}

@@ -1,0 +1,17 @@
+//! Writes the benchmark states, `target/bench/states/<robot>.txt`, that the criterion benchmarks
+//! (`algorithms.rs`) and the Pinocchio harness (`bench/pinocchio/harness.cpp`) both read.
+//! scripts/bench-compare runs it first:
+//!
+//! ```text
+//! cargo bench -p spatial --bench write_states
+//! ```
+
+mod states;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    for (i, (robot, _)) in states::ROBOTS.iter().enumerate() {
+        states::write(i)?;
+        println!("{robot}: {} states in target/bench/states/{robot}.txt", states::COUNT);
+    }
+    Ok(())
+}
