@@ -1,0 +1,176 @@
+//! The demo's simulation natively, driven as the page drives it (the browser tests run the
+//! same code compiled to WebAssembly).
+
+use controller::ControllerKind;
+use trot_wasm::demo::{Demo, LOAD_DROP_HEIGHT, SAMPLE_WIDTH, TerrainChoice, parse_kind};
+use trot_wasm::dynamics::Dynamics;
+
+fn demo() -> Demo {
+    Demo::new(TerrainChoice::Flat).unwrap()
+}
+
+#[test]
+fn it_trots_and_carries_a_dropped_load_with_the_estimate_rising_toward_the_true_mass() {
+    let mut d = demo();
+    d.advance(1.5).unwrap();
+    let s = d.state();
+    assert!(s.trotting && !s.fallen, "{s:?}");
+    assert!(s.x > 0.2 && s.vx_command > 0.5, "{s:?}");
+    let before = s.mass_estimate;
+    d.drop_load(60.0).unwrap();
+    d.advance(0.001).unwrap();
+    let s = d.state();
+    assert!(s.load_present && s.load_carried && s.mass_true == 270.0, "{s:?}");
+    d.advance(1.0).unwrap();
+    let s = d.state();
+    assert!(!s.fallen && s.load_on, "{s:?}");
+    assert!(s.mass_estimate > before + 30.0, "the estimate rose from {before} to {}", s.mass_estimate);
+    assert!((s.mass_estimate - s.mass_true).abs() / s.mass_true < 0.1, "{s:?}");
+    d.remove_load().unwrap();
+    d.advance(0.001).unwrap();
+    assert!(!d.state().load_carried && d.state().mass_true == 210.0);
+    d.advance(0.6).unwrap();
+    assert!(!d.state().load_present && !d.state().fallen);
+}
+
+#[test]
+fn a_controller_switch_waits_for_the_next_trot_cycle_and_keeps_the_gait_in_step() {
+    let mut d = demo();
+    // Standing (before the trot starts), the switch is immediate.
+    d.set_controller(ControllerKind::Vmc);
+    d.advance(0.001).unwrap();
+    assert_eq!((d.state().controller, d.state().pending), (ControllerKind::Vmc, None));
+    d.advance(1.1).unwrap();
+    d.set_controller(ControllerKind::CentroidalSmc);
+    assert_eq!(d.state().pending, Some(ControllerKind::CentroidalSmc));
+    let mut switched_at = None;
+    let mut patterns = Vec::new();
+    for _ in 0..600 {
+        d.advance(0.001).unwrap();
+        let s = d.state();
+        if switched_at.is_none() && s.controller == ControllerKind::CentroidalSmc {
+            switched_at = Some(s.t);
+        }
+        patterns.push(s.contacts);
+    }
+    let t = switched_at.expect("the switch happened within a gait period");
+    // A cycle starts every 0.5 s from the trot's start at 0.3 s.
+    let cycle = (t - 0.001 - 0.3) / 0.5;
+    assert!((cycle - cycle.round()).abs() < 0.01, "switched at {t} s, {cycle} cycles after the trot started");
+    assert!(!d.state().fallen);
+    // The diagonal pairs still alternate after the switch.
+    assert!(patterns.contains(&[true, false, false, true]) && patterns.contains(&[false, true, true, false]));
+}
+
+#[test]
+fn new_sliding_mode_parameters_keep_the_estimate() {
+    let mut d = demo();
+    d.advance(0.9).unwrap();
+    let estimate = d.state().mass_estimate;
+    d.set_smc(60.0, 1500.0, 30.0, 150.0).unwrap();
+    assert_eq!(d.smc_params().lambda, 60.0);
+    d.advance(0.5).unwrap();
+    let s = d.state();
+    assert_eq!(s.pending, None);
+    assert!((s.mass_estimate - estimate).abs() < 20.0, "{estimate} then {}", s.mass_estimate);
+    d.reset(TerrainChoice::Flat).unwrap();
+    assert_eq!(d.smc_params().lambda, 60.0, "a reset keeps the parameters");
+    assert_eq!(d.state().mass_estimate, 150.0, "and restarts the estimate");
+}
+
+#[test]
+fn out_of_range_input_is_refused_with_a_message() {
+    let mut d = demo();
+    let messages = [
+        d.set_command(2.0, 0.0).unwrap_err(),
+        d.set_command(0.0, f64::NAN).unwrap_err(),
+        d.drop_load(0.5).unwrap_err(),
+        d.drop_load(1e4).unwrap_err(),
+        d.drop_load_from(60.0, -0.1).unwrap_err(),
+        d.remove_load().unwrap_err(),
+        d.set_smc(0.0, 1500.0, 30.0, 150.0).unwrap_err(),
+        d.set_smc(30.0, 1500.0, f64::INFINITY, 150.0).unwrap_err(),
+        d.advance(-1.0).unwrap_err(),
+        parse_kind("pid").unwrap_err(),
+        TerrainChoice::parse("ice").unwrap_err(),
+    ];
+    let expected = [
+        "forward speed 2 m/s is outside [-1.5, 1.5]",
+        "lateral speed NaN m/s is outside [-0.5, 0.5]",
+        "load mass 0.5 kg is outside [1, 300]",
+        "load mass 10000 kg is outside [1, 300]",
+        "drop height -0.1 m is outside [0, 1]",
+        "scenario field `event`: there is no load on the robot to remove",
+        "sliding-mode parameter lambda = 0 is outside (0, 1000]",
+        "sliding-mode parameter D = inf is outside (0, 10000]",
+        "cannot advance by -1 s: give a time in [0, 600] s",
+        "unknown controller 'pid': use \"cd-smc\" or \"vmc\"",
+        "unknown terrain 'ice': use \"flat\" or \"slope\"",
+    ];
+    assert_eq!(messages, expected.map(String::from));
+    d.drop_load(30.0).unwrap();
+    assert!(d.drop_load(30.0).unwrap_err().contains("already on the robot"));
+    d.advance(0.05).unwrap();
+    assert!(d.fault().is_none());
+}
+
+#[test]
+fn the_transforms_are_the_links_world_placements_column_major_then_the_load() {
+    let mut d = demo();
+    d.advance(0.02).unwrap();
+    let names = d.link_names();
+    assert_eq!(names.len(), 1 + 4 * 4, "{names:?}");
+    let mut m = Vec::new();
+    d.transforms(&mut m);
+    assert_eq!(m.len(), 16 * (names.len() + 1));
+    assert!(m[16 * names.len()..].iter().all(|&x| x == 0.0), "no load yet");
+    let mut dynamics = Dynamics::from_model(d.plant().model().clone());
+    let frames = dynamics.frame_names();
+    let placements = dynamics.frame_placements(d.plant().q()).unwrap();
+    for (k, name) in names.iter().enumerate() {
+        let f = frames.iter().position(|n| n == name).unwrap();
+        for (i, j) in (0..4).flat_map(|i| (0..4).map(move |j| (i, j))) {
+            // Column-major out, row-major from the dynamics library.
+            let (ours, theirs) = (m[16 * k + 4 * j + i] as f64, placements[16 * f + 4 * i + j]);
+            assert!((ours - theirs).abs() < 1e-6, "{name} ({i}, {j}): {ours} vs {theirs}");
+        }
+    }
+    let torso_z = m[14] as f64;
+    assert!((torso_z - 0.687).abs() < 0.01, "the torso stands at {torso_z}");
+    d.drop_load(60.0).unwrap();
+    d.advance(0.002).unwrap();
+    d.transforms(&mut m);
+    let load = &m[16 * names.len()..];
+    assert_eq!(load[15], 1.0);
+    let appears = torso_z + 0.125 + LOAD_DROP_HEIGHT + 0.1;
+    assert!((load[14] as f64 - appears).abs() < 0.01, "the load appears above the torso: z = {} for {appears}", load[14]);
+}
+
+#[test]
+fn the_scene_lists_every_visual_shape_on_its_link_and_the_terrain() {
+    let mut d = demo();
+    let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
+    let shapes = scene["shapes"].as_array().unwrap();
+    assert_eq!(shapes.len(), 17, "torso, and hip, thigh, shank, foot of four legs");
+    assert_eq!(shapes[0]["shape"]["type"], "box");
+    assert_eq!(shapes.iter().filter(|s| s["shape"]["type"] == "sphere").count(), 4);
+    assert!(shapes.iter().all(|s| s["placement"].as_array().unwrap().len() == 16));
+    assert_eq!(scene["terrain"]["type"], "flat");
+    assert_eq!(scene["sampleWidth"], SAMPLE_WIDTH);
+    d.reset(TerrainChoice::Slope).unwrap();
+    let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
+    assert_eq!(scene["terrain"]["type"], "slope");
+    assert_eq!(scene["terrain"]["angle"], 0.1);
+}
+
+#[test]
+fn plot_samples_come_every_10_ms_and_are_taken_once() {
+    let mut d = demo();
+    d.advance(0.1).unwrap();
+    let s = d.take_samples();
+    assert_eq!(s.len() % SAMPLE_WIDTH, 0);
+    let times: Vec<f64> = s.chunks(SAMPLE_WIDTH).map(|r| r[0]).collect();
+    assert_eq!(times.len(), 10, "{times:?}");
+    assert!(times.windows(2).all(|w| (w[1] - w[0] - 0.01).abs() < 1e-9), "{times:?}");
+    assert!(d.take_samples().is_empty());
+}

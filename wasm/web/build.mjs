@@ -1,0 +1,110 @@
+// `npm run build`: the release WebAssembly of the `wasm` crate, its JavaScript glue, and the page,
+// bundled into dist/ (relative paths only, nothing fetched from the network at run time).
+//
+// Installs what it needs when it is missing: the wasm32-unknown-unknown target (rustup) and
+// wasm-bindgen-cli at the exact version the crate pins (cargo install, into target/tools of the
+// workspace, or the binary named by $WASM_BINDGEN).
+
+import { execFileSync, spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import * as esbuild from 'esbuild';
+
+const web = path.dirname(fileURLToPath(import.meta.url));
+const workspace = path.resolve(web, '../..');
+const targetDir = process.env.CARGO_TARGET_DIR ? path.resolve(process.env.CARGO_TARGET_DIR) : path.join(workspace, 'target');
+const pkg = path.join(web, 'pkg');
+const dist = path.join(web, 'dist');
+
+function run(cmd, args, options = {}) {
+  console.log(`$ ${cmd} ${args.join(' ')}`);
+  const r = spawnSync(cmd, args, { stdio: 'inherit', cwd: workspace, ...options });
+  if (r.error) throw new Error(`${cmd}: ${r.error.message}`);
+  if (r.status !== 0) throw new Error(`${cmd} ${args.join(' ')} exited with ${r.status}`);
+}
+
+/** The wasm-bindgen version the crate pins (`wasm-bindgen = "=X"` in wasm/Cargo.toml). */
+export function pinnedWasmBindgen() {
+  const manifest = fs.readFileSync(path.join(workspace, 'wasm/Cargo.toml'), 'utf8');
+  const m = manifest.match(/^wasm-bindgen\s*=\s*"=([0-9.]+)"/m);
+  if (!m) throw new Error('wasm/Cargo.toml does not pin wasm-bindgen with "=X.Y.Z"');
+  return m[1];
+}
+
+function versionOf(binary) {
+  try {
+    return execFileSync(binary, ['--version'], { encoding: 'utf8' }).trim().split(/\s+/)[1];
+  } catch {
+    return null;
+  }
+}
+
+/** The path of a wasm-bindgen CLI of the pinned version, installed if need be. */
+export function wasmBindgen() {
+  const version = pinnedWasmBindgen();
+  if (process.env.WASM_BINDGEN) {
+    const found = versionOf(process.env.WASM_BINDGEN);
+    if (found !== version) throw new Error(`$WASM_BINDGEN (${process.env.WASM_BINDGEN}) is version ${found}, the crate pins ${version}`);
+    return process.env.WASM_BINDGEN;
+  }
+  const root = path.join(targetDir, 'tools');
+  const binary = path.join(root, 'bin', 'wasm-bindgen');
+  if (versionOf(binary) !== version) {
+    console.log(`wasm-bindgen-cli ${version} is not in ${root}: installing it (about 3 minutes)`);
+    run('cargo', ['install', 'wasm-bindgen-cli', '--version', version, '--root', root, '--force']);
+  }
+  return binary;
+}
+
+function ensureWasmTarget() {
+  const installed = spawnSync('rustup', ['target', 'list', '--installed'], { encoding: 'utf8', cwd: workspace });
+  if (installed.status === 0 && installed.stdout.split('\n').includes('wasm32-unknown-unknown')) return;
+  run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
+}
+
+/** Builds trot_wasm_bg.wasm and its glue into pkg/. */
+export function buildWasm() {
+  ensureWasmTarget();
+  const bindgen = wasmBindgen();
+  // Fat LTO and one codegen unit for this build only (the workspace's release profile is
+  // thin LTO, which the native builds keep).
+  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'wasm', '--config', 'profile.release.lto="fat"']);
+  const wasm = path.join(targetDir, 'wasm32-unknown-unknown', 'release', 'trot_wasm.wasm');
+  fs.rmSync(pkg, { recursive: true, force: true });
+  run(bindgen, ['--target', 'web', '--no-typescript', '--out-dir', pkg, wasm]);
+}
+
+async function bundle() {
+  fs.rmSync(dist, { recursive: true, force: true });
+  fs.mkdirSync(dist, { recursive: true });
+  await esbuild.build({
+    entryPoints: [path.join(web, 'src/main.js')],
+    bundle: true,
+    format: 'esm',
+    target: 'es2022',
+    minify: true,
+    outfile: path.join(dist, 'main.js'),
+    loader: { '.css': 'css' },
+    logLevel: 'warning',
+    legalComments: 'eof',
+  });
+  fs.copyFileSync(path.join(web, 'src/index.html'), path.join(dist, 'index.html'));
+  fs.copyFileSync(path.join(pkg, 'trot_wasm_bg.wasm'), path.join(dist, 'trot_wasm_bg.wasm'));
+}
+
+function kib(file) {
+  return `${(fs.statSync(file).size / 1024).toFixed(0)} KiB`;
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const wasmOnly = process.argv.includes('--wasm-only');
+  buildWasm();
+  if (!wasmOnly) await bundle();
+  const wasmFile = path.join(pkg, 'trot_wasm_bg.wasm');
+  const bytes = fs.statSync(wasmFile).size;
+  console.log(`wasm: ${(bytes / 1e6).toFixed(3)} MB (${bytes} bytes; goal under 1.5 MB)`);
+  if (!wasmOnly) {
+    for (const f of fs.readdirSync(dist)) console.log(`dist/${f}: ${kib(path.join(dist, f))}`);
+  }
+}

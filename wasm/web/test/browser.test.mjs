@@ -1,0 +1,257 @@
+// The built page (dist/) in headless Chromium through Playwright: it loads without console
+// errors, the vehicle trots, a 60 kg load is identified within 2 s under CD+SMC without a fall,
+// VMC sags more under the same load, bad input is refused with a message, and the figures (wasm
+// size, simulation speed in times real time) are printed. Writes target/web/screenshot.png
+// (CD+SMC carrying the load), target/web/screenshot-vmc.png and target/web/screenshot-live.png.
+//
+// Needs `npm run build` first, and Chromium at /usr/bin/chromium (or $CHROMIUM).
+
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { serve } from '../serve.mjs';
+
+const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const dist = path.join(web, 'dist');
+const artifacts = path.resolve(web, '../../target/web');
+
+// Flags measured to work here (shared/DESIGN.md): no sandbox as root, no GPU but SwiftShader's
+// WebGL, and no background traffic on a closed network.
+const FLAGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--use-gl=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-quic',
+  '--no-first-run',
+];
+
+let server;
+let browser;
+let page;
+const consoleErrors = [];
+const figures = {};
+
+/** Runs `fn(arg)` in the page. */
+const inPage = (fn, arg) => page.evaluate(fn, arg);
+const state = () => inPage(() => window.trotDemo.state());
+const advance = (seconds) => inPage((s) => window.trotDemo.advance(s), seconds);
+
+/** Advances `seconds` in steps of `dt`, returning the state after each step. */
+const trace = (seconds, dt) => inPage(([seconds, dt]) => window.trotDemo.trace(seconds, dt), [seconds, dt]);
+
+const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+
+before(async () => {
+  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is not built: run `npm run build` in wasm/web first');
+  server = await serve(dist, { port: 0 });
+  browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args: FLAGS });
+  page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`${m.text()} (${m.location().url})`); });
+  page.on('pageerror', (e) => consoleErrors.push(`uncaught: ${e.message}`));
+  // Paused: only the tests advance the simulation, so every run sees the same trajectory.
+  await page.goto(`http://127.0.0.1:${server.address().port}/?paused`);
+  await page.waitForFunction(() => window.trotDemo?.ready === true, null, { timeout: 60_000 });
+  fs.mkdirSync(artifacts, { recursive: true });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.close();
+  console.log('figures:', JSON.stringify(figures));
+});
+
+test('the page loads the WebAssembly and draws the vehicle with WebGL', async () => {
+  const info = await inPage(() => {
+    const canvas = document.getElementById('scene');
+    const gl = canvas.getContext('webgl2');
+    return { width: canvas.width, height: canvas.height, webgl2: !!gl, state: window.trotDemo.state() };
+  });
+  assert.ok(info.webgl2, 'the canvas has a WebGL 2 context');
+  assert.ok(info.width > 300 && info.height > 200, `canvas ${info.width} x ${info.height}`);
+  assert.equal(info.state.controller, 'cd-smc');
+  assert.equal(info.state.fallen, false);
+  assert.ok(Math.abs(info.state.z - 0.687) < 0.01, `starts at its height: z = ${info.state.z}`);
+  const bytes = fs.statSync(path.join(dist, 'trot_wasm_bg.wasm')).size;
+  figures.wasmBytes = bytes;
+  console.log(`wasm size: ${(bytes / 1e6).toFixed(3)} MB (${bytes} bytes; goal under 1.5 MB)`);
+  assert.ok(bytes < 1.5e6, `the wasm file is ${bytes} bytes`);
+  assert.deepEqual(consoleErrors, []);
+});
+
+test('the vehicle trots at the commanded speed', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.8, -0.2); });
+  await advance(3);
+  const samples = await trace(1, 0.02);
+  const s = samples.at(-1);
+  assert.equal(s.fallen, false);
+  assert.ok(s.trotting, 'the gait is trotting');
+  // Diagonal pairs alternate: FL+RR down with FR+RL up, and the other way round.
+  const pairs = new Set(samples.map((x) => x.contacts.map(Number).join('')));
+  assert.ok(pairs.has('1001') && pairs.has('0110'), `contact patterns seen: ${[...pairs]}`);
+  const vx = mean(samples.map((x) => x.vx));
+  const vy = mean(samples.map((x) => x.vy));
+  assert.ok(Math.abs(vx - 0.8) < 0.2, `mean forward speed ${vx.toFixed(3)} m/s for 0.8`);
+  assert.ok(Math.abs(vy + 0.2) < 0.15, `mean lateral speed ${vy.toFixed(3)} m/s for -0.2`);
+  assert.ok(s.x > 2, `walked ${s.x.toFixed(2)} m forward in 4 s`);
+  assert.ok(Math.abs(s.z - s.zDes) < 0.02, `height ${s.z}`);
+});
+
+test('the simulation runs faster than real time in the browser', async () => {
+  const r = await advance(5);
+  figures.realtimeFactor = r.realtimeFactor;
+  console.log(`in-browser simulation speed: ${r.realtimeFactor.toFixed(1)}x real time (${r.simulated.toFixed(3)} s simulated in ${r.seconds.toFixed(3)} s; goal at least 5x)`);
+  assert.equal(r.state.fallen, false);
+  assert.ok(r.realtimeFactor > 1, `${r.realtimeFactor}x real time`);
+});
+
+/** Trots 3 s under `controller`, drops 60 kg, and follows 4 s; returns the samples after the drop. */
+async function carry(controller) {
+  await inPage((c) => {
+    window.trotDemo.reset();
+    window.trotDemo.setController(c);
+    window.trotDemo.setCommand(0.8, -0.2);
+  }, controller);
+  await advance(3);
+  assert.equal((await state()).controller, controller);
+  await inPage(() => window.trotDemo.dropLoad(60));
+  return trace(4, 0.02);
+}
+
+/** Mean |z - zDes| over the last second of `samples`. */
+const heightError = (samples) => mean(samples.slice(-50).map((s) => Math.abs(s.z - s.zDes)));
+
+let smcError;
+
+test('CD+SMC: after dropLoad(60) the mass estimate is within 10 % of the true mass within 2 s, and the vehicle stays up', async () => {
+  const samples = await carry('cd-smc');
+  const within = samples.find((s) => s.massTrue > 260 && Math.abs(s.massEstimate - s.massTrue) / s.massTrue < 0.1);
+  const t0 = samples[0].t - 0.02;
+  assert.ok(within, `the estimate never came within 10 %: last ${samples.at(-1).massEstimate} kg for ${samples.at(-1).massTrue} kg`);
+  figures.identifiedAfter = within.t - t0;
+  console.log(`CD+SMC: estimate ${within.massEstimate.toFixed(1)} kg within 10 % of ${within.massTrue} kg ${(within.t - t0).toFixed(2)} s after the drop`);
+  assert.ok(within.t - t0 <= 2.0, `took ${within.t - t0} s`);
+  assert.ok(samples.every((s) => !s.fallen), 'never fell');
+  const end = samples.at(-1);
+  assert.ok(end.loadCarried && end.loadOn, 'the load rides on the torso');
+  assert.ok(Math.abs(end.massEstimate - end.massTrue) / end.massTrue < 0.1, `estimate ${end.massEstimate} at the end`);
+  smcError = heightError(samples);
+  figures.smcHeightError = smcError;
+  await page.screenshot({ path: path.join(artifacts, 'screenshot.png') });
+  console.log(`CD+SMC mean height error with the load: ${(1000 * smcError).toFixed(1)} mm; screenshot: target/web/screenshot.png`);
+});
+
+test('VMC with the same load sags: its height error is larger', async () => {
+  const samples = await carry('vmc');
+  assert.ok(samples.every((s) => !s.fallen), 'never fell');
+  const vmcError = heightError(samples);
+  figures.vmcHeightError = vmcError;
+  console.log(`VMC mean height error with the load: ${(1000 * vmcError).toFixed(1)} mm (CD+SMC ${(1000 * smcError).toFixed(1)} mm)`);
+  assert.ok(smcError !== undefined, 'the CD+SMC run came first');
+  assert.ok(vmcError > smcError, `VMC ${vmcError} against CD+SMC ${smcError}`);
+  assert.equal(samples.at(-1).massEstimate, 210, 'VMC uses its fixed mass');
+  await page.screenshot({ path: path.join(artifacts, 'screenshot-vmc.png') });
+});
+
+test('switching controller mid-trot waits for the next cycle, and the load can be removed', async () => {
+  await inPage(() => window.trotDemo.setController('cd-smc'));
+  let s = await state();
+  assert.equal(s.pendingController ?? s.controller, 'cd-smc');
+  const samples = await trace(0.6, 0.01);
+  assert.ok(samples.every((x) => !x.fallen));
+  s = samples.at(-1);
+  assert.equal(s.controller, 'cd-smc');
+  assert.equal(s.pendingController, null);
+  await inPage(() => window.trotDemo.removeLoad());
+  await advance(1);
+  s = await state();
+  assert.equal(s.loadPresent, false);
+  assert.equal(s.massTrue, 210);
+  assert.equal(s.fallen, false);
+});
+
+test('bad input from JavaScript is an exception with a message, and the page lives on', async () => {
+  const messages = await inPage(() => {
+    const d = window.trotDemo;
+    const caught = (f) => {
+      try {
+        f();
+        return null;
+      } catch (e) {
+        return `${e instanceof Error}: ${e.message}`;
+      }
+    };
+    const { RobotModel } = d.wasm;
+    const BLOCK = '<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>';
+    const model = new RobotModel('<robot name="r"><link name="a"/></robot>', false);
+    return {
+      load: caught(() => d.dropLoad(-5)),
+      loadTwice: caught(() => { d.dropLoad(30); d.dropLoad(30); }),
+      command: caught(() => d.setCommand(Number.NaN, 0)),
+      controller: caught(() => d.setController('pid')),
+      smc: caught(() => d.setSmcParams(-1, 1500, 30, 150)),
+      advance: caught(() => d.advance(-1)),
+      terrain: caught(() => d.setTerrain('ice')),
+      urdf: caught(() => new RobotModel('<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>')),
+      xml: caught(() => new RobotModel('<robot')),
+      q: caught(() => model.massMatrix([1, 2, 3])),
+      nan: caught(() => new RobotModel(BLOCK).rnea([0, 0, 0, 0, 0, 0, Number.NaN], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0])),
+    };
+  });
+  const expect = {
+    load: /true: load mass -5 kg is outside/,
+    loadTwice: /true: .*already on the robot/,
+    command: /true: forward speed NaN/,
+    controller: /true: unknown controller 'pid'/,
+    smc: /true: sliding-mode parameter lambda = -1/,
+    advance: /true: cannot advance by -1 s/,
+    terrain: /true: unknown terrain 'ice'/,
+    urdf: /true: URDF: joint 'j' names link 'b', which does not exist/,
+    xml: /true: URDF: malformed XML/,
+    q: /true: q has length 3, but the model needs 0/,
+    nan: /true: q\[6\] is not finite/,
+  };
+  for (const [key, pattern] of Object.entries(expect)) {
+    assert.match(String(messages[key]), pattern, `${key}: ${messages[key]}`);
+  }
+  const r = await advance(0.5);
+  assert.equal(r.state.fallen, false, 'the simulation still runs');
+});
+
+test('live, the page runs the simulation in real time by itself and says how fast', async () => {
+  const live = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  live.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`live: ${m.text()} (${m.location().url})`); });
+  live.on('pageerror', (e) => consoleErrors.push(`live, uncaught: ${e.message}`));
+  try {
+    await live.goto(`http://127.0.0.1:${server.address().port}/`);
+    await live.waitForFunction(() => window.trotDemo?.ready === true, null, { timeout: 60_000 });
+    await live.waitForFunction(() => window.trotDemo.state().t > 1, null, { timeout: 60_000 });
+    await live.click('#drop');
+    await live.waitForFunction(() => window.trotDemo.state().loadOn, null, { timeout: 60_000 });
+    const [t0, start] = await live.evaluate(() => [window.trotDemo.state().t, performance.now()]);
+    await live.waitForTimeout(3000);
+    const [s, wall, line] = await live.evaluate(() => [window.trotDemo.state(), performance.now(), document.getElementById('speed').textContent]);
+    const pace = (s.t - t0) / ((wall - start) / 1000);
+    console.log(`live: ${(s.t - t0).toFixed(2)} s simulated in ${((wall - start) / 1000).toFixed(2)} s; the page says "${line}"`);
+    // Real time at most; slower when software WebGL on a busy machine gives few frames.
+    assert.ok(pace > 0.05 && pace < 1.2, `paced at ${pace}x real time`);
+    const shown = line.match(/running at ([0-9.]+)× real time · the simulation alone runs at [0-9.]+× real time/);
+    assert.ok(shown, line);
+    // The line tells the truth: its pace (over the last seconds) is about the one measured here.
+    assert.ok(Number(shown[1]) > pace / 2 && Number(shown[1]) < pace * 2, `the page says ${shown[1]}x, measured ${pace}x`);
+    assert.ok(s.loadCarried && !s.fallen && s.trotting, JSON.stringify(s));
+    await live.screenshot({ path: path.join(artifacts, 'screenshot-live.png') });
+  } finally {
+    await live.close();
+  }
+});
+
+test('no console errors over the whole session', () => {
+  assert.deepEqual(consoleErrors, []);
+});

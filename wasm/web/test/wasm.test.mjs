@@ -1,0 +1,155 @@
+// The WebAssembly build under Node: the dynamics library against Pinocchio's committed answers
+// (oracle-tests/fixtures, the tolerance of the Rust conformance tests), errors as exceptions
+// with the library's message, the panic hook, the simulation and the kernel benchmark.
+//
+// Needs `npm run build` (or `node build.mjs --wasm-only`) first: it loads pkg/.
+
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+
+const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const workspace = path.resolve(web, '../..');
+const pkg = path.join(web, 'pkg');
+assert.ok(fs.existsSync(path.join(pkg, 'trot_wasm.js')), 'pkg/ is not built: run `npm run build` in wasm/web first');
+const { initSync, RobotModel, Simulation, KernelBench, debugPanic } = await import(path.join(pkg, 'trot_wasm.js'));
+initSync({ module: fs.readFileSync(path.join(pkg, 'trot_wasm_bg.wasm')) });
+
+const TOLERANCE = 1e-9;
+const flat = (x) => (Array.isArray(x) ? x.flat(Infinity) : [x]);
+
+/** max |got - expected| <= 1e-9 (1 + max |expected|), as oracle-tests compares. */
+function close(got, expected, what) {
+  const e = flat(expected);
+  const g = Array.from(got);
+  assert.equal(g.length, e.length, `${what}: ${g.length} values for ${e.length}`);
+  const scale = 1 + Math.max(0, ...e.map(Math.abs));
+  const worst = Math.max(0, ...g.map((x, i) => Math.abs(x - e[i])));
+  assert.ok(worst <= TOLERANCE * scale, `${what}: error ${worst} over ${TOLERANCE * scale}`);
+}
+
+const fixtures = fs
+  .readdirSync(path.join(workspace, 'oracle-tests/fixtures'))
+  .filter((f) => f.endsWith('.json'))
+  .map((f) => JSON.parse(fs.readFileSync(path.join(workspace, 'oracle-tests/fixtures', f), 'utf8')))
+  .filter((f) => fs.existsSync(path.join(workspace, f.input.urdf)));
+
+test('the wasm dynamics agree with Pinocchio on every committed fixture robot', () => {
+  assert.ok(fixtures.length >= 9, `${fixtures.length} fixtures`);
+  for (const { input, expected } of fixtures) {
+    const name = path.basename(input.urdf);
+    const model = new RobotModel(fs.readFileSync(path.join(workspace, input.urdf), 'utf8'), input.root === 'free_flyer');
+    assert.equal(model.nq, expected.nq, name);
+    assert.equal(model.nv, expected.nv, name);
+    assert.deepEqual(model.jointNames(), expected.joint_names, name);
+    assert.ok(Math.abs(model.totalMass - expected.total_mass) < 1e-9 * expected.total_mass, name);
+    const frames = model.frameNames();
+    input.states.forEach(({ q, v, a, tau }, k) => {
+      const r = expected.results[k];
+      const at = `${name} state ${k}`;
+      close(model.massMatrix(q), r.M, `${at} M`);
+      close(model.rnea(q, v, a), r.rnea, `${at} rnea`);
+      close(model.nonlinearEffects(q, v), r.nle, `${at} nle`);
+      close(model.aba(q, v, tau), r.aba, `${at} aba`);
+      close(model.centroidalMap(q), r.Ag, `${at} Ag`);
+      close(model.centroidalMomentum(q, v), r.hg, `${at} hg`);
+      close(model.centerOfMass(q), r.com, `${at} com`);
+      const placements = model.framePlacements(q);
+      assert.equal(placements.length, 16 * frames.length);
+      for (const frame of input.frames) {
+        const i = frames.indexOf(frame);
+        assert.ok(i >= 0, `${at}: frame ${frame}`);
+        close(placements.slice(16 * i, 16 * i + 16), r.frames[frame].placement, `${at} ${frame} placement`);
+      }
+    });
+    model.free();
+  }
+});
+
+test('typed arrays and plain arrays both go in; results are Float64Arrays', () => {
+  const model = new RobotModel(fs.readFileSync(path.join(workspace, 'models/vehicle.urdf'), 'utf8'));
+  const q = model.neutral();
+  assert.ok(q instanceof Float64Array && q.length === 19 && q[6] === 1);
+  const m = model.massMatrix(q);
+  assert.ok(m instanceof Float64Array && m.length === 18 * 18);
+  assert.ok(Math.abs(m[0] - 210) < 1e-9, `M[0][0] = ${m[0]}, the total mass`);
+  assert.deepEqual(Array.from(model.massMatrix(Array.from(q))), Array.from(m));
+});
+
+test('bad input is a JavaScript Error with the library\'s message', () => {
+  const vehicle = new RobotModel(fs.readFileSync(path.join(workspace, 'models/vehicle.urdf'), 'utf8'));
+  const cases = [
+    [() => new RobotModel('<robot'), /^URDF: malformed XML/],
+    [() => new RobotModel('<robot name="r"><link name="a"/><link name="b"/></robot>'), /URDF/],
+    [() => new RobotModel('<robot name="r"><link name="a"><inertial><mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>'), /mass/],
+    [() => vehicle.massMatrix(new Float64Array(3)), /^q has length 3, but the model needs 19$/],
+    [() => vehicle.rnea(vehicle.neutral(), new Float64Array(18), new Float64Array(17)), /^a has length 17/],
+    [() => vehicle.aba(Array(19).fill(0), new Float64Array(18), new Float64Array(18)), /norm 0, which should be 1/],
+    [() => vehicle.centroidalMap([0, 0, 0, 0, 0, 0, 1, NaN, ...Array(11).fill(0)]), /^q\[7\] is not finite \(NaN\)$/],
+    [() => new Simulation('moon'), /^unknown terrain 'moon'/],
+    [() => new KernelBench('<robot', 1), /^URDF/],
+    [() => new KernelBench(fs.readFileSync(path.join(workspace, 'models/vehicle.urdf'), 'utf8'), 1).run('fft', 1), /^unknown kernel 'fft'/],
+  ];
+  for (const [f, pattern] of cases) {
+    assert.throws(f, (e) => e instanceof Error && pattern.test(e.message), String(pattern));
+  }
+  // The model still works after refusing.
+  assert.equal(vehicle.massMatrix(vehicle.neutral()).length, 324);
+});
+
+test('the simulation refuses out-of-range values with a message and keeps running', () => {
+  const sim = new Simulation();
+  const cases = [
+    [() => sim.setCommand(5, 0), /^forward speed 5 m\/s is outside \[-1.5, 1.5\]$/],
+    [() => sim.setCommand(0, Infinity), /^lateral speed inf m\/s is outside/],
+    [() => sim.dropLoad(0), /^load mass 0 kg is outside \[1, 300\]$/],
+    [() => sim.dropLoad(NaN), /^load mass NaN kg/],
+    [() => sim.dropLoad(30, 2), /^drop height 2 m is outside \[0, 1\]$/],
+    [() => sim.removeLoad(), /no load on the robot to remove/],
+    [() => sim.setSmcParams(30, 0, 30, 150), /^sliding-mode parameter eta = 0 is outside \(0, 100000\]$/],
+    [() => sim.setSmcParams(30, 1500, 30, -1), /^sliding-mode parameter gamma_1 = -1 is outside \[0, 10000\]$/],
+    [() => sim.setController('lqr'), /^unknown controller 'lqr'/],
+    [() => sim.advance(NaN), /^cannot advance by NaN s/],
+    [() => sim.advance(1e6), /^cannot advance by 1000000 s/],
+  ];
+  for (const [f, pattern] of cases) {
+    assert.throws(f, (e) => e instanceof Error && pattern.test(e.message), String(pattern));
+  }
+  sim.advance(1);
+  const s = sim.state();
+  assert.ok(Math.abs(s.t - 1) < 1e-9 && !s.fallen && s.fault === null, JSON.stringify(s));
+  const [lambda, eta, D, gamma] = sim.smcParams();
+  assert.deepEqual([lambda, eta, D, gamma], [30, 1500, 30, 150]);
+  const m = sim.transforms();
+  assert.ok(m instanceof Float32Array);
+  assert.equal(m.length, 16 * (sim.scene().links.length + 1));
+  assert.ok(m.slice(-16).every((x) => x === 0), 'no load: zero matrix');
+  assert.equal(sim.takeSamples().length % 7, 0);
+  sim.free();
+});
+
+test('the panic hook writes the panic\'s message to the console', () => {
+  const logged = [];
+  const original = console.error;
+  console.error = (...args) => logged.push(args.join(' '));
+  try {
+    assert.throws(() => debugPanic('checking the hook'), (e) => e instanceof WebAssembly.RuntimeError);
+  } finally {
+    console.error = original;
+  }
+  assert.equal(logged.length, 1);
+  assert.match(logged[0], /^trot_wasm panicked: panicked at .*bindings\.rs.*checking the hook/s);
+});
+
+test('every benchmark kernel runs in WebAssembly', () => {
+  for (const file of ['models/vehicle.urdf', 'oracle-tests/urdf/hyq.urdf']) {
+    const bench = new KernelBench(fs.readFileSync(path.join(workspace, file), 'utf8'), 7);
+    assert.equal(bench.nv, 18);
+    for (const kernel of ['fk', 'rnea', 'crba', 'aba', 'ccrba', 'jacobians', 'dccrba']) {
+      assert.ok(Number.isFinite(bench.run(kernel, 70)), `${file} ${kernel}`);
+    }
+    bench.free();
+  }
+});
