@@ -133,3 +133,126 @@ fn a_state_with_a_non_finite_value_is_named() {
     assert!(input.contains("1e999"), "{input}");
     assert_fails_naming(&input, &["invalid request"]);
 }
+
+// ------------------------------------------------------------------------------------------
+// More malformed input (the reliability sweep: every one is refused with one line, and none
+// crashes the binary; the fuzz target `fuzz/fuzz_targets/spatial_eval.rs` runs the same path
+// on arbitrary bytes)
+// ------------------------------------------------------------------------------------------
+
+/// Runs `spatial-eval` with raw bytes on stdin.
+fn run_bytes(input: &[u8]) -> Output {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("oracle-tests sits in the repository");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_spatial-eval"))
+        .current_dir(root)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spatial-eval starts");
+    child.stdin.take().expect("stdin is piped").write_all(input).expect("stdin takes the request");
+    child.wait_with_output().expect("spatial-eval finishes")
+}
+
+#[test]
+fn bytes_that_are_not_utf8_are_refused() {
+    let out = run_bytes(b"{\"urdf\": \"\xff\xfe\"}");
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(out.stdout.is_empty());
+    assert_eq!(stderr.lines().count(), 1, "{stderr:?}");
+    assert!(stderr.starts_with("spatial-eval: cannot read stdin"), "{stderr:?}");
+}
+
+#[test]
+fn values_of_the_wrong_type_are_named() {
+    for (key, value) in [
+        ("states", json!("many")),
+        ("frames", json!({"tool0": 1})),
+        ("root", json!(3)),
+        ("urdf", json!(null)),
+        ("urdf", json!(["oracle-tests/urdf/ur5.urdf"])),
+    ] {
+        let mut request = ur5_request();
+        request[key] = value;
+        let line = assert_fails_naming(&request.to_string(), &["invalid request"]);
+        assert!(line.contains("invalid type") || line.contains("expected"), "{key}: {line}");
+    }
+    // Inside a state: a string, a null (JSON's only stand-in for NaN), a nested list.
+    for (field, value) in [("q", json!(vec!["0"; 6])), ("v", json!([0.0, null, 0.0, 0.0, 0.0, 0.0])), ("tau", json!(vec![[0.0]; 6]))] {
+        let mut request = ur5_request();
+        request["states"][0][field] = value;
+        assert_fails_naming(&request.to_string(), &["invalid request", "invalid type"]);
+    }
+    let mut request = ur5_request();
+    request["states"][0].as_object_mut().unwrap().remove("a");
+    assert_fails_naming(&request.to_string(), &["invalid request", "missing field `a`"]);
+}
+
+#[test]
+fn a_duplicate_key_is_refused() {
+    let input = ur5_request().to_string().replacen("\"root\":\"fixed\"", "\"root\":\"fixed\",\"root\":\"free_flyer\"", 1);
+    assert!(input.matches("\"root\"").count() == 2, "{input}");
+    assert_fails_naming(&input, &["invalid request", "duplicate field `root`"]);
+}
+
+#[test]
+fn deeply_nested_json_is_refused_without_overflowing_the_stack() {
+    let deep = format!("{{\"urdf\": \"x\", \"root\": \"fixed\", \"states\": {}{}}}", "[".repeat(100_000), "]".repeat(100_000));
+    // serde_json stops at the first bracket that cannot be a state, or at its recursion limit.
+    assert_fails_naming(&deep, &["invalid request"]);
+    assert_fails_naming(&"[".repeat(1_000_000), &["invalid request"]);
+}
+
+#[test]
+fn a_urdf_path_that_is_a_directory_or_not_a_urdf_is_named() {
+    let mut request = ur5_request();
+    request["urdf"] = json!("oracle-tests/urdf");
+    assert_fails_naming(&request.to_string(), &["cannot read", "oracle-tests/urdf"]);
+    request["urdf"] = json!("oracle-tests/urdf/README.md");
+    assert_fails_naming(&request.to_string(), &["malformed XML"]);
+    request["urdf"] = json!("oracle-tests/urdf/panda.LICENSE");
+    assert_fails_naming(&request.to_string(), &["malformed XML"]);
+    request["urdf"] = json!("");
+    assert_fails_naming(&request.to_string(), &["cannot read"]);
+}
+
+#[test]
+fn a_quaternion_far_from_unit_norm_is_named() {
+    let mut q = vec![0.0; 7 + 12];
+    q[6] = 0.5; // |quaternion| = 0.5
+    let request = json!({
+        "urdf": "models/vehicle.urdf",
+        "root": "free_flyer",
+        "states": [{"q": q, "v": vec![0.0; 18], "a": vec![0.0; 18], "tau": vec![0.0; 18]}],
+    });
+    assert_fails_naming(&request.to_string(), &["state 0", "root_joint"]);
+}
+
+#[test]
+fn huge_but_finite_values_give_an_answer_or_an_error_never_a_crash() {
+    // Finite inputs that overflow inside the algorithms: the answer may hold non-finite
+    // numbers (written as null), or the state is refused; the binary must not crash.
+    let mut request = ur5_request();
+    request["states"][0]["v"] = json!(vec![1e300; 6]);
+    request["states"][0]["tau"] = json!(vec![-1e308; 6]);
+    let out = run(&request.to_string());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(matches!(out.status.code(), Some(0 | 1)), "crashed: {:?} {stderr}", out.status);
+    if out.status.success() {
+        let _: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    } else {
+        assert_eq!(stderr.lines().count(), 1, "{stderr:?}");
+    }
+}
+
+#[test]
+fn an_empty_list_of_states_is_answered_with_no_results() {
+    let mut request = ur5_request();
+    request["states"] = json!([]);
+    let out = run(&request.to_string());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let answer: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(answer["results"], json!([]));
+    assert_eq!(answer["nv"], 6);
+}

@@ -118,8 +118,8 @@ impl Articulation {
         for (i, joint) in self.model.joints().iter().enumerate().rev() {
             let wrench = self.wrenches[i];
             let placement = &self.data.joint_placements()[i];
-            for k in 0..joint.nv() {
-                let axis: Motion = placement.act_motion(&joint.kind.subspace_column(k));
+            for (k, column) in joint.kind.subspace().enumerate() {
+                let axis: Motion = placement.act_motion(&column);
                 self.tau[joint.idx_v + k] += axis.dot(&wrench);
             }
             if let Some(parent) = joint.parent {

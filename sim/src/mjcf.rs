@@ -245,6 +245,9 @@ fn pose(x: &SE3) -> String {
 
 /// MuJoCo's `qpos` of Pinocchio's `q`: the free-flyer quaternion with w first, continuous
 /// joints as an angle.
+///
+/// # Panics
+/// If `q` is shorter than the model's nq: these convert states the plant or MuJoCo produced for this model.
 pub fn qpos_from_q(model: &Model, q: &[f64]) -> Vec<f64> {
     let mut out = Vec::with_capacity(q.len());
     for j in model.joints() {
@@ -259,6 +262,9 @@ pub fn qpos_from_q(model: &Model, q: &[f64]) -> Vec<f64> {
 }
 
 /// Pinocchio's `q` of MuJoCo's `qpos`.
+///
+/// # Panics
+/// If `qpos` is shorter than MuJoCo's nq for the model: these convert states the plant or MuJoCo produced for this model.
 pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Vec<f64> {
     let mut out = Vec::with_capacity(model.nq());
     let mut k = 0;
@@ -283,11 +289,17 @@ pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Vec<f64> {
 }
 
 /// MuJoCo's `qvel` of Pinocchio's `v` at `q`: the free-flyer's linear velocity in the world.
+///
+/// # Panics
+/// If `q` or `v` is shorter than the model's nq or nv: these convert states the plant or MuJoCo produced for this model.
 pub fn qvel_from_v(model: &Model, q: &[f64], v: &[f64]) -> Vec<f64> {
     map_free_velocity(model, q, v, |r, lin| r * lin)
 }
 
 /// Pinocchio's `v` of MuJoCo's `qvel` at `q` (Pinocchio's layout).
+///
+/// # Panics
+/// If `q` or `qvel` is shorter than the model's nq or nv: these convert states the plant or MuJoCo produced for this model.
 pub fn v_from_qvel(model: &Model, q: &[f64], qvel: &[f64]) -> Vec<f64> {
     map_free_velocity(model, q, qvel, |r, lin| r.inverse() * lin)
 }

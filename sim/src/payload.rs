@@ -57,6 +57,13 @@ impl TopFace {
     }
 }
 
+/// The deepest a face point of the load can be when it first touches the torso's top face:
+/// what one sub-step takes it at 10 m/s (0.5 ms). A point found deeper with no contact before
+/// came in through a side of the torso, as when the box has tipped over an edge of the face
+/// and swings back; pressing it out at once would launch the box (the soak's finding:
+/// 60 kg thrown off at 20 rad/s by a few points found 2 to 4 cm deep).
+const FIRST_TOUCH_DEPTH: f64 = 0.005;
+
 /// The load, from its drop to its removal.
 #[derive(Clone, Debug)]
 pub(crate) struct Payload {
@@ -149,9 +156,11 @@ impl Payload {
             let on_face = top.act_inv_point(&p);
             let depth = -on_face.z;
             let over = on_face.x.abs() <= face.half[0] && on_face.y.abs() <= face.half[1];
-            // A point deeper than the face can push back came in through a side (ignored),
-            // unless it was pressing already: then it was pushed through (a divergence).
-            if !over || depth <= 0.0 || (depth > face.max_depth && anchor.is_none()) {
+            // A point that first touches deeper than a sub-step can take it came in through a
+            // side (ignored): the box tipped over an edge of the face and swung back. Unless it
+            // was pressing already: then a point deeper than the face can push back was pushed
+            // through (a divergence).
+            if !over || depth <= 0.0 || (depth > FIRST_TOUCH_DEPTH && anchor.is_none()) {
                 *anchor = None;
                 continue;
             }
@@ -188,7 +197,9 @@ impl Payload {
 
     /// The box's pose now (from its configuration: the kinematics lag by a sub-step).
     fn pose(&self) -> SE3 {
-        JointKind::FreeFlyer.transform(&self.body.q)
+        let q = &self.body.q;
+        let rotation = UnitQuaternion::new_normalize(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+        SE3::from_quaternion(Vector3::new(q[0], q[1], q[2]), &rotation)
     }
 
     /// What the plant reports about the load.

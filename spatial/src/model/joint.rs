@@ -60,7 +60,7 @@ impl JointKind {
 
     /// The placement of the child frame in the joint frame at configuration `q`
     /// (`q.len() == nq`).
-    pub fn transform(&self, q: &[f64]) -> SE3 {
+    pub(crate) fn transform(&self, q: &[f64]) -> SE3 {
         match self {
             JointKind::Revolute { axis } => {
                 let (sin, cos) = q[0].sin_cos();
@@ -77,6 +77,12 @@ impl JointKind {
                 &SE3::unit_quaternion_xyzw(&q[3..7]),
             ),
         }
+    }
+
+    /// The columns of the motion subspace `S` in the child frame, one per velocity coordinate:
+    /// the twist of the child for a unit rate of that coordinate.
+    pub fn subspace(&self) -> impl Iterator<Item = Motion> + '_ {
+        (0..self.nv()).map(move |k| self.subspace_column(k))
     }
 
     /// `placement * transform(q)`: the placement of the child frame in the parent joint's
@@ -110,7 +116,7 @@ impl JointKind {
     /// Column `k` of the motion subspace `S`, in the child frame: the twist of the child
     /// when `v = e_k`. `S` is constant in the child frame for every kind here, so the bias
     /// acceleration `dS/dt v` is zero.
-    pub fn subspace_column(&self, k: usize) -> Motion {
+    pub(crate) fn subspace_column(&self, k: usize) -> Motion {
         match self {
             JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
                 Motion::new(Vector3::zeros(), *axis)
@@ -138,7 +144,7 @@ impl JointKind {
     }
 
     /// The joint twist `S v` in the child frame (`v.len() == nv`).
-    pub fn motion(&self, v: &[f64]) -> Motion {
+    pub(crate) fn motion(&self, v: &[f64]) -> Motion {
         match self {
             JointKind::FreeFlyer => Motion::new(
                 Vector3::new(v[0], v[1], v[2]),
@@ -162,7 +168,7 @@ impl JointKind {
 
     /// The projection `S^T f` of a force onto the joint's velocity space, written to `out`
     /// (`out.len() == nv`).
-    pub fn project_force(&self, f: &crate::algebra::Force, out: &mut [f64]) {
+    pub(crate) fn project_force(&self, f: &crate::algebra::Force, out: &mut [f64]) {
         self.project_forces(std::slice::from_ref(f), |_, values| out.copy_from_slice(values));
     }
 }

@@ -1,0 +1,423 @@
+//! The soak: the vehicle trots for a long simulated time under `Params::default()` while loads
+//! of 0 to 80 kg land on it and leave, pushes hit it and the command changes, all drawn from
+//! one seed, and the run reports falls, the largest height error, the largest mass-estimate
+//! error once settled, and whether memory stays flat (resident pages from /proc/self/statm,
+//! and the live heap bytes and allocations of a counting allocator when the binary installs
+//! [`CountingAllocator`]).
+//!
+//! The schedule, per seed:
+//! - loads: after 4 to 10 s without one, a box of 0.6 x 0.3 x 0.2 m and a mass uniform in
+//!   (0, 80] kg (or from a lightest mass given) is dropped from 2 to 20 cm above the torso; it stays 6 to 15 s, then is lifted
+//!   off;
+//! - pushes: every 5 to 15 s, a horizontal force of 100 to 500 N in a random direction for 0.1
+//!   to 0.3 s at the torso's origin (at most 150 N s);
+//! - commands: every 4 to 12 s, trotting with probability 0.85 at a forward speed uniform in
+//!   [-0.5, 1.0] m/s, lateral in [-0.3, 0.3] m/s, yaw rate in [-0.3, 0.3] rad/s, at the
+//!   paper's height; else standing still.
+//!
+//! A fall (torso below 0.40 m or tilted over 0.7 rad, or the plant diverging) is counted with
+//! the load and the command at the time, and the run starts again standing, with the rest of
+//! the schedule.
+//!
+//! To chase a fall: `SOAK_TRACE=T0,T1` prints the schedule (`PLAN` lines) and the state every
+//! 10 ms of simulated time between T0 and T1 s (`TRACE` lines: height, tilt, heading
+//! velocity, command, gait, stance feet, mass estimate, saturation, normal forces, load).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+use controller::Command;
+use sim::{Event, LoadDrop, LoadRemoval, Push, Scenario};
+
+use super::{ClosedLoop, Stop, resident_bytes};
+
+/// A heap allocator that counts: allocations, and live bytes (allocated minus freed).
+pub struct CountingAllocator;
+
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+static LIVE_BYTES: AtomicU64 = AtomicU64::new(0);
+
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        LIVE_BYTES.fetch_add(layout.size() as u64, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        LIVE_BYTES.fetch_sub(layout.size() as u64, Ordering::Relaxed);
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        LIVE_BYTES.fetch_add(new_size as u64, Ordering::Relaxed);
+        LIVE_BYTES.fetch_sub(layout.size() as u64, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+/// (allocations so far, live heap bytes); zeros when [`CountingAllocator`] is not installed.
+pub fn heap() -> (u64, u64) {
+    (ALLOCATIONS.load(Ordering::Relaxed), LIVE_BYTES.load(Ordering::Relaxed))
+}
+
+/// SplitMix64: the soak's own seeded generator (the controller crate has no rand).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The load on the torso over [drop, removal).
+#[derive(Clone, Copy, Debug)]
+struct LoadWindow {
+    drop: f64,
+    removal: f64,
+    mass: f64,
+}
+
+/// The whole schedule of a soak.
+struct Schedule {
+    loads: Vec<LoadWindow>,
+    events: Vec<Event>,
+    /// (time, command), in time order.
+    commands: Vec<(f64, Command)>,
+}
+
+/// Seconds after a load lands or leaves, a push ends or the command changes, before the
+/// estimate and the height count as settled.
+pub const SETTLE: f64 = 3.0;
+
+fn schedule(seconds: f64, seed: u64, lightest: f64) -> Schedule {
+    let mut rng = Rng(seed);
+    let (mut loads, mut events, mut commands) = (Vec::new(), Vec::new(), Vec::new());
+    let mut t = 3.0;
+    loop {
+        t += rng.uniform(4.0, 10.0);
+        let stay = rng.uniform(6.0, 15.0);
+        if t + stay > seconds {
+            break;
+        }
+        let mass = lightest + (80.0 - lightest) * (1.0 - rng.uniform(0.0, 1.0)); // (lightest, 80]
+        let drop_height = rng.uniform(0.02, 0.2);
+        loads.push(LoadWindow { drop: t, removal: t + stay, mass });
+        events.push(Event::LoadDrop(LoadDrop {
+            time: t,
+            mass,
+            size: [0.6, 0.3, 0.2],
+            drop_height,
+            offset: [0.0; 2],
+            yaw: 0.0,
+            velocity: None,
+        }));
+        events.push(Event::LoadRemoval(LoadRemoval { time: t + stay, lift_speed: 1.0, lift_duration: 0.5 }));
+        t += stay;
+    }
+    let mut t = 2.0;
+    loop {
+        t += rng.uniform(5.0, 15.0);
+        if t > seconds {
+            break;
+        }
+        let (magnitude, direction) = (rng.uniform(100.0, 500.0), rng.uniform(0.0, std::f64::consts::TAU));
+        let duration = rng.uniform(0.1, 0.3);
+        let force = [magnitude * direction.cos(), magnitude * direction.sin(), 0.0];
+        events.push(Event::Push(Push { time: t, duration, force, point: [0.0; 3] }));
+    }
+    let mut t = 1.0;
+    while t < seconds {
+        let trot = rng.uniform(0.0, 1.0) < 0.85;
+        let (forward, lateral, yaw) = (rng.uniform(-0.5, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+        // Standing, the operator asks for no motion: speeds with `trot: false` make the torso
+        // PD push the body over planted feet (see the README's reliability section).
+        let command = if trot {
+            Command { forward_speed: forward, lateral_speed: lateral, yaw_rate: yaw, trot, ..Command::default() }
+        } else {
+            Command::default()
+        };
+        commands.push((t, command));
+        t += rng.uniform(4.0, 12.0);
+    }
+    Schedule { loads, events, commands }
+}
+
+/// What a soak found.
+#[derive(Clone, Debug, Default)]
+pub struct SoakReport {
+    pub seed: u64,
+    pub lightest: f64,
+    pub simulated: f64,
+    pub wall: Duration,
+    pub loads: usize,
+    pub pushes: usize,
+    pub commands: usize,
+    /// Each fall: when (s) and why.
+    pub falls: Vec<String>,
+    /// Largest |height - commanded| over the run, from 2 s in (m), and when.
+    pub height_error: (f64, f64),
+    /// The same, counting only settled times (`SETTLE` s after every load event, push and
+    /// command change).
+    pub settled_height_error: (f64, f64),
+    /// Largest |mass estimate - (vehicle + load on the torso)| at settled times (kg), and when;
+    /// the load counts while it touches the torso or touched it within the last 0.1 s.
+    pub mass_error: (f64, f64),
+    /// The same at any time from 2 s in (transients included).
+    pub any_mass_error: (f64, f64),
+    /// Settled time, as a fraction of the run.
+    pub settled_fraction: f64,
+    /// Resident bytes sampled every simulated minute, from the end of the first one.
+    pub resident: Vec<u64>,
+    /// Live heap bytes at the same samples (zeros without the counting allocator).
+    pub live_heap: Vec<u64>,
+    /// Heap allocations per control tick between the first and the last sample.
+    pub allocations_per_tick: f64,
+}
+
+impl SoakReport {
+    /// Resident growth from the first sample to the largest later one (bytes).
+    pub fn resident_growth(&self) -> i64 {
+        match (self.resident.first(), self.resident.iter().max()) {
+            (Some(&first), Some(&max)) => max as i64 - first as i64,
+            _ => 0,
+        }
+    }
+
+    /// Live-heap growth from the first sample to the largest later one (bytes).
+    pub fn heap_growth(&self) -> i64 {
+        match (self.live_heap.first(), self.live_heap.iter().max()) {
+            (Some(&first), Some(&max)) => max as i64 - first as i64,
+            _ => 0,
+        }
+    }
+}
+
+impl std::fmt::Display for SoakReport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
+        writeln!(f, "soak, seed {}: {:.0} s simulated in {:.1} s of wall time", self.seed, self.simulated, self.wall.as_secs_f64())?;
+        writeln!(
+            f,
+            "  {} loads ({}-80 kg) dropped and lifted off, {} pushes, {} command changes",
+            self.loads, self.lightest, self.pushes, self.commands
+        )?;
+        writeln!(f, "  falls: {}", self.falls.len())?;
+        for fall in &self.falls {
+            writeln!(f, "    {fall}")?;
+        }
+        writeln!(f, "  largest height error: {:.1} mm at t = {:.1} s", 1e3 * self.height_error.0, self.height_error.1)?;
+        writeln!(
+            f,
+            "  settled ({SETTLE} s after any load event, push or command change; {:.0} % of the run):",
+            100.0 * self.settled_fraction
+        )?;
+        writeln!(f, "    largest height error {:.1} mm at t = {:.1} s", 1e3 * self.settled_height_error.0, self.settled_height_error.1)?;
+        writeln!(
+            f,
+            "    largest mass-estimate error {:.1} kg at t = {:.1} s (against the vehicle's 210 kg + the load on it)",
+            self.mass_error.0, self.mass_error.1
+        )?;
+        writeln!(f, "  largest mass-estimate error at any time: {:.1} kg at t = {:.1} s", self.any_mass_error.0, self.any_mass_error.1)?;
+        let (first, last) = (self.resident.first().copied().unwrap_or(0), self.resident.last().copied().unwrap_or(0));
+        writeln!(
+            f,
+            "  resident memory, each simulated minute: {:.2} MiB after the first, {:.2} MiB at the end, largest growth {} bytes ({} samples)",
+            mib(first),
+            mib(last),
+            self.resident_growth(),
+            self.resident.len()
+        )?;
+        if self.live_heap.iter().any(|&b| b > 0) {
+            let (first, last) = (self.live_heap.first().copied().unwrap_or(0), self.live_heap.last().copied().unwrap_or(0));
+            writeln!(f, "  live heap: {first} bytes after the first minute, {last} at the end, largest growth {} bytes", self.heap_growth())?;
+            write!(f, "  heap allocations per control tick after the first minute: {:.2}", self.allocations_per_tick)?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs a soak of `seconds` simulated seconds from `seed`, with loads from `lightest` (0 as
+/// the soak is specified; more to steer clear of the plant's known light-load divergence, see
+/// sim/tests/faults.rs) to 80 kg; `progress` is called each simulated minute with the time
+/// reached.
+pub fn soak(seconds: f64, seed: u64, lightest: f64, mut progress: impl FnMut(f64)) -> SoakReport {
+    let started = Instant::now();
+    let trace: Option<(f64, f64)> = std::env::var("SOAK_TRACE").ok().and_then(|v| {
+        let (a, b) = v.split_once(',')?;
+        Some((a.parse().ok()?, b.parse().ok()?))
+    });
+    let plan = schedule(seconds, seed, lightest);
+    if trace.is_some() {
+        for w in &plan.loads { println!("PLAN {w:?}"); }
+        for e in &plan.events { if let Event::Push(p) = e { println!("PLAN push at {:.2} for {:.2} force {:.0?}", p.time, p.duration, p.force); } }
+        for c in &plan.commands { println!("PLAN command at {:.2}: {:?}", c.0, c.1); }
+    }
+    let mut report = SoakReport {
+        seed,
+        lightest,
+        loads: plan.loads.len(),
+        pushes: plan.events.iter().filter(|e| matches!(e, Event::Push(_))).count(),
+        commands: plan.commands.len(),
+        ..SoakReport::default()
+    };
+    // Times after which the run is not settled.
+    let mut unsettled: Vec<(f64, f64)> = Vec::new();
+    for w in &plan.loads {
+        unsettled.push((w.drop, w.drop + SETTLE));
+        unsettled.push((w.removal, w.removal + SETTLE));
+    }
+    for e in &plan.events {
+        if let Event::Push(p) = e {
+            unsettled.push((p.time, p.time + p.duration + SETTLE));
+        }
+    }
+    for (t, _) in &plan.commands {
+        unsettled.push((*t, *t + SETTLE));
+    }
+    let settled = |t: f64| t > SETTLE && !unsettled.iter().any(|&(a, b)| a <= t && t < b);
+    let vehicle_mass = super::vehicle().total_mass();
+
+    // The run, restarted after a fall with the rest of the schedule (times shifted).
+    let mut offset = 0.0;
+    let mut next_command = 0;
+    let mut next_sample = 60.0;
+    let mut first_sample_allocations = None;
+    let mut ticks_since_first_sample = 0u64;
+    let (mut settled_ticks, mut all_ticks) = (0u64, 0u64);
+    let mut last_on = f64::NEG_INFINITY;
+    'episodes: while offset < seconds {
+        let scenario = Scenario { events: remaining_events(&plan.events, offset), ..Scenario::default() };
+        let mut l = ClosedLoop::new(&scenario);
+        // After a restart, stand until the next command.
+        l.command = Command::default();
+        while offset + l.plant.time() < seconds {
+            let t = offset + l.plant.time();
+            while next_command < plan.commands.len() && plan.commands[next_command].0 <= t {
+                l.command = plan.commands[next_command].1;
+                next_command += 1;
+            }
+            if let Err(stop) = l.tick() {
+                let at = offset + l.plant.time();
+                let load = plan.loads.iter().find(|w| w.drop <= at && at < w.removal + 0.5);
+                let load = load.map_or("no load".to_string(), |w| format!("{:.1} kg load dropped at {:.1} s", w.mass, w.drop));
+                let c = l.command;
+                report.falls.push(format!(
+                    "t = {at:.1} s: {} [{load}; command ({:.2}, {:.2}) m/s, {:.2} rad/s, trot {}]",
+                    describe(&stop),
+                    c.forward_speed,
+                    c.lateral_speed,
+                    c.yaw_rate,
+                    c.trot
+                ));
+                offset = at + 1.0;
+                continue 'episodes;
+            }
+            let t = offset + l.plant.time();
+            if let Some((a, b)) = trace
+                && t >= a
+                && t <= b
+                && ((t * 1000.0).round() as u64).is_multiple_of(10)
+            {
+                {
+                    let d = l.controller.output().diagnostics;
+                    let ld = l.plant.load().map(|x| format!("load z {:.3} on {} w {:.2?} m {:.1}", x.position.z, x.on_torso, &x.v[3..6], x.mass)).unwrap_or_default();
+                    println!("TRACE t {t:.3} h {:.3} tilt {:.3} vel {:.2?} cmd ({:.2},{:.2},{:.2},{}) mode {:?} st {:?} m {:.0} sat {} fz {:.0?} {ld}",
+                        l.height(), l.tilt(), l.heading_velocity(), l.command.forward_speed, l.command.lateral_speed, l.command.yaw_rate, l.command.trot,
+                        d.mode, d.stance.map(u8::from), d.mass_estimate, d.saturated, d.forces.map(|f| f.z));
+                }
+            }
+            if t > 2.0 {
+                let error = (l.height() - l.command.height).abs();
+                if error > report.height_error.0 {
+                    report.height_error = (error, t);
+                }
+                // The load counts while it touches the torso, or touched it within 0.1 s: a
+                // rocking box leaves the face for a tick or two and is still carried.
+                if l.plant.report().load_on {
+                    last_on = t;
+                }
+                let load = plan.loads.iter().find(|w| w.drop <= t && t < w.removal).map_or(0.0, |w| w.mass);
+                let truth = vehicle_mass + if t - last_on < 0.1 { load } else { 0.0 };
+                let mass_error = (l.controller.output().diagnostics.mass_estimate - truth).abs();
+                if mass_error > report.any_mass_error.0 {
+                    report.any_mass_error = (mass_error, t);
+                }
+                settled_ticks += u64::from(settled(t));
+                all_ticks += 1;
+                if settled(t) {
+                    if error > report.settled_height_error.0 {
+                        report.settled_height_error = (error, t);
+                    }
+                    if mass_error > report.mass_error.0 {
+                        report.mass_error = (mass_error, t);
+                    }
+                }
+            }
+            if first_sample_allocations.is_some() {
+                ticks_since_first_sample += 1;
+            }
+            if t >= next_sample {
+                let (allocations, live) = heap();
+                report.resident.push(resident_bytes().unwrap_or(0));
+                report.live_heap.push(live);
+                match first_sample_allocations {
+                    None => first_sample_allocations = Some(allocations),
+                    Some(first) if ticks_since_first_sample > 0 => {
+                        report.allocations_per_tick = (allocations - first) as f64 / ticks_since_first_sample as f64;
+                    }
+                    Some(_) => {}
+                }
+                progress(t);
+                next_sample += 60.0;
+            }
+        }
+        offset = seconds;
+    }
+    report.simulated = seconds;
+    report.settled_fraction = settled_ticks as f64 / all_ticks.max(1) as f64;
+    report.wall = started.elapsed();
+    report
+}
+
+fn describe(stop: &Stop) -> String {
+    stop.to_string()
+}
+
+/// The events after `offset`, shifted to start at 0, without a removal whose drop came
+/// before the offset (the restarted plant has no load).
+fn remaining_events(events: &[Event], offset: f64) -> Vec<Event> {
+    let mut out = Vec::new();
+    let mut load_on = false;
+    let mut sorted: Vec<&Event> = events.iter().collect();
+    sorted.sort_by(|a, b| a.time().total_cmp(&b.time()));
+    for e in sorted.into_iter().filter(|e| e.time() >= offset) {
+        let mut e = e.clone();
+        match &mut e {
+            Event::LoadDrop(d) => {
+                d.time -= offset;
+                load_on = true;
+            }
+            Event::LoadRemoval(r) if load_on => {
+                r.time -= offset;
+                load_on = false;
+            }
+            Event::LoadRemoval(_) => continue,
+            Event::Push(p) => p.time -= offset,
+        }
+        out.push(e);
+    }
+    out
+}
+

@@ -1,0 +1,125 @@
+//! The plant's fault injection and its limits under faults: the sensor model's delay and noise
+//! act on the observation as documented (the controller-in-the-loop fault tests are in
+//! controller/tests/faults.rs), and loads from light to heavy land on the vehicle without the
+//! plant diverging, down to a documented lightest load.
+//!
+//! Closed-loop runs of several seconds: ignored in debug builds, run in release by
+//! `scripts/test` (`cargo test --release -p sim --test faults`).
+
+mod common;
+
+use common::{KD, KP, pd, scenario};
+use sim::Plant;
+
+/// The observation is the true state `delay_ticks` ticks old, plus noise of the documented
+/// standard deviation on the base twist and the joint encoders (and nothing elsewhere).
+#[test]
+fn the_sensor_delays_and_noises_the_observation_as_configured() {
+    let (delay, noise) = (3usize, 0.05);
+    let s = scenario(&format!(
+        r#"{{"sensor": {{"delay_ticks": {delay}, "seed": 11, "noise": {{"base_linear_velocity": {noise}, "base_angular_velocity": {noise},
+            "joint_position": {noise}, "joint_velocity": {noise}}}}}}}"#
+    ));
+    let mut plant = Plant::new(&s).unwrap();
+    let mut truth: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+    let (mut sum_sq, mut count) = ([0.0f64; 4], 0usize);
+    for tick in 0..400 {
+        truth.push((plant.q().to_vec(), plant.v().to_vec()));
+        let obs = plant.observe().clone();
+        if tick >= delay {
+            let (q, v) = &truth[tick - delay];
+            assert!((obs.time - (tick - delay) as f64 * plant.control_period()).abs() < 1e-12, "tick {tick}: time {}", obs.time);
+            // Base pose: no noise configured, so exact.
+            assert_eq!(&obs.q[..7], &q[..7], "tick {tick}");
+            let groups = [(&obs.v[..3], &v[..3]), (&obs.v[3..6], &v[3..6]), (&obs.q[7..], &q[7..]), (&obs.v[6..], &v[6..])];
+            for (k, (seen, true_value)) in groups.into_iter().enumerate() {
+                sum_sq[k] += seen.iter().zip(true_value).map(|(a, b)| (a - b) * (a - b)).sum::<f64>() / seen.len() as f64;
+            }
+            count += 1;
+        }
+        let tau: Vec<f64> = pd(&plant, &sim::VEHICLE_STANDING, 0.2 * KP, 0.2 * KD);
+        plant.step(&tau).unwrap();
+    }
+    let std: Vec<f64> = sum_sq.iter().map(|s| (s / count as f64).sqrt()).collect();
+    println!("noise std (asked {noise}): base linear velocity, angular velocity, joint positions, joint velocities: {std:.4?}");
+    for s in std {
+        assert!((s - noise).abs() < 0.1 * noise, "{s}");
+    }
+}
+
+/// Drops a load of `mass` kg from 10 cm onto the standing vehicle (held by a joint PD) and
+/// runs 3 s; returns the largest angular rate of the load and the plant's verdict.
+fn drop_load(mass: f64) -> (f64, sim::Result<()>) {
+    let s = scenario(&format!(
+        r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}}]}}"#
+    ));
+    let mut plant = Plant::new(&s).unwrap();
+    let mut rate: f64 = 0.0;
+    for _ in 0..3000 {
+        let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
+        if let Err(e) = plant.step(&tau) {
+            return (rate, Err(e));
+        }
+        if let Some(load) = plant.load() {
+            rate = rate.max(load.v[3..6].iter().fold(0.0, |m, x| m.max(x.abs())));
+        }
+    }
+    (rate, Ok(()))
+}
+
+/// Loads from 2 to 80 kg land on the standing vehicle, rock and settle.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "several seconds of plant: run in release")]
+fn loads_from_2_to_80_kg_land_and_settle() {
+    for mass in [2.0, 3.0, 5.0, 10.0, 30.0, 60.0, 80.0] {
+        let (rate, result) = drop_load(mass);
+        println!("{mass} kg load: largest angular rate {rate:.2} rad/s, {result:?}");
+        assert!(result.is_ok(), "{mass} kg: {result:?}");
+        assert!(rate < 5.0, "{mass} kg: the load rocks at {rate} rad/s");
+    }
+}
+
+/// Known bug, found by the soak (README, reliability): a load lighter than about 2 kg on a
+/// standing vehicle, or about 4 kg on a trotting one, makes the plant diverge: the load's
+/// contact (9 grid points, each with the ground's 1e3 N s/m tangential damping) is too stiff
+/// for its mass at the 0.5 ms sub-step (semi-implicit Euler needs `b dt / m < 2`; the box's
+/// sliding-and-rocking mode sees about half its mass). The run then stops with
+/// `SimError::Divergence`, an error and not a panic, but the load cannot be simulated.
+#[test]
+#[ignore = "known bug: a load under about 2 kg makes the plant diverge (see the doc comment)"]
+fn a_one_kilogram_load_lands_without_diverging() {
+    let (rate, result) = drop_load(1.0);
+    assert!(result.is_ok(), "1 kg: {result:?} (largest angular rate {rate:.0} rad/s)");
+}
+
+/// Regression (found by the soak, fixed in payload.rs): a load that lands overhanging the
+/// torso's side tips over the edge; points of its bottom face that dipped below the face's
+/// plane beyond the edge, then swung back over it, were pressed out from centimetres deep at
+/// once and threw the box off (60 kg at 200 rad/s and 95 m/s, then the plant diverged). Now a
+/// point that first touches deeper than one sub-step can take it is taken to come in through a
+/// side and ignored: the box tips and falls off, at the rates of a tumbling box.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "several seconds of plant: run in release")]
+fn a_load_tipping_over_the_torso_edge_is_not_launched() {
+    // (sideways offset on the torso (m), sideways velocity (m/s)): the two drops that launched it.
+    for (offset, vy) in [(0.16, 0.5), (0.22, 0.0)] {
+        let s = scenario(&format!(
+            r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.05,
+                "offset": [0, {offset}], "velocity": [0, {vy}, 0]}}]}}"#
+        ));
+        let mut plant = Plant::new(&s).unwrap();
+        let (mut rate, mut vertical): (f64, f64) = (0.0, 0.0);
+        for _ in 0..2000 {
+            let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
+            plant.step(&tau).unwrap_or_else(|e| panic!("offset {offset}, vy {vy}: {e}"));
+            if let Some(load) = plant.load() {
+                vertical = vertical.max(load.v[2].abs());
+                rate = rate.max(load.v[3..6].iter().fold(0.0, |m, x| m.max(x.abs())));
+            }
+        }
+        println!("load dropped {offset} m off centre at {vy} m/s sideways: largest angular rate {rate:.1} rad/s, vertical speed {vertical:.2} m/s");
+        // Falling 0.9 m to the ground gives 4.2 m/s; a 0.6 m box tumbling off at that speed turns
+        // at about 14 rad/s.
+        assert!(rate < 25.0 && vertical < 5.0, "offset {offset}, vy {vy}: thrown at {rate} rad/s, {vertical} m/s");
+    }
+}
