@@ -223,7 +223,7 @@ fn write_actuators(xml: &mut String, model: &Model) {
 /// The scenario's initial state, and the load at rest where it is placed.
 fn write_keyframe(xml: &mut String, model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Result<()> {
     let q = crate::plant::initial_configuration(model, scenario)?;
-    let mut qpos = qpos_from_q(model, &q);
+    let mut qpos = qpos_from_q(model, &q)?;
     if let Some(l) = load {
         qpos.extend_from_slice(&[l.position.x, l.position.y, l.position.z, 1.0, 0.0, 0.0, 0.0]);
     }
@@ -245,10 +245,8 @@ fn pose(x: &SE3) -> String {
 
 /// MuJoCo's `qpos` of Pinocchio's `q`: the free-flyer quaternion with w first, continuous
 /// joints as an angle.
-///
-/// # Panics
-/// If `q` is shorter than the model's nq: these convert states the plant or MuJoCo produced for this model.
-pub fn qpos_from_q(model: &Model, q: &[f64]) -> Vec<f64> {
+pub fn qpos_from_q(model: &Model, q: &[f64]) -> Result<Vec<f64>> {
+    check_length("q", model.nq(), q.len())?;
     let mut out = Vec::with_capacity(q.len());
     for j in model.joints() {
         let qj = &q[j.idx_q..j.idx_q + j.nq()];
@@ -258,14 +256,13 @@ pub fn qpos_from_q(model: &Model, q: &[f64]) -> Vec<f64> {
             _ => out.push(qj[0]),
         }
     }
-    out
+    Ok(out)
 }
 
 /// Pinocchio's `q` of MuJoCo's `qpos`.
-///
-/// # Panics
-/// If `qpos` is shorter than MuJoCo's nq for the model: these convert states the plant or MuJoCo produced for this model.
-pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Vec<f64> {
+pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Result<Vec<f64>> {
+    let continuous = model.joints().iter().filter(|j| matches!(j.kind, JointKind::RevoluteUnbounded { .. })).count();
+    check_length("qpos", model.nq() - continuous, qpos.len())?;
     let mut out = Vec::with_capacity(model.nq());
     let mut k = 0;
     for j in model.joints() {
@@ -285,27 +282,23 @@ pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Vec<f64> {
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// MuJoCo's `qvel` of Pinocchio's `v` at `q`: the free-flyer's linear velocity in the world.
-///
-/// # Panics
-/// If `q` or `v` is shorter than the model's nq or nv: these convert states the plant or MuJoCo produced for this model.
-pub fn qvel_from_v(model: &Model, q: &[f64], v: &[f64]) -> Vec<f64> {
+pub fn qvel_from_v(model: &Model, q: &[f64], v: &[f64]) -> Result<Vec<f64>> {
     map_free_velocity(model, q, v, |r, lin| r * lin)
 }
 
 /// Pinocchio's `v` of MuJoCo's `qvel` at `q` (Pinocchio's layout).
-///
-/// # Panics
-/// If `q` or `qvel` is shorter than the model's nq or nv: these convert states the plant or MuJoCo produced for this model.
-pub fn v_from_qvel(model: &Model, q: &[f64], qvel: &[f64]) -> Vec<f64> {
+pub fn v_from_qvel(model: &Model, q: &[f64], qvel: &[f64]) -> Result<Vec<f64>> {
     map_free_velocity(model, q, qvel, |r, lin| r.inverse() * lin)
 }
 
 /// Velocities agree but for the free-flyers' linear part, which `map` re-expresses.
-fn map_free_velocity(model: &Model, q: &[f64], v: &[f64], map: impl Fn(UnitQuaternion<f64>, Vector3) -> Vector3) -> Vec<f64> {
+fn map_free_velocity(model: &Model, q: &[f64], v: &[f64], map: impl Fn(UnitQuaternion<f64>, Vector3) -> Vector3) -> Result<Vec<f64>> {
+    check_length("q", model.nq(), q.len())?;
+    check_length("v", model.nv(), v.len())?;
     let mut out = v.to_vec();
     for j in model.joints().iter().filter(|j| j.kind == JointKind::FreeFlyer) {
         let c = &q[j.idx_q + 3..j.idx_q + 7];
@@ -313,7 +306,12 @@ fn map_free_velocity(model: &Model, q: &[f64], v: &[f64], map: impl Fn(UnitQuate
         let lin = map(r, Vector3::new(v[j.idx_v], v[j.idx_v + 1], v[j.idx_v + 2]));
         out[j.idx_v..j.idx_v + 3].copy_from_slice(lin.as_slice());
     }
-    out
+    Ok(out)
+}
+
+/// A state of the wrong length for the model is refused, naming it.
+fn check_length(what: &'static str, expected: usize, got: usize) -> Result<()> {
+    if expected == got { Ok(()) } else { Err(crate::SimError::Dimension { what, expected, got }) }
 }
 
 #[cfg(test)]
@@ -328,10 +326,12 @@ mod tests {
         spatial::neutral(&model, &mut q).unwrap();
         q[3..7].copy_from_slice(&[0.1, 0.2, -0.3, (1.0f64 - 0.14).sqrt()]);
         let v: Vec<f64> = (0..model.nv()).map(|k| 0.1 * k as f64 - 0.5).collect();
-        let qpos = qpos_from_q(&model, &q);
+        let qpos = qpos_from_q(&model, &q).unwrap();
         assert_eq!(qpos[3], q[6]);
-        assert_eq!(q_from_qpos(&model, &qpos), q);
-        let back = v_from_qvel(&model, &q, &qvel_from_v(&model, &q, &v));
+        assert_eq!(q_from_qpos(&model, &qpos).unwrap(), q);
+        let back = v_from_qvel(&model, &q, &qvel_from_v(&model, &q, &v).unwrap()).unwrap();
+        assert!(matches!(qpos_from_q(&model, &q[1..]), Err(crate::SimError::Dimension { what: "q", .. })));
+        assert!(matches!(v_from_qvel(&model, &q, &v[1..]), Err(crate::SimError::Dimension { what: "v", .. })));
         assert!(back.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-14));
     }
 }

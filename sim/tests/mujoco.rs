@@ -31,7 +31,7 @@ fn mujoco(model: &spatial::Model, request: serde_json::Value) -> Trajectory {
     assert!(out.status.success(), "crosscheck.py failed");
     let reply: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = |key: &str| -> Vec<Vec<f64>> { serde_json::from_value(reply[key].clone()).unwrap() };
-    Trajectory { q: rows("qpos").iter().map(|qpos| mjcf::q_from_qpos(model, qpos)).collect() }
+    Trajectory { q: rows("qpos").iter().map(|qpos| mjcf::q_from_qpos(model, qpos).expect("MuJoCo's qpos fits the model")).collect() }
 }
 
 /// The request that replays `plant`'s scenario in MuJoCo for `controls` control periods.
@@ -41,8 +41,8 @@ fn request(plant: &Plant, scenario: &Scenario, controls: usize, record_every: us
     let pd = pd.map(|(kp, kd)| json!({"kp": kp, "kd": kd, "target": VEHICLE_STANDING}));
     json!({
         "mjcf": xml,
-        "qpos": mjcf::qpos_from_q(model, plant.q()),
-        "qvel": mjcf::qvel_from_v(model, plant.q(), plant.v()),
+        "qpos": mjcf::qpos_from_q(model, plant.q()).expect("the plant's q fits its model"),
+        "qvel": mjcf::qvel_from_v(model, plant.q(), plant.v()).expect("the plant's v fits its model"),
         "controls": controls,
         "steps_per_control": scenario.integration.substeps,
         "record_every": record_every,
