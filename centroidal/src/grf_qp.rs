@@ -235,8 +235,9 @@ impl std::fmt::Debug for GrfQp {
 
 impl GrfQp {
     /// Validates `settings` and builds (and solves once) one solver for every non-empty
-    /// contact pattern: about 1 ms. Afterwards only clarabel's own timer allocates, one small
-    /// block per solve (clarabel 0.11.1).
+    /// contact pattern: about 1 ms. Afterwards a solve allocates nothing, with the clarabel of
+    /// this workspace (0.11.1 with its timers patched, see `vendor/README.md`); the upstream
+    /// 0.11.1 allocates one small block per solve inside its timers.
     pub fn new(settings: QpSettings) -> Result<Self> {
         settings.validate()?;
         let mut patterns = Vec::with_capacity(1 << FEET);

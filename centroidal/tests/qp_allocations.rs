@@ -1,49 +1,17 @@
-//! What one reused solve allocates. Our code allocates nothing per solve; clarabel 0.11.1
-//! allocates exactly one block per `solve()`, inside its own timers (`SubTimersMap`: the
-//! "IP iteration" timer's map of sub-timers is dropped and re-created every solve). This test
-//! pins that figure, so that a clarabel that stops allocating, or a change of ours that
-//! starts, is noticed.
+//! A reused solve allocates nothing: neither our code nor clarabel (the workspace's clarabel
+//! carries one change to its timers for this, see vendor/README.md). The fallback and
+//! no-contact paths allocate nothing either.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use alloc_count::{CountingAllocator, count};
 use centroidal::{ContactProblem, GrfQp, QpSettings, QpStatus};
 use nalgebra::{Matrix3, Vector3};
 use spatial::Force;
 
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards every call to `System`; the counter does not touch the memory.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
-
-/// Allocations per solve made by clarabel 0.11.1 itself (see the module docs).
-const CLARABEL_ALLOCATIONS_PER_SOLVE: usize = 1;
+static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 #[test]
-fn a_reused_solve_allocates_only_clarabels_timer() {
+fn a_reused_solve_allocates_nothing() {
     let mut qp = GrfQp::new(QpSettings::default()).unwrap();
     let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.657));
     let mut p = ContactProblem {
@@ -56,17 +24,16 @@ fn a_reused_solve_allocates_only_clarabels_timer() {
     for stance in [[true, false, false, true], [false, true, true, false], [true; 4]] {
         p.stance = stance;
         qp.solve(&p); // warm-up of this pattern
-        let before = allocations();
-        let status = qp.solve(&p).status;
-        let used = allocations() - before;
+        let (status, used) = count(|| qp.solve(&p).status);
         assert_eq!(status, QpStatus::Solved);
-        assert_eq!(used, CLARABEL_ALLOCATIONS_PER_SOLVE, "allocations of one solve");
+        assert_eq!(used, 0, "allocations of one solve with stance {stance:?}");
     }
     // The fallback and no-contact paths do not call clarabel and allocate nothing.
     p.wrench.linear.x = f64::NAN;
-    let before = allocations();
-    qp.solve(&p);
-    p.stance = [false; 4];
-    qp.solve(&p);
-    assert_eq!(allocations() - before, 0);
+    let ((), used) = count(|| {
+        qp.solve(&p);
+        p.stance = [false; 4];
+        qp.solve(&p);
+    });
+    assert_eq!(used, 0, "allocations of the fallback and no-contact paths");
 }

@@ -3,33 +3,21 @@
 
 use std::hint::black_box;
 
-use controller::{Command, Controller, ControllerKind, Params, RobotState, Terrain};
+use controller::{Command, Controller, ControllerKind, Params, Terrain};
 use criterion::{Criterion, criterion_group, criterion_main};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use spatial::urdf::{self, Root};
 
-/// A trotting vehicle a little off its nominal posture.
-fn state() -> RobotState {
-    let posture = [0.02, 0.371267, -0.755545];
-    RobotState {
-        time: 0.0,
-        base_position: Vector3::new(0.0, 0.0, 0.68),
-        base_orientation: UnitQuaternion::from_euler_angles(0.01, -0.02, 0.05),
-        base_linear_velocity: Vector3::new(0.7, -0.15, 0.01),
-        base_angular_velocity: Vector3::new(0.05, -0.1, 0.02),
-        joint_positions: std::array::from_fn(|i| posture[i % 3] + 0.01 * i as f64),
-        joint_velocities: std::array::from_fn(|i| 0.1 * (i as f64 - 6.0)),
-        contacts: None,
-        terrain: Terrain::default(),
-    }
-}
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::trotting_state;
 
 fn ticks(c: &mut Criterion) {
     let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
     let command = Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::default() };
     for (name, kind) in [("tick CD+SMC trot", ControllerKind::CentroidalSmc), ("tick VMC trot", ControllerKind::Vmc)] {
         let mut controller = Controller::new(model.clone(), Params::default(), kind).unwrap();
-        let mut s = state();
+        let mut s = trotting_state(0.0, Terrain::default());
         // 1 kHz control: the gait cycles through both diagonal pairs as the benchmark runs.
         c.bench_function(name, |b| {
             b.iter(|| {

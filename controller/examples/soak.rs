@@ -13,7 +13,8 @@
 #[path = "../tests/reliability/mod.rs"]
 mod reliability;
 
-use reliability::soak::{CountingAllocator, soak};
+use alloc_count::CountingAllocator;
+use reliability::soak::soak;
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;

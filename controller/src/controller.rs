@@ -66,8 +66,8 @@ pub struct Output {
     pub diagnostics: Diagnostics,
 }
 
-/// The trotting controller. Build it once; [`Controller::tick`] then allocates nothing of its
-/// own (clarabel 0.11.1 allocates one small block inside each QP solve, in its timers).
+/// The trotting controller. Build it once; [`Controller::tick`] then allocates nothing (with
+/// the workspace's clarabel; see [`centroidal::GrfQp::new`] for the upstream release).
 pub struct Controller {
     kind: ControllerKind,
     params: Params,

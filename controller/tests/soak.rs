@@ -6,7 +6,8 @@
 
 mod reliability;
 
-use reliability::soak::{CountingAllocator, SETTLE, soak};
+use alloc_count::CountingAllocator;
+use reliability::soak::{SETTLE, soak};
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;

@@ -1,37 +1,11 @@
 //! The step allocates nothing once the plant exists (and the load has been dropped: a drop
 //! builds the load's model once). A counting global allocator, per thread, checks it.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use alloc_count::{CountingAllocator, thread_allocations};
 use sim::{Plant, Scenario, VEHICLE_STANDING};
 
-struct CountingAllocator;
-
-thread_local! {
-    // Const-initialised without a destructor: safe to touch from inside the allocator.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: every call is forwarded unchanged to `System`; the counter has no effect on memory.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
+static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 #[test]
 fn a_step_allocates_nothing() {
@@ -53,11 +27,11 @@ fn a_step_allocates_nothing() {
         plant.step(&tau).unwrap();
     };
     step(&mut plant); // the drop
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = thread_allocations();
     for _ in 0..1000 {
         step(&mut plant);
     }
-    let made = ALLOCATIONS.with(Cell::get) - before;
+    let made = thread_allocations() - before;
     println!("1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations");
     assert_eq!(made, 0);
 }

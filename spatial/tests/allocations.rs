@@ -1,13 +1,8 @@
 //! The algorithms promise to run without allocating once a `Data` exists (see `Data`'s docs).
 //! A counting global allocator checks that promise for every public algorithm, on the paper
 //! vehicle and on the zoo tree (continuous joints), both with a free-flyer base.
-//!
-//! The counter is per thread, so the other tests of this binary, which the harness runs on
-//! other threads, cannot disturb a measurement.
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::hint::black_box;
+//! The counter (`alloc_count`) is per thread, so the other tests of this binary cannot
+//! disturb a measurement.
 
 use nalgebra::Matrix6xX;
 use rand::rngs::SmallRng;
@@ -15,70 +10,10 @@ use rand::{Rng, SeedableRng};
 use spatial::urdf::{self, Root};
 use spatial::{Data, Model, ReferenceFrame};
 
-struct CountingAllocator;
-
-thread_local! {
-    // Const-initialised and without a destructor: reading it never allocates or registers
-    // anything, so it is safe to use from inside the allocator.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn bump() {
-    // `try_with` fails only while the thread is being torn down; nothing is measured then.
-    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-}
-
-// SAFETY: every call is forwarded unchanged to `System`; the counter has no effect on memory.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        bump();
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        bump();
-        unsafe { System.alloc_zeroed(layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        bump();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use alloc_count::{CountingAllocator, count};
 
 #[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
-/// Allocations (alloc, alloc_zeroed, realloc) made so far by this thread.
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
-
-/// Runs `body` and returns what it returned and how many allocations it made.
-fn count<T>(body: impl FnOnce() -> T) -> (T, usize) {
-    let before = allocations();
-    let out = black_box(body());
-    (out, allocations() - before)
-}
-
-#[test]
-fn the_counter_sees_an_allocation() {
-    let (v, n) = count(|| black_box(Vec::<f64>::with_capacity(16)));
-    assert!(n >= 1, "a Vec allocation was not counted ({n})");
-    drop(v);
-    let ((), n) = count(|| {
-        let mut v: Vec<u8> = Vec::with_capacity(1);
-        v.extend_from_slice(&[0; 1024]);
-        black_box(&v);
-    });
-    assert!(n >= 2, "an allocation and a reallocation counted {n}");
-    let ((), n) = count(|| black_box(()));
-    assert_eq!(n, 0, "an empty region counted {n}");
-}
+static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 /// Warms up, then measures, each algorithm once; returns "name: count" for those that
 /// allocated.

@@ -2,8 +2,8 @@
 //! of 0 to 80 kg land on it and leave, pushes hit it and the command changes, all drawn from
 //! one seed, and the run reports falls, the largest height error, the largest mass-estimate
 //! error once settled, and whether memory stays flat (resident pages from /proc/self/statm,
-//! and the live heap bytes and allocations of a counting allocator when the binary installs
-//! [`CountingAllocator`]).
+//! and the live heap bytes and allocations of `alloc_count` when the binary installs its
+//! `CountingAllocator`).
 //!
 //! The schedule, per seed:
 //! - loads: after 4 to 10 s without one, a box of 0.6 x 0.3 x 0.2 m and a mass uniform in
@@ -23,45 +23,12 @@
 //! 10 ms of simulated time between T0 and T1 s (`TRACE` lines: height, tilt, heading
 //! velocity, command, gait, stance feet, mass estimate, saturation, normal forces, load).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use controller::Command;
 use sim::{Event, LoadDrop, LoadRemoval, Push, Scenario};
 
 use super::{ClosedLoop, Stop, resident_bytes};
-
-/// A heap allocator that counts: allocations, and live bytes (allocated minus freed).
-pub struct CountingAllocator;
-
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
-static LIVE_BYTES: AtomicU64 = AtomicU64::new(0);
-
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        LIVE_BYTES.fetch_add(layout.size() as u64, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE_BYTES.fetch_sub(layout.size() as u64, Ordering::Relaxed);
-        unsafe { System.dealloc(ptr, layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        LIVE_BYTES.fetch_add(new_size as u64, Ordering::Relaxed);
-        LIVE_BYTES.fetch_sub(layout.size() as u64, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-/// (allocations so far, live heap bytes); zeros when [`CountingAllocator`] is not installed.
-pub fn heap() -> (u64, u64) {
-    (ALLOCATIONS.load(Ordering::Relaxed), LIVE_BYTES.load(Ordering::Relaxed))
-}
 
 /// SplitMix64: the soak's own seeded generator (the controller crate has no rand).
 struct Rng(u64);
@@ -369,7 +336,7 @@ pub fn soak(seconds: f64, seed: u64, lightest: f64, mut progress: impl FnMut(f64
                 ticks_since_first_sample += 1;
             }
             if t >= next_sample {
-                let (allocations, live) = heap();
+                let (allocations, live) = (alloc_count::process_allocations(), alloc_count::live_bytes());
                 report.resident.push(resident_bytes().unwrap_or(0));
                 report.live_heap.push(live);
                 match first_sample_allocations {
