@@ -9,6 +9,11 @@ use serde_json::{json, Value};
 
 /// Runs `spatial-eval` from the repository root with `input` on stdin.
 fn run(input: &str) -> Output {
+    run_bytes(input.as_bytes())
+}
+
+/// Runs `spatial-eval` from the repository root with raw bytes on stdin.
+fn run_bytes(input: &[u8]) -> Output {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("oracle-tests sits in the repository");
     let mut child = Command::new(env!("CARGO_BIN_EXE_spatial-eval"))
         .current_dir(root)
@@ -17,7 +22,7 @@ fn run(input: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spatial-eval starts");
-    child.stdin.take().expect("stdin is piped").write_all(input.as_bytes()).expect("stdin takes the request");
+    child.stdin.take().expect("stdin is piped").write_all(input).expect("stdin takes the request");
     child.wait_with_output().expect("spatial-eval finishes")
 }
 
@@ -139,20 +144,6 @@ fn a_state_with_a_non_finite_value_is_named() {
 // crashes the binary; the fuzz target `fuzz/fuzz_targets/spatial_eval.rs` runs the same path
 // on arbitrary bytes)
 // ------------------------------------------------------------------------------------------
-
-/// Runs `spatial-eval` with raw bytes on stdin.
-fn run_bytes(input: &[u8]) -> Output {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("oracle-tests sits in the repository");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_spatial-eval"))
-        .current_dir(root)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spatial-eval starts");
-    child.stdin.take().expect("stdin is piped").write_all(input).expect("stdin takes the request");
-    child.wait_with_output().expect("spatial-eval finishes")
-}
 
 #[test]
 fn bytes_that_are_not_utf8_are_refused() {

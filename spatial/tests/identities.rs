@@ -17,15 +17,15 @@
 //!   rounding, it must be larger than the one at h (truncation, shrinking as h^2, is what is
 //!   left), so a wrong derivative whose error happened to be small cannot pass.
 
-use nalgebra::{DMatrix, DVector, Matrix6xX};
+mod common;
+
+use common::{FD, H, State, TIGHT, amax, axpy, condition, dv, norm_inf, step};
+use nalgebra::{DMatrix, Matrix6xX};
+use rand::SeedableRng;
 use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 use spatial::urdf::{self, Root};
 use spatial::{Data, Force, JointKind, Model, ReferenceFrame};
 
-const TIGHT: f64 = 1e-12;
-const FD: f64 = 1e-7;
-const H: f64 = 1e-5;
 const STATES: u64 = 3;
 
 const URDFS: [&str; 10] = [
@@ -41,13 +41,6 @@ const URDFS: [&str; 10] = [
     "models/vehicle.urdf",
 ];
 
-struct State {
-    q: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    tau: Vec<f64>,
-}
-
 struct Case {
     name: String,
     model: Model,
@@ -60,21 +53,23 @@ fn cases() -> Vec<Case> {
     for (k, file) in URDFS.iter().enumerate() {
         for (base, label) in [(Root::Fixed, "fixed"), (Root::FreeFlyer, "free-flyer")] {
             let model = urdf::from_path(root.join(file), base).unwrap_or_else(|e| panic!("{file}: {e}"));
-            let mut rng = SmallRng::seed_from_u64(1000 * k as u64 + base as u64);
-            let states = (0..STATES)
-                .map(|_| {
-                    let mut q = vec![0.0; model.nq()];
-                    spatial::random_configuration(&model, &mut rng, &mut q).unwrap();
-                    let mut uniform = || (0..model.nv()).map(|_| rng.random_range(-1.0..1.0)).collect::<Vec<f64>>();
-                    let (v, a, tau) = (uniform(), uniform(), uniform());
-                    State { q, v, a, tau }
-                })
-                .collect();
+            let states = (0..STATES).map(|i| State::random(&model, 1000 * k as u64 + 10 * base as u64 + i)).collect();
             let name = format!("{} ({label})", file.rsplit('/').next().unwrap());
             out.push(Case { name, model, states });
         }
     }
     out
+}
+
+/// Runs `body` on every state of every case, with one `Data` per case and a label
+/// "file (base) #k" for the messages.
+fn for_each_state(mut body: impl FnMut(&Case, &mut Data, &State, &str)) {
+    for case in cases() {
+        let mut data = Data::new(&case.model);
+        for (k, s) in case.states.iter().enumerate() {
+            body(&case, &mut data, s, &format!("{} #{k}", case.name));
+        }
+    }
 }
 
 /// The worst residual of one identity over all cases, and the cases over its tolerance.
@@ -116,33 +111,6 @@ impl Worst {
     }
 }
 
-fn dv(x: &[f64]) -> DVector<f64> {
-    DVector::from_column_slice(x)
-}
-
-/// max |x|.
-fn amax(x: &[f64]) -> f64 {
-    x.iter().fold(0.0, |m, v| m.max(v.abs()))
-}
-
-/// The infinity norm of a matrix (max row sum).
-fn norm_inf(m: &DMatrix<f64>) -> f64 {
-    m.row_iter().map(|r| r.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max)
-}
-
-/// `q (+) (s v)`.
-fn step(model: &Model, q: &[f64], v: &[f64], s: f64) -> Vec<f64> {
-    let sv: Vec<f64> = v.iter().map(|x| x * s).collect();
-    let mut out = vec![0.0; model.nq()];
-    spatial::integrate(model, q, &sv, &mut out).unwrap();
-    out
-}
-
-/// `q + s v` in the plain vector space of velocities.
-fn axpy(v: &[f64], a: &[f64], s: f64) -> Vec<f64> {
-    v.iter().zip(a).map(|(v, a)| v + s * a).collect()
-}
-
 /// Error of a central difference at step h and at 10 h: the first must be within the
 /// tolerance, and not larger than the second (else the derivative is wrong, not the step).
 fn central(worst: &mut Worst, at: &str, mut error_at: impl FnMut(f64) -> f64) {
@@ -157,38 +125,28 @@ fn mass_matrix(case: &Case, data: &mut Data, q: &[f64]) -> DMatrix<f64> {
     spatial::crba(&case.model, data, q).unwrap().clone()
 }
 
-/// cond_2(M) of a symmetric positive definite matrix.
-fn condition(m: &DMatrix<f64>) -> f64 {
-    let eigen = m.clone().symmetric_eigenvalues();
-    eigen.max() / eigen.min()
-}
-
 #[test]
 fn aba_inverts_rnea() {
     let mut forward = Worst::new("ABA(q, v, RNEA(q, v, a)) = a, |error| / (cond(M) |a|)", TIGHT);
     let mut backward = Worst::new("RNEA(q, v, ABA(q, v, tau)) = tau, relative to the terms", TIGHT);
     let mut worst_cond: (f64, String) = (0.0, String::new());
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
-        let mut data = Data::new(model);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            let m = mass_matrix(&case, &mut data, &s.q);
-            let cond = condition(&m);
-            if cond > worst_cond.0 {
-                worst_cond = (cond, at.clone());
-            }
-            let tau = spatial::rnea(model, &mut data, &s.q, &s.v, &s.a).unwrap().clone();
-            let a = spatial::aba(model, &mut data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
-            forward.record(&at, (&a - dv(&s.a)).amax() / (cond * amax(&s.a)));
-
-            let a = spatial::aba(model, &mut data, &s.q, &s.v, &s.tau).unwrap().clone();
-            let tau = spatial::rnea(model, &mut data, &s.q, &s.v, a.as_slice()).unwrap().clone();
-            let nle = spatial::nonlinear_effects(model, &mut data, &s.q, &s.v).unwrap().clone();
-            let scale = norm_inf(&m) * a.amax() + nle.amax() + amax(&s.tau);
-            backward.record(&at, (&tau - dv(&s.tau)).amax() / scale);
+        let m = mass_matrix(case, data, &s.q);
+        let cond = condition(&m);
+        if cond > worst_cond.0 {
+            worst_cond = (cond, at.to_string());
         }
-    }
+        let tau = spatial::rnea(model, data, &s.q, &s.v, &s.a).unwrap().clone();
+        let a = spatial::aba(model, data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
+        forward.record(at, (&a - dv(&s.a)).amax() / (cond * amax(&s.a)));
+
+        let a = spatial::aba(model, data, &s.q, &s.v, &s.tau).unwrap().clone();
+        let tau = spatial::rnea(model, data, &s.q, &s.v, a.as_slice()).unwrap().clone();
+        let nle = spatial::nonlinear_effects(model, data, &s.q, &s.v).unwrap().clone();
+        let scale = norm_inf(&m) * a.amax() + nle.amax() + amax(&s.tau);
+        backward.record(at, (&tau - dv(&s.tau)).amax() / scale);
+    });
     println!("largest cond(M): {:.2e} at {}", worst_cond.0, worst_cond.1);
     forward.finish();
     backward.finish();
@@ -197,16 +155,13 @@ fn aba_inverts_rnea() {
 #[test]
 fn mass_matrix_and_nonlinear_effects_make_rnea() {
     let mut worst = Worst::new("M(q) a + nle(q, v) = RNEA(q, v, a)", TIGHT);
-    for case in cases() {
-        let mut data = Data::new(&case.model);
-        for (k, s) in case.states.iter().enumerate() {
-            let m = mass_matrix(&case, &mut data, &s.q);
-            let nle = spatial::nonlinear_effects(&case.model, &mut data, &s.q, &s.v).unwrap().clone();
-            let tau = spatial::rnea(&case.model, &mut data, &s.q, &s.v, &s.a).unwrap().clone();
-            let scale = norm_inf(&m) * amax(&s.a) + nle.amax();
-            worst.record(format!("{} #{k}", case.name), (&m * dv(&s.a) + &nle - &tau).amax() / scale);
-        }
-    }
+    for_each_state(|case, data, s, at| {
+        let m = mass_matrix(case, data, &s.q);
+        let nle = spatial::nonlinear_effects(&case.model, data, &s.q, &s.v).unwrap().clone();
+        let tau = spatial::rnea(&case.model, data, &s.q, &s.v, &s.a).unwrap().clone();
+        let scale = norm_inf(&m) * amax(&s.a) + nle.amax();
+        worst.record(at, (&m * dv(&s.a) + &nle - &tau).amax() / scale);
+    });
     worst.finish();
 }
 
@@ -215,21 +170,17 @@ fn mass_matrix_is_symmetric_positive_definite() {
     // crba writes both triangles from the same number, so this is in fact exactly 0.
     let mut asymmetry = Worst::new("M - M^T, relative to max |M|", TIGHT);
     let mut smallest = f64::INFINITY;
-    for case in cases() {
-        let mut data = Data::new(&case.model);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            let m = mass_matrix(&case, &mut data, &s.q);
-            asymmetry.record(&at, (&m - m.transpose()).amax() / m.amax());
-            let eigen = m.clone().symmetric_eigenvalues();
-            assert!(eigen.min() > 0.0, "{at}: M has eigenvalue {}", eigen.min());
-            // The eigenvalues are exact to about U ||M||; the smallest must clear that.
-            assert!(eigen.min() > 1e3 * f64::EPSILON * eigen.max(), "{at}: M is numerically singular ({:e})", eigen.min());
-            smallest = smallest.min(eigen.min() / eigen.max());
-            assert!(m.clone().cholesky().is_some(), "{at}: nalgebra's Cholesky fails");
-            spatial::cholesky_decompose(&case.model, &mut data).unwrap_or_else(|e| panic!("{at}: {e}"));
-        }
-    }
+    for_each_state(|case, data, s, at| {
+        let m = mass_matrix(case, data, &s.q);
+        asymmetry.record(at, (&m - m.transpose()).amax() / m.amax());
+        let eigen = m.clone().symmetric_eigenvalues();
+        assert!(eigen.min() > 0.0, "{at}: M has eigenvalue {}", eigen.min());
+        // The eigenvalues are exact to about U ||M||; the smallest must clear that.
+        assert!(eigen.min() > 1e3 * f64::EPSILON * eigen.max(), "{at}: M is numerically singular ({:e})", eigen.min());
+        smallest = smallest.min(eigen.min() / eigen.max());
+        assert!(m.clone().cholesky().is_some(), "{at}: nalgebra's Cholesky fails");
+        spatial::cholesky_decompose(&case.model, data).unwrap_or_else(|e| panic!("{at}: {e}"));
+    });
     println!("smallest eigenvalue / largest: {smallest:.2e}");
     asymmetry.finish();
 }
@@ -240,27 +191,23 @@ fn cholesky_solves_and_inverts() {
     let mut forward = Worst::new("cholesky_solve(M x) = x, |y - x| / (cond(M) |x|)", TIGHT);
     let mut inverse = Worst::new("M * mass_matrix_inverse = I, ||M X - I|| / (||M|| ||X||)", TIGHT);
     let mut symmetric = Worst::new("mass_matrix_inverse symmetric, relative to cond(M) max |X|", TIGHT);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
-        let mut data = Data::new(model);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            let m = mass_matrix(&case, &mut data, &s.q);
-            let cond = condition(&m);
-            spatial::cholesky_decompose(model, &mut data).unwrap();
-            let x = dv(&s.a);
-            let b = &m * &x;
-            let mut y = b.clone();
-            spatial::cholesky_solve(model, &data, y.as_mut_slice()).unwrap();
-            residual.record(&at, (&m * &y - &b).amax() / (norm_inf(&m) * y.amax()));
-            forward.record(&at, (&y - &x).amax() / (cond * x.amax()));
+        let m = mass_matrix(case, data, &s.q);
+        let cond = condition(&m);
+        spatial::cholesky_decompose(model, data).unwrap();
+        let x = dv(&s.a);
+        let b = &m * &x;
+        let mut y = b.clone();
+        spatial::cholesky_solve(model, data, y.as_mut_slice()).unwrap();
+        residual.record(at, (&m * &y - &b).amax() / (norm_inf(&m) * y.amax()));
+        forward.record(at, (&y - &x).amax() / (cond * x.amax()));
 
-            let inv = spatial::mass_matrix_inverse(model, &mut data).unwrap().clone();
-            let identity = DMatrix::<f64>::identity(model.nv(), model.nv());
-            inverse.record(&at, norm_inf(&(&m * &inv - &identity)) / (norm_inf(&m) * norm_inf(&inv)));
-            symmetric.record(&at, (&inv - inv.transpose()).amax() / inv.amax() / cond);
-        }
-    }
+        let inv = spatial::mass_matrix_inverse(model, data).unwrap().clone();
+        let identity = DMatrix::<f64>::identity(model.nv(), model.nv());
+        inverse.record(at, norm_inf(&(&m * &inv - &identity)) / (norm_inf(&m) * norm_inf(&inv)));
+        symmetric.record(at, (&inv - inv.transpose()).amax() / inv.amax() / cond);
+    });
     residual.finish();
     forward.finish();
     inverse.finish();
@@ -270,36 +217,30 @@ fn cholesky_solves_and_inverts() {
 #[test]
 fn generalized_gravity_is_rnea_at_rest() {
     let mut worst = Worst::new("generalized_gravity(q) = RNEA(q, 0, 0)", TIGHT);
-    for case in cases() {
-        let mut data = Data::new(&case.model);
+    for_each_state(|case, data, s, at| {
         let zero = vec![0.0; case.model.nv()];
-        for (k, s) in case.states.iter().enumerate() {
-            let g = spatial::generalized_gravity(&case.model, &mut data, &s.q).unwrap().clone();
-            let tau = spatial::rnea(&case.model, &mut data, &s.q, &zero, &zero).unwrap().clone();
-            // Scale: the gravity torques of the heaviest subtree, total weight times 1 m.
-            let scale = g.amax().max(case.model.total_mass() * 9.81);
-            worst.record(format!("{} #{k}", case.name), (&g - &tau).amax() / scale);
-        }
-    }
+        let g = spatial::generalized_gravity(&case.model, data, &s.q).unwrap().clone();
+        let tau = spatial::rnea(&case.model, data, &s.q, &zero, &zero).unwrap().clone();
+        // Scale: the gravity torques of the heaviest subtree, total weight times 1 m.
+        let scale = g.amax().max(case.model.total_mass() * 9.81);
+        worst.record(at, (&g - &tau).amax() / scale);
+    });
     worst.finish();
 }
 
 #[test]
 fn kinetic_energy_is_the_mass_matrix_quadratic_form() {
     let mut worst = Worst::new("kinetic_energy = v^T M v / 2, relative to |v|^T |M| |v| / 2", TIGHT);
-    for case in cases() {
-        let mut data = Data::new(&case.model);
-        for (k, s) in case.states.iter().enumerate() {
-            let m = mass_matrix(&case, &mut data, &s.q);
-            let v = dv(&s.v);
-            let ke = spatial::kinetic_energy(&case.model, &mut data, &s.q, &s.v).unwrap();
-            assert!(ke >= 0.0);
-            let quadratic = 0.5 * v.dot(&(&m * &v));
-            let vabs = v.abs();
-            let scale = 0.5 * vabs.dot(&(m.abs() * &vabs));
-            worst.record(format!("{} #{k}", case.name), (ke - quadratic).abs() / scale);
-        }
-    }
+    for_each_state(|case, data, s, at| {
+        let m = mass_matrix(case, data, &s.q);
+        let v = dv(&s.v);
+        let ke = spatial::kinetic_energy(&case.model, data, &s.q, &s.v).unwrap();
+        assert!(ke >= 0.0);
+        let quadratic = 0.5 * v.dot(&(&m * &v));
+        let vabs = v.abs();
+        let scale = 0.5 * vabs.dot(&(m.abs() * &vabs));
+        worst.record(at, (ke - quadratic).abs() / scale);
+    });
     worst.finish();
 }
 
@@ -323,31 +264,27 @@ fn centroidal_map_gives_the_momentum() {
     let mut jcom = Worst::new("Jcom v = vcom", TIGHT);
     let mut rows = Worst::new("Ag[0..3] = total mass * Jcom", TIGHT);
     let mut inertia = Worst::new("linear part of hg = total mass * vcom", TIGHT);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
         if model.total_mass() == 0.0 {
-            continue;
+            return;
         }
-        let mut data = Data::new(model);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            let ag = spatial::ccrba(model, &mut data, &s.q, &s.v).unwrap().clone();
-            let h = *data.centroidal_momentum();
-            let ag_v = &ag * dv(&s.v);
-            let scale_ag = ag.abs().column_sum().amax() * amax(&s.v);
-            hg.record(format!("{at} Ag v"), (ag_v - h.to_vector()).amax() / scale_ag);
-            let (bodies, scale) = momentum_of_bodies(model, &mut data, &s.q, &s.v);
-            hg.record(format!("{at} bodies"), (bodies.to_vector() - h.to_vector()).amax() / scale);
+        let ag = spatial::ccrba(model, data, &s.q, &s.v).unwrap().clone();
+        let h = *data.centroidal_momentum();
+        let ag_v = &ag * dv(&s.v);
+        let scale_ag = ag.abs().column_sum().amax() * amax(&s.v);
+        hg.record(format!("{at} Ag v"), (ag_v - h.to_vector()).amax() / scale_ag);
+        let (bodies, scale) = momentum_of_bodies(model, data, &s.q, &s.v);
+        hg.record(format!("{at} bodies"), (bodies.to_vector() - h.to_vector()).amax() / scale);
 
-            let j = spatial::jacobian_center_of_mass(model, &mut data, &s.q).unwrap().clone();
-            let vcom = *spatial::center_of_mass_velocity(model, &mut data, &s.q, &s.v).unwrap();
-            let scale_j = j.abs().column_sum().amax() * amax(&s.v);
-            jcom.record(&at, (&j * dv(&s.v) - vcom).amax() / scale_j);
-            let mass = model.total_mass();
-            rows.record(&at, (ag.fixed_rows::<3>(0) - &j * mass).amax() / (mass * j.amax()));
-            inertia.record(&at, (h.linear - vcom * mass).amax() / (mass * scale_j));
-        }
-    }
+        let j = spatial::jacobian_center_of_mass(model, data, &s.q).unwrap().clone();
+        let vcom = *spatial::center_of_mass_velocity(model, data, &s.q, &s.v).unwrap();
+        let scale_j = j.abs().column_sum().amax() * amax(&s.v);
+        jcom.record(at, (&j * dv(&s.v) - vcom).amax() / scale_j);
+        let mass = model.total_mass();
+        rows.record(at, (ag.fixed_rows::<3>(0) - &j * mass).amax() / (mass * j.amax()));
+        inertia.record(at, (h.linear - vcom * mass).amax() / (mass * scale_j));
+    });
     hg.finish();
     jcom.finish();
     rows.finish();
@@ -358,24 +295,21 @@ fn centroidal_map_gives_the_momentum() {
 fn local_world_aligned_jacobian_gives_frame_velocity() {
     let mut worst = Worst::new("J_LWA(frame) v = frame_velocity(LWA), every frame", TIGHT);
     let mut world = Worst::new("J_WORLD(frame) v = frame_velocity(WORLD), every frame", TIGHT);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
-        let mut data = Data::new(model);
         let mut jacobian = Matrix6xX::zeros(model.nv());
-        for (k, s) in case.states.iter().enumerate() {
-            spatial::compute_joint_jacobians(model, &mut data, &s.q).unwrap();
-            let scale = data.joint_jacobians().abs().column_sum().amax().max(1.0) * amax(&s.v);
-            spatial::forward_kinematics_velocity(model, &mut data, &s.q, &s.v).unwrap();
-            for (f, frame) in model.frames().iter().enumerate() {
-                for (reference, tracker) in [(ReferenceFrame::LocalWorldAligned, &mut worst), (ReferenceFrame::World, &mut world)] {
-                    spatial::frame_jacobian(model, &data, f, reference, &mut jacobian).unwrap();
-                    let twist = spatial::frame_velocity(model, &data, f, reference).unwrap();
-                    let error = (&jacobian * dv(&s.v) - twist.to_vector()).amax() / scale;
-                    tracker.record(format!("{} #{k} {}", case.name, frame.name), error);
-                }
+        spatial::compute_joint_jacobians(model, data, &s.q).unwrap();
+        let scale = data.joint_jacobians().abs().column_sum().amax().max(1.0) * amax(&s.v);
+        spatial::forward_kinematics_velocity(model, data, &s.q, &s.v).unwrap();
+        for (f, frame) in model.frames().iter().enumerate() {
+            for (reference, tracker) in [(ReferenceFrame::LocalWorldAligned, &mut worst), (ReferenceFrame::World, &mut world)] {
+                spatial::frame_jacobian(model, data, f, reference, &mut jacobian).unwrap();
+                let twist = spatial::frame_velocity(model, data, f, reference).unwrap();
+                let error = (&jacobian * dv(&s.v) - twist.to_vector()).amax() / scale;
+                tracker.record(format!("{at} {}", frame.name), error);
             }
         }
-    }
+    });
     worst.finish();
     world.finish();
 }
@@ -403,26 +337,23 @@ fn configuration_distance(model: &Model, q0: &[f64], q1: &[f64]) -> f64 {
 fn integrate_and_difference_are_inverse() {
     let mut there_and_back = Worst::new("difference(q0, integrate(q0, v)) = v", TIGHT);
     let mut back_and_there = Worst::new("integrate(q0, difference(q0, q1)) = q1 (quaternions up to sign)", TIGHT);
-    for case in cases() {
+    let mut rng = SmallRng::seed_from_u64(7);
+    for_each_state(|case, _, s, at| {
         let model = &case.model;
-        let mut rng = SmallRng::seed_from_u64(7);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            // |w| <= sqrt(3) < pi and continuous steps in (-1, 1): inside the domain where
-            // log inverts exp.
-            let q1 = step(model, &s.q, &s.v, 1.0);
-            let mut v = vec![0.0; model.nv()];
-            spatial::difference(model, &s.q, &q1, &mut v).unwrap();
-            let scale = amax(&s.v) + amax(&s.q);
-            there_and_back.record(&at, (dv(&v) - dv(&s.v)).amax() / scale);
+        // |w| <= sqrt(3) < pi and continuous steps in (-1, 1): inside the domain where
+        // log inverts exp.
+        let q1 = step(model, &s.q, &s.v, 1.0);
+        let mut v = vec![0.0; model.nv()];
+        spatial::difference(model, &s.q, &q1, &mut v).unwrap();
+        let scale = amax(&s.v) + amax(&s.q);
+        there_and_back.record(at, (dv(&v) - dv(&s.v)).amax() / scale);
 
-            let mut q1 = vec![0.0; model.nq()];
-            spatial::random_configuration(model, &mut rng, &mut q1).unwrap();
-            spatial::difference(model, &s.q, &q1, &mut v).unwrap();
-            let back = step(model, &s.q, &v, 1.0);
-            back_and_there.record(&at, configuration_distance(model, &back, &q1) / (amax(&q1) + amax(&v)));
-        }
-    }
+        let mut q1 = vec![0.0; model.nq()];
+        spatial::random_configuration(model, &mut rng, &mut q1).unwrap();
+        spatial::difference(model, &s.q, &q1, &mut v).unwrap();
+        let back = step(model, &s.q, &v, 1.0);
+        back_and_there.record(at, configuration_distance(model, &back, &q1) / (amax(&q1) + amax(&v)));
+    });
     there_and_back.finish();
     back_and_there.finish();
 }
@@ -431,30 +362,27 @@ fn integrate_and_difference_are_inverse() {
 fn centroidal_drift_matches_finite_differences() {
     // d/dt hg(q(t), v(t)) = Ag a + dAg v along q(t) = q (+) t v, v(t) = v + t a.
     let mut worst = Worst::new("(hg(t+h) - hg(t-h)) / 2h = Ag a + dAg v", FD);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
         if model.total_mass() == 0.0 {
-            continue;
+            return;
         }
-        let mut data = Data::new(model);
-        for (k, s) in case.states.iter().enumerate() {
-            let ag = spatial::ccrba(model, &mut data, &s.q, &s.v).unwrap().clone();
-            let hg = data.centroidal_momentum().to_vector();
-            let drift = spatial::centroidal_momentum_drift(model, &mut data, &s.q, &s.v).unwrap().to_vector();
-            let analytic = &ag * dv(&s.a) + drift;
-            let scale = hg.amax() + analytic.amax() + ag.abs().column_sum().amax();
-            let mut data_fd = Data::new(model);
-            central(&mut worst, &format!("{} #{k}", case.name), |h| {
-                let mut hg_at = |t: f64| {
-                    let (q, v) = (step(model, &s.q, &s.v, t), axpy(&s.v, &s.a, t));
-                    spatial::ccrba(model, &mut data_fd, &q, &v).unwrap();
-                    data_fd.centroidal_momentum().to_vector()
-                };
-                let numeric = (hg_at(h) - hg_at(-h)) / (2.0 * h);
-                (numeric - analytic).amax() / scale
-            });
-        }
-    }
+        let ag = spatial::ccrba(model, data, &s.q, &s.v).unwrap().clone();
+        let hg = data.centroidal_momentum().to_vector();
+        let drift = spatial::centroidal_momentum_drift(model, data, &s.q, &s.v).unwrap().to_vector();
+        let analytic = &ag * dv(&s.a) + drift;
+        let scale = hg.amax() + analytic.amax() + ag.abs().column_sum().amax();
+        let mut data_fd = Data::new(model);
+        central(&mut worst, &at, |h| {
+            let mut hg_at = |t: f64| {
+                let (q, v) = (step(model, &s.q, &s.v, t), axpy(&s.v, &s.a, t));
+                spatial::ccrba(model, &mut data_fd, &q, &v).unwrap();
+                data_fd.centroidal_momentum().to_vector()
+            };
+            let numeric = (hg_at(h) - hg_at(-h)) / (2.0 * h);
+            (numeric - analytic).amax() / scale
+        });
+    });
     worst.finish();
 }
 
@@ -463,35 +391,32 @@ fn frame_jacobian_matches_finite_differences() {
     // Along q(t) = q (+) t v: (p(h) - p(-h)) / 2h = J_lin v and
     // log3(R(h) R(-h)^T) / 2h = J_ang v, in LOCAL_WORLD_ALIGNED.
     let mut worst = Worst::new("finite-difference frame motion = J_LWA v, every frame", FD);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
-        let mut data = Data::new(model);
         let mut jacobian = Matrix6xX::zeros(model.nv());
-        for (k, s) in case.states.iter().enumerate() {
-            spatial::compute_joint_jacobians(model, &mut data, &s.q).unwrap();
-            let scale = data.joint_jacobians().abs().column_sum().amax().max(1.0) * amax(&s.v);
-            let placements = |t: f64| {
-                let mut d = Data::new(model);
-                spatial::forward_kinematics(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap();
-                spatial::update_frame_placements(model, &mut d).unwrap();
-                d.frame_placements().to_vec()
-            };
-            let (coarse_plus, coarse_minus) = (placements(10.0 * H), placements(-10.0 * H));
-            let (plus, minus) = (placements(H), placements(-H));
-            for (f, frame) in model.frames().iter().enumerate() {
-                spatial::frame_jacobian(model, &data, f, ReferenceFrame::LocalWorldAligned, &mut jacobian).unwrap();
-                let analytic = &jacobian * dv(&s.v);
-                central(&mut worst, &format!("{} #{k} {}", case.name, frame.name), |h| {
-                    let (p, m) = if h == H { (&plus[f], &minus[f]) } else { (&coarse_plus[f], &coarse_minus[f]) };
-                    let linear = (p.translation - m.translation) / (2.0 * h);
-                    let angular = spatial::algebra::log3(&(p.rotation * m.rotation.transpose())) / (2.0 * h);
-                    let error_lin = (linear - analytic.fixed_rows::<3>(0)).amax();
-                    let error_ang = (angular - analytic.fixed_rows::<3>(3)).amax();
-                    error_lin.max(error_ang) / scale
-                });
-            }
+        spatial::compute_joint_jacobians(model, data, &s.q).unwrap();
+        let scale = data.joint_jacobians().abs().column_sum().amax().max(1.0) * amax(&s.v);
+        let placements = |t: f64| {
+            let mut d = Data::new(model);
+            spatial::forward_kinematics(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap();
+            spatial::update_frame_placements(model, &mut d).unwrap();
+            d.frame_placements().to_vec()
+        };
+        let (coarse_plus, coarse_minus) = (placements(10.0 * H), placements(-10.0 * H));
+        let (plus, minus) = (placements(H), placements(-H));
+        for (f, frame) in model.frames().iter().enumerate() {
+            spatial::frame_jacobian(model, data, f, ReferenceFrame::LocalWorldAligned, &mut jacobian).unwrap();
+            let analytic = &jacobian * dv(&s.v);
+            central(&mut worst, &format!("{at} {}", frame.name), |h| {
+                let (p, m) = if h == H { (&plus[f], &minus[f]) } else { (&coarse_plus[f], &coarse_minus[f]) };
+                let linear = (p.translation - m.translation) / (2.0 * h);
+                let angular = spatial::algebra::log3(&(p.rotation * m.rotation.transpose())) / (2.0 * h);
+                let error_lin = (linear - analytic.fixed_rows::<3>(0)).amax();
+                let error_ang = (angular - analytic.fixed_rows::<3>(3)).amax();
+                error_lin.max(error_ang) / scale
+            });
         }
-    }
+    });
     worst.finish();
 }
 
@@ -503,47 +428,43 @@ fn power_balance_along_aba() {
     let mut power = Worst::new("d(KE + PE)/dt = v . tau along ABA (central differences)", FD);
     let mut analytic = Worst::new("v^T M a = v^T (tau - nle)", TIGHT);
     let mut skew = Worst::new("v^T (nle - g) = v^T (dM/dt) v / 2 (central differences)", FD);
-    for case in cases() {
+    for_each_state(|case, data, s, at| {
         let model = &case.model;
-        let mut data = Data::new(model);
-        for (k, s) in case.states.iter().enumerate() {
-            let at = format!("{} #{k}", case.name);
-            // Torques that accelerate the model by O(1): the random torques of the other
-            // tests give the light legs of solo12 or the zoo accelerations of 1e3-1e4 rad/s^2,
-            // a time scale |v| / |a| of 1e-4 s, on which h^2 |E'''| / 6 is no longer small.
-            let tau = spatial::rnea(model, &mut data, &s.q, &s.v, &s.a).unwrap().clone();
-            let a = spatial::aba(model, &mut data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
-            let v = dv(&s.v);
-            let m = mass_matrix(&case, &mut data, &s.q);
-            let nle = spatial::nonlinear_effects(model, &mut data, &s.q, &s.v).unwrap().clone();
-            let g = spatial::generalized_gravity(model, &mut data, &s.q).unwrap().clone();
-            let vabs = v.abs();
-            let terms = vabs.dot(&(m.abs() * a.abs())) + vabs.dot(&(tau.abs() + nle.abs()));
-            analytic.record(&at, (v.dot(&(&m * &a)) - v.dot(&(&tau - &nle))).abs() / terms);
+        // Torques that accelerate the model by O(1): the random torques of the other
+        // tests give the light legs of solo12 or the zoo accelerations of 1e3-1e4 rad/s^2,
+        // a time scale |v| / |a| of 1e-4 s, on which h^2 |E'''| / 6 is no longer small.
+        let tau = spatial::rnea(model, data, &s.q, &s.v, &s.a).unwrap().clone();
+        let a = spatial::aba(model, data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
+        let v = dv(&s.v);
+        let m = mass_matrix(case, data, &s.q);
+        let nle = spatial::nonlinear_effects(model, data, &s.q, &s.v).unwrap().clone();
+        let g = spatial::generalized_gravity(model, data, &s.q).unwrap().clone();
+        let vabs = v.abs();
+        let terms = vabs.dot(&(m.abs() * a.abs())) + vabs.dot(&(tau.abs() + nle.abs()));
+        analytic.record(at, (v.dot(&(&m * &a)) - v.dot(&(&tau - &nle))).abs() / terms);
 
-            let mut d = Data::new(model);
-            let energy_scale = {
-                let ke = spatial::kinetic_energy(model, &mut d, &s.q, &s.v).unwrap();
-                let pe = spatial::potential_energy(model, &mut d, &s.q).unwrap();
-                ke.abs() + pe.abs() + terms
+        let mut d = Data::new(model);
+        let energy_scale = {
+            let ke = spatial::kinetic_energy(model, &mut d, &s.q, &s.v).unwrap();
+            let pe = spatial::potential_energy(model, &mut d, &s.q).unwrap();
+            ke.abs() + pe.abs() + terms
+        };
+        central(&mut power, at, |h| {
+            let mut energy = |t: f64| {
+                let (q, vt) = (step(model, &s.q, &s.v, t), axpy(&s.v, a.as_slice(), t));
+                spatial::kinetic_energy(model, &mut d, &q, &vt).unwrap() + spatial::potential_energy(model, &mut d, &q).unwrap()
             };
-            central(&mut power, &at, |h| {
-                let mut energy = |t: f64| {
-                    let (q, vt) = (step(model, &s.q, &s.v, t), axpy(&s.v, a.as_slice(), t));
-                    spatial::kinetic_energy(model, &mut d, &q, &vt).unwrap() + spatial::potential_energy(model, &mut d, &q).unwrap()
-                };
-                let rate = (energy(h) - energy(-h)) / (2.0 * h);
-                (rate - v.dot(&tau)).abs() / energy_scale
-            });
-            let coriolis = v.dot(&(&nle - &g));
-            let quadratic_scale = vabs.dot(&(m.abs() * &vabs)) + vabs.dot(&(nle.abs() + g.abs()));
-            central(&mut skew, &at, |h| {
-                let mut m_at = |t: f64| spatial::crba(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap().clone();
-                let dm = (m_at(h) - m_at(-h)) / (2.0 * h);
-                (coriolis - 0.5 * v.dot(&(&dm * &v))).abs() / quadratic_scale
-            });
-        }
-    }
+            let rate = (energy(h) - energy(-h)) / (2.0 * h);
+            (rate - v.dot(&tau)).abs() / energy_scale
+        });
+        let coriolis = v.dot(&(&nle - &g));
+        let quadratic_scale = vabs.dot(&(m.abs() * &vabs)) + vabs.dot(&(nle.abs() + g.abs()));
+        central(&mut skew, at, |h| {
+            let mut m_at = |t: f64| spatial::crba(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap().clone();
+            let dm = (m_at(h) - m_at(-h)) / (2.0 * h);
+            (coriolis - 0.5 * v.dot(&(&dm * &v))).abs() / quadratic_scale
+        });
+    });
     analytic.finish();
     power.finish();
     skew.finish();

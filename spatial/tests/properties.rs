@@ -23,17 +23,14 @@
 //! Each property runs 256 cases (proptest shrinks a failure to a smallest tree and stores its
 //! seed in `tests/properties.proptest-regressions`).
 
-use nalgebra::{DMatrix, DVector};
+mod common;
+
+use common::{FD, H, State, TIGHT, amax, axpy, condition, dv, norm_inf, step};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence, TestRunner};
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 use spatial::algebra::exp3;
 use spatial::{Data, Force, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, Motion, Vector3, SE3};
 
-const TIGHT: f64 = 1e-12;
-const FD: f64 = 1e-7;
-const H: f64 = 1e-5;
 const CASES: u32 = 256;
 
 // ------------------------------------------------------------------------------------------
@@ -168,60 +165,15 @@ fn build(spec: &TreeSpec) -> Model {
     b.build().unwrap()
 }
 
-struct State {
-    q: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    tau: Vec<f64>,
-}
-
-fn state(model: &Model, seed: u64) -> State {
-    let mut rng = SmallRng::seed_from_u64(seed);
-    let mut q = vec![0.0; model.nq()];
-    spatial::random_configuration(model, &mut rng, &mut q).unwrap();
-    let mut uniform = || (0..model.nv()).map(|_| rng.random_range(-1.0..1.0)).collect::<Vec<f64>>();
-    let (v, a, tau) = (uniform(), uniform(), uniform());
-    State { q, v, a, tau }
-}
-
 fn case(spec: &TreeSpec) -> (Model, State) {
     let model = build(spec);
-    let s = state(&model, spec.seed);
+    let s = State::random(&model, spec.seed);
     (model, s)
 }
 
 // ------------------------------------------------------------------------------------------
-// Helpers (as in identities.rs)
+// Helpers (the linear-algebra ones are in common/)
 // ------------------------------------------------------------------------------------------
-
-fn dv(x: &[f64]) -> DVector<f64> {
-    DVector::from_column_slice(x)
-}
-
-fn amax(x: &[f64]) -> f64 {
-    x.iter().fold(0.0, |m, v| m.max(v.abs()))
-}
-
-fn norm_inf(m: &DMatrix<f64>) -> f64 {
-    m.row_iter().map(|r| r.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max)
-}
-
-fn condition(m: &DMatrix<f64>) -> f64 {
-    let eigen = m.clone().symmetric_eigenvalues();
-    eigen.max() / eigen.min()
-}
-
-/// `q (+) s v`.
-fn step(model: &Model, q: &[f64], v: &[f64], s: f64) -> Vec<f64> {
-    let sv: Vec<f64> = v.iter().map(|x| x * s).collect();
-    let mut out = vec![0.0; model.nq()];
-    spatial::integrate(model, q, &sv, &mut out).unwrap();
-    out
-}
-
-fn axpy(v: &[f64], a: &[f64], s: f64) -> Vec<f64> {
-    v.iter().zip(a).map(|(v, a)| v + s * a).collect()
-}
 
 /// The error of a central difference at h, after checking that where the error at 10 h is
 /// above rounding, the one at h is smaller (truncation shrinks as h^2; a wrong derivative
