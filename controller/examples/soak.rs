@@ -3,7 +3,7 @@
 //! height error, the largest mass-estimate error once settled, and whether memory stays flat.
 //!
 //! ```sh
-//! cargo run --release -p controller --example soak -- --minutes 10 [--seed 1] [--lightest KG]
+//! cargo run --release -p controller --example soak -- --minutes 10 [--seed 1]
 //! ```
 //!
 //! Exits 1 if the vehicle fell or memory grew. The schedule is described in
@@ -22,22 +22,20 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 fn main() -> std::process::ExitCode {
     let mut minutes = 10.0;
     let mut seed = 1;
-    let mut lightest = 0.0;
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
         let value = args.next();
         let parsed = match (arg.as_str(), value.as_deref()) {
             ("--minutes", Some(v)) => v.parse::<f64>().ok().filter(|m| m.is_finite() && *m > 0.0).map(|m| minutes = m),
             ("--seed", Some(v)) => v.parse::<u64>().ok().map(|s| seed = s),
-            ("--lightest", Some(v)) => v.parse::<f64>().ok().filter(|m| (0.0..80.0).contains(m)).map(|m| lightest = m),
             _ => None,
         };
         if parsed.is_none() {
-            eprintln!("soak: bad argument {arg:?}; usage: soak [--minutes M] [--seed S] [--lightest KG]");
+            eprintln!("soak: bad argument {arg:?}; usage: soak [--minutes M] [--seed S]");
             return std::process::ExitCode::from(2);
         }
     }
-    let report = soak(60.0 * minutes + 1.0, seed, lightest, |t| eprintln!("soak: {t:.0} s simulated"));
+    let report = soak(60.0 * minutes + 1.0, seed, |t| eprintln!("soak: {t:.0} s simulated"));
     println!("{report}");
     let flat = report.resident_growth() <= 256 * 1024 && report.heap_growth() <= 64 * 1024;
     if report.falls.is_empty() && flat { std::process::ExitCode::SUCCESS } else { std::process::ExitCode::FAILURE }

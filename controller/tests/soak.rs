@@ -1,5 +1,5 @@
 //! The short soak: two simulated minutes of what `examples/soak.rs` runs for as long as asked,
-//! trotting under random loads of 5 to 80 kg, random pushes and random commands, from a fixed
+//! trotting under random loads of 0 to 80 kg, random pushes and random commands, from a fixed
 //! seed. It must not fall, must hold its height and its mass estimate once settled, and its
 //! memory must stay flat over the minute between its two memory samples. It is a closed-loop
 //! run: ignored in debug builds, run in release by `scripts/test`.
@@ -17,9 +17,7 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 fn short_soak() {
     // 121 s so that two memory samples (at 60 s and 120 s) bracket a full simulated minute of
     // steady running after the first one.
-    // Loads from 5 kg: lighter ones can make the plant itself diverge (a known bug of the
-    // load contact, sim/tests/faults.rs), which is not what this test is for.
-    let report = soak(121.0, 1, 5.0, |_| {});
+    let report = soak(121.0, 1, |_| {});
     println!("{report}");
     assert!(report.falls.is_empty(), "{report}");
     assert!(report.loads >= 3 && report.pushes >= 3 && report.commands >= 10, "{report}");

@@ -74,29 +74,123 @@ impl ContactParams {
         }
         Ok(())
     }
+}
+
+/// The bounds [`ContactLaw::for_body`] keeps a light body's contact modes under, in the
+/// stiffest mode's `a = k rate dt^2` and `b = b rate dt` (see there). Semi-implicit Euler on a
+/// spring-damper mode is stable for `a + 2 b < 4` and `b < 2`. The stick spring and damper get
+/// `a + 2 b <= 1`, the normal stiffness `a <= 1`, the Hunt-Crossley damping `b <= 1.5`: each
+/// within the limit on its own, and the three together within it as long as the normal
+/// damping is not at its cap, which only a light body's impact reaches (when the stick spring
+/// mostly slips).
+const STICK_BOUND: f64 = 1.0;
+const NORMAL_STIFFNESS_BOUND: f64 = 1.0;
+const NORMAL_DAMPING_BOUND: f64 = 1.5;
+
+/// A contact law as one body's points use it: the scenario's [`ContactParams`], with the gains
+/// that are too stiff for a light body at the sub-step lowered.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ContactLaw {
+    params: ContactParams,
+    /// `k_t` and `b_t` as used.
+    stick_stiffness: f64,
+    stick_damping: f64,
+    /// The depth from which the normal force grows linearly, at the largest stiffness
+    /// `d f_n / d d` used (N/m), from the force it has there (N).
+    linear_from: f64,
+    max_normal_stiffness: f64,
+    force_at_linear: f64,
+    /// The largest normal damping coefficient `c f_n` used (N s/m).
+    max_normal_damping: f64,
+}
+
+impl ContactLaw {
+    /// The parameters as they are: for the robot, whose feet are heavy enough for the ground
+    /// defaults at the default sub-step (see the crate documentation).
+    pub fn new(params: ContactParams) -> Self {
+        ContactLaw {
+            params,
+            stick_stiffness: params.tangential_stiffness,
+            stick_damping: params.tangential_damping,
+            linear_from: f64::INFINITY,
+            max_normal_stiffness: f64::INFINITY,
+            force_at_linear: f64::INFINITY,
+            max_normal_damping: f64::INFINITY,
+        }
+    }
+
+    /// The parameters for a free body stepped at `dt` whose points that can touch at once
+    /// give `rate`, the largest eigenvalue of `M^-1 sum_p J_p^T J_p` (1/kg; `J_p` maps the
+    /// body's twist to point p's velocity, so `rate` is the inverse of the smallest effective
+    /// mass the points move together).
+    ///
+    /// A stiffness `k` and damping `b` at every point give the stiffest mode `a = k rate dt^2`
+    /// and `b rate dt`. Where the stick spring and damper have `a + 2 b` above
+    /// [`STICK_BOUND`], both are scaled down in proportion to meet it. The normal force's
+    /// stiffness `p k d^(p-1)` grows with the depth: from the depth where it reaches
+    /// [`NORMAL_STIFFNESS_BOUND`]` / (rate dt^2)` the force grows linearly at that stiffness.
+    /// The Hunt-Crossley damping `c f_n` is capped at [`NORMAL_DAMPING_BOUND`]` / (rate dt)`.
+    ///
+    /// Heavy bodies keep the scenario's law. A 0.6 x 0.3 x 0.2 m box on the 3 x 3 grid of its
+    /// bottom face has `rate` = 25.3 / m (its stiffest mode rolls it about its long axis); at
+    /// the 0.5 ms sub-step it keeps the stick gains from 29 kg up (at 1 kg they would make
+    /// `a + 2 b` = 28.5 and diverge); its normal force turns linear at a depth of
+    /// `0.17 m^2` mm (m in kg) and its damping is capped above `c f_n` = 118 m N s/m, neither
+    /// of which a box of 30 kg or more reaches when dropped from 50 cm
+    /// (sim/tests/faults.rs drops 10 g to 80 kg).
+    pub fn for_body(params: ContactParams, rate: f64, dt: f64) -> Self {
+        let sum = (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt) * rate;
+        let scale = (STICK_BOUND / sum).min(1.0);
+        let max_normal_stiffness = NORMAL_STIFFNESS_BOUND / (rate * dt * dt);
+        let (k, p) = (params.stiffness, params.exponent);
+        let linear_from = if p == 1.0 {
+            if k <= max_normal_stiffness { f64::INFINITY } else { 0.0 }
+        } else {
+            (max_normal_stiffness / (p * k)).powf(1.0 / (p - 1.0))
+        };
+        ContactLaw {
+            params,
+            stick_stiffness: scale * params.tangential_stiffness,
+            stick_damping: scale * params.tangential_damping,
+            linear_from,
+            max_normal_stiffness,
+            force_at_linear: k * linear_from.powf(p),
+            max_normal_damping: NORMAL_DAMPING_BOUND / (rate * dt),
+        }
+    }
+
+    /// The normal spring force at depth `d`: `k d^p`, linear beyond `linear_from`.
+    fn spring(&self, d: f64) -> f64 {
+        let p = &self.params;
+        if d > self.linear_from {
+            return self.force_at_linear + self.max_normal_stiffness * (d - self.linear_from);
+        }
+        // The Hertz exponent without `powf`, which costs as much as the rest of the law.
+        p.stiffness * if p.exponent == 1.5 { d * d.sqrt() } else { d.powf(p.exponent) }
+    }
 
     /// The force on the body at one touching point (world frame). `anchor` is the stick
     /// point on the surface, `None` at first touch; it is updated when the contact slips.
     pub(crate) fn force(&self, touch: &Touch, anchor: &mut Option<Vector3>) -> Vector3 {
         let n = touch.normal;
         let separating = touch.velocity.dot(&n);
-        // The Hertz exponent without `powf`, which costs as much as the rest of the law.
-        let d = touch.depth;
-        let spring = self.stiffness * if self.exponent == 1.5 { d * d.sqrt() } else { d.powf(self.exponent) };
-        // Clamped at zero: when the surfaces separate faster than 1/c, damping would pull.
-        let normal = (spring * (1.0 - self.damping * separating)).max(0.0);
+        let p = &self.params;
+        let spring = self.spring(touch.depth);
+        let damping = (p.damping * spring).min(self.max_normal_damping);
+        // Clamped at zero: when the surfaces separate fast enough, damping would pull.
+        let normal = (spring - damping * separating).max(0.0);
         let sliding = touch.velocity - n * separating;
         let from_anchor = touch.point - *anchor.get_or_insert(touch.point);
         let displacement = from_anchor - n * from_anchor.dot(&n);
-        let trial = -displacement * self.tangential_stiffness - sliding * self.tangential_damping;
-        let cap = self.friction * normal;
+        let trial = -displacement * self.stick_stiffness - sliding * self.stick_damping;
+        let cap = p.friction * normal;
         let tangential = if trial.norm_squared() <= cap * cap {
             trial
         } else {
             // Slip: the force sits on the cone, and the anchor is dragged to where the spring
             // alone would carry it, so that sticking resumes smoothly when sliding stops.
             let on_cone = trial * (cap / trial.norm());
-            *anchor = Some(touch.point + on_cone / self.tangential_stiffness);
+            *anchor = Some(touch.point + on_cone / self.stick_stiffness);
             on_cone
         };
         n * normal + tangential
@@ -159,21 +253,22 @@ pub struct ContactReport {
     pub in_contact: bool,
 }
 
-/// The contact points of one body against the terrain, their stick anchors and reports.
+/// The contact points of one body against the terrain, their law, stick anchors and reports.
 #[derive(Clone, Debug)]
 pub(crate) struct GroundContacts {
     points: Vec<ContactPoint>,
+    law: ContactLaw,
     anchors: Vec<[Option<Vector3>; MAX_PLANES]>,
     reports: Vec<ContactReport>,
 }
 
 impl GroundContacts {
-    pub fn new(points: Vec<ContactPoint>) -> Self {
+    pub fn new(points: Vec<ContactPoint>, law: ContactLaw) -> Self {
         let reports = points
             .iter()
             .map(|p| ContactReport { name: p.name.clone(), kind: p.kind, force: Vector3::zeros(), in_contact: false })
             .collect();
-        GroundContacts { anchors: vec![[None; MAX_PLANES]; points.len()], points, reports }
+        GroundContacts { anchors: vec![[None; MAX_PLANES]; points.len()], points, law, reports }
     }
 
     pub fn points(&self) -> &[ContactPoint] {
@@ -193,7 +288,7 @@ impl GroundContacts {
 
     /// Computes the ground's force on every point of `body` (whose kinematics must be
     /// current), applies it, and adds `weight` times it to the period's average.
-    pub fn apply(&mut self, body: &mut Articulation, terrain: &Terrain, params: &ContactParams, weight: f64, time: f64) -> Result<()> {
+    pub fn apply(&mut self, body: &mut Articulation, terrain: &Terrain, weight: f64, time: f64) -> Result<()> {
         let planes = terrain.planes();
         for ((point, anchors), report) in self.points.iter().zip(&mut self.anchors).zip(&mut self.reports) {
             let center = body.placement(point.joint).act_point(&point.local);
@@ -208,7 +303,7 @@ impl GroundContacts {
                     return Err(too_deep(&point.name, *depth, point.max_depth, time));
                 }
                 let touch = ground_touch(body, point, &center, *depth, plane);
-                let force = params.force(&touch, anchor);
+                let force = self.law.force(&touch, anchor);
                 body.apply_force(point.joint, &touch.point, &force);
                 report.force += force * weight;
                 report.in_contact = true;
@@ -243,24 +338,56 @@ mod tests {
     #[test]
     fn the_normal_force_never_pulls() {
         let p = ContactParams::default();
+        let law = ContactLaw::new(p);
         let mut anchor = None;
-        let f = p.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
         assert_eq!(f.z, 0.0);
-        let f = p.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor);
         assert!((f.z - p.stiffness * 1e-3f64.powf(1.5)).abs() < 1e-9);
     }
 
     #[test]
     fn friction_sticks_below_the_cap_and_drags_the_anchor_above_it() {
         let p = ContactParams::default();
+        let law = ContactLaw::new(p);
         let mut anchor = Some(Vector3::zeros());
         let normal = p.stiffness * 1e-3f64.powf(1.5);
         let small = Vector3::new(0.1 * p.friction * normal / p.tangential_stiffness, 0.0, 0.0);
-        let f = p.force(&touch(1e-3, Vector3::zeros(), small), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), small), &mut anchor);
         assert!((f.x + 0.1 * p.friction * normal).abs() < 1e-9 && anchor == Some(Vector3::zeros()));
-        let f = p.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor);
         assert!((f.x + p.friction * normal).abs() < 1e-9, "{f:?}");
         let moved = anchor.unwrap();
         assert!((small.x * 100.0 - moved.x - p.friction * normal / p.tangential_stiffness).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_light_body_gets_stable_gains_and_a_heavy_one_keeps_the_law() {
+        let (params, dt) = (ContactParams::load_default(), 5e-4);
+        for mass in [0.01, 0.1, 1.0, 5.0, 10.0, 28.0, 30.0, 60.0] {
+            // The rate of a 0.6 x 0.3 x 0.2 m box on its bottom-face grid (payload.rs).
+            let rate = 25.344 / mass;
+            let law = ContactLaw::for_body(params, rate, dt);
+            let stick = (law.stick_stiffness * dt * dt + 2.0 * law.stick_damping * dt) * rate;
+            assert!(stick <= STICK_BOUND * (1.0 + 1e-12), "{mass} kg: a + 2 b = {stick}");
+            assert!((law.max_normal_damping * rate * dt - NORMAL_DAMPING_BOUND).abs() < 1e-12, "{mass} kg");
+            // Both stick gains scale together, and only they and the normal damping's cap change.
+            let scale = law.stick_stiffness / params.tangential_stiffness;
+            assert!((law.stick_damping / params.tangential_damping - scale).abs() < 1e-12, "{mass} kg");
+            assert_eq!(law.params, params);
+            assert_eq!(scale == 1.0, mass >= 30.0, "{mass} kg: stick gains scaled by {scale}");
+        }
+    }
+
+    #[test]
+    fn the_normal_damping_cap_lowers_only_the_damping() {
+        let params = ContactParams::default();
+        let law = ContactLaw { max_normal_damping: 10.0, ..ContactLaw::new(params) };
+        let (depth, approach): (f64, _) = (1e-3, Vector3::new(0.0, 0.0, -1.0));
+        let spring = params.stiffness * depth.powf(1.5);
+        let f = law.force(&touch(depth, approach, Vector3::zeros()), &mut None);
+        assert!((f.z - (spring + 10.0)).abs() < 1e-9, "{f:?}");
+        let f = ContactLaw::new(params).force(&touch(depth, approach, Vector3::zeros()), &mut None);
+        assert!((f.z - spring * (1.0 + params.damping)).abs() < 1e-9, "{f:?}");
     }
 }

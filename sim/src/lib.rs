@@ -54,6 +54,13 @@
 //! at 0.5 ms the peak foot force is 3855 N, against 3842 N at 0.125 ms; at 1 ms the feet chatter
 //! (9 kN peaks). Default: a 1 ms control period of two 0.5 ms sub-steps
 //! ([`Integration::default`]).
+//!
+//! A light load is lighter than any foot, and the same stiffness would make it diverge (a 1 kg
+//! box on the torso at 0.5 ms did). So the load's contacts, on the torso and on the ground, get
+//! their gains lowered to what the sub-step takes for its mass: the stick spring and damper
+//! scaled down, the normal force linear beyond the depth where its stiffness would be too
+//! high, the normal damping capped. Loads of 30 kg or more keep the scenario's parameters
+//! exactly; loads from 10 g up land, settle and are carried.
 
 #![warn(missing_docs)]
 

@@ -5,7 +5,8 @@
 //! free-flyer, stepped by the same semi-implicit Euler as the robot. It touches the torso
 //! through points sampled on its bottom and top faces (a grid, corners included) pressing on
 //! the plane of the torso's top face inside that face's rectangle, with the same compliant law
-//! as the ground; the reaction is applied to the torso at the same point. Its eight corners
+//! as the ground; the reaction is applied to the torso at the same point. A light box gets the
+//! law's gains lowered to what the sub-step takes for its mass (`ContactLaw::for_body`). Its eight corners
 //! touch the ground, so a load that slides off lies on the ground. The torso's side faces are
 //! not modelled: a point that enters the torso box from the side, deeper than half the
 //! torso's height, is ignored rather than popped up through the top.
@@ -13,10 +14,10 @@
 use nalgebra::UnitQuaternion;
 use spatial::{Geometry, GeometryRole, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, SE3, Shape, Vector3};
 
-use crate::contact::{ContactParams, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep};
+use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep};
 use crate::error::{Result, SimError};
 use crate::integrator::Articulation;
-use crate::scenario::LoadDrop;
+use crate::scenario::{ContactSpec, LoadDrop};
 use crate::terrain::Terrain;
 
 /// The torso's top face: a rectangle on its body, with its outward normal along the face
@@ -74,6 +75,9 @@ pub(crate) struct Payload {
     /// Stick anchors of the face points on the torso, in the face frame.
     anchors: Vec<Option<Vector3>>,
     ground: GroundContacts,
+    /// The contact law of the face points on the torso (the scenario's, made stable for this
+    /// box's mass: [`ContactLaw::for_body`]).
+    on_torso: ContactLaw,
     /// When the lift ends, once the removal has started.
     lift_until: Option<f64>,
     /// The load's force on the torso, averaged over the control period (N, world).
@@ -82,8 +86,9 @@ pub(crate) struct Payload {
 }
 
 impl Payload {
-    /// A load above the torso's top face, as `drop` says, at the robot's current kinematics.
-    pub fn drop_onto(drop: &LoadDrop, face: &TopFace, robot: &Articulation, grid: usize, gravity: Vector3) -> Result<Payload> {
+    /// A load above the torso's top face, as `drop` says, at the robot's current kinematics,
+    /// to be stepped at `dt`.
+    pub fn drop_onto(drop: &LoadDrop, face: &TopFace, robot: &Articulation, contact: &ContactSpec, dt: f64, gravity: Vector3) -> Result<Payload> {
         let top = face.in_world(robot);
         let heading = top.rotation * Vector3::x();
         let yaw = heading.y.atan2(heading.x) + drop.yaw;
@@ -94,16 +99,22 @@ impl Payload {
         let velocity = drop.velocity.map_or_else(|| robot.point_velocity(face.joint, &center), Vector3::from);
         let mut q = center.as_slice().to_vec();
         q.extend_from_slice(&[level.i, level.j, level.k, level.w]);
-        let mut body = Articulation::new(box_model(drop.mass, &size, gravity)?, q, "load v")?;
+        let inertia = box_inertia(drop.mass, &size);
+        let mut body = Articulation::new(box_model(drop.mass, &size, &inertia, gravity)?, q, "load v")?;
         let in_body = level.inverse() * velocity;
         body.v[..3].copy_from_slice(in_body.as_slice());
+        let grid = contact.load_grid;
         let face_points = face_grid(&size, grid);
+        // One face's points stick at once on the torso; on the ground, at most all corners.
+        let face_rate = stick_rate(&face_points[..grid * grid], drop.mass, &inertia);
+        let corner_rate = stick_rate(&box_corners(&size).collect::<Vec<_>>(), drop.mass, &inertia);
         Ok(Payload {
             body,
             size,
             anchors: vec![None; face_points.len()],
             face_points,
-            ground: GroundContacts::new(corner_points(&size)),
+            ground: GroundContacts::new(corner_points(&size), ContactLaw::for_body(contact.ground, corner_rate, dt)),
+            on_torso: ContactLaw::for_body(contact.load, face_rate, dt),
             lift_until: None,
             force_on_torso: Vector3::zeros(),
             touching: false,
@@ -131,22 +142,14 @@ impl Payload {
 
     /// Computes the load's kinematics and its contacts with the torso and the ground, and
     /// applies the forces to both bodies. `weight` scales forces into the period's average.
-    pub fn apply_contacts(
-        &mut self,
-        robot: &mut Articulation,
-        face: &TopFace,
-        terrain: &Terrain,
-        params: &LoadParams,
-        weight: f64,
-        time: f64,
-    ) -> Result<()> {
+    pub fn apply_contacts(&mut self, robot: &mut Articulation, face: &TopFace, terrain: &Terrain, weight: f64, time: f64) -> Result<()> {
         self.body.forward_kinematics()?;
-        self.ground.apply(&mut self.body, terrain, params.ground, weight, time)?;
-        self.press_on_torso(robot, face, params.load, weight, time)
+        self.ground.apply(&mut self.body, terrain, weight, time)?;
+        self.press_on_torso(robot, face, weight, time)
     }
 
     /// The face points against the plane of the torso's top face, inside its rectangle.
-    fn press_on_torso(&mut self, robot: &mut Articulation, face: &TopFace, params: &ContactParams, weight: f64, time: f64) -> Result<()> {
+    fn press_on_torso(&mut self, robot: &mut Articulation, face: &TopFace, weight: f64, time: f64) -> Result<()> {
         let top = face.in_world(robot);
         let normal = top.rotation * Vector3::z();
         let box_pose = *self.body.placement(0);
@@ -169,7 +172,7 @@ impl Payload {
             }
             let velocity = self.body.point_velocity(0, &p) - robot.point_velocity(face.joint, &p);
             let mut in_world = anchor.map(|a| top.act_point(&a));
-            let force = params.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
+            let force = self.on_torso.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
             *anchor = in_world.map(|a| top.act_inv_point(&a));
             self.body.apply_force(0, &p, &force);
             robot.apply_force(face.joint, &p, &-force);
@@ -228,12 +231,6 @@ impl Payload {
     }
 }
 
-/// The contact parameters the load needs.
-pub(crate) struct LoadParams<'a> {
-    pub ground: &'a ContactParams,
-    pub load: &'a ContactParams,
-}
-
 /// A snapshot of the load.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LoadState {
@@ -255,13 +252,35 @@ pub struct LoadState {
     pub lifting: bool,
 }
 
-/// A homogeneous box on a free-flyer: its one body's frame is the box's centre.
-fn box_model(mass: f64, size: &Vector3, gravity: Vector3) -> Result<Model> {
+/// The rotational inertia of a homogeneous box about its centre, in its own frame.
+fn box_inertia(mass: f64, size: &Vector3) -> Matrix3 {
     let (a, b, c) = (size.x * size.x, size.y * size.y, size.z * size.z);
-    let inertia = Matrix3::from_diagonal(&Vector3::new(b + c, a + c, a + b)) * (mass / 12.0);
+    Matrix3::from_diagonal(&Vector3::new(b + c, a + c, a + b)) * (mass / 12.0)
+}
+
+/// The largest eigenvalue of `M^-1 sum_p J_p^T J_p` (1/kg) for a box of `mass` and central
+/// `inertia` (diagonal, its own frame) with stick points at `points` (box frame):
+/// `J_p = [I, -[r_p]x]` maps the twist at the centre to the point's velocity. See
+/// [`ContactLaw::for_body`].
+fn stick_rate(points: &[Vector3], mass: f64, inertia: &Matrix3) -> f64 {
+    let mut g = nalgebra::Matrix6::<f64>::zeros();
+    for r in points {
+        let mut j = nalgebra::Matrix3x6::<f64>::zeros();
+        j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+        j.fixed_view_mut::<3, 3>(0, 3).copy_from(&-r.cross_matrix());
+        g += j.transpose() * j;
+    }
+    // M^-1/2 G M^-1/2 is symmetric with the eigenvalues of M^-1 G (M is diagonal).
+    let root = nalgebra::Vector6::new(mass, mass, mass, inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)]).map(|m| 1.0 / m.sqrt());
+    let scaled = nalgebra::Matrix6::from_fn(|i, k| root[i] * g[(i, k)] * root[k]);
+    scaled.symmetric_eigenvalues().max()
+}
+
+/// A homogeneous box on a free-flyer: its one body's frame is the box's centre.
+fn box_model(mass: f64, size: &Vector3, inertia: &Matrix3, gravity: Vector3) -> Result<Model> {
     let mut builder = ModelBuilder::new("load");
     let root = builder.add_joint(None, "load_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?;
-    let frame = builder.add_body(Some(root), "load", SE3::identity(), Inertia::new(mass, Vector3::zeros(), inertia))?;
+    let frame = builder.add_body(Some(root), "load", SE3::identity(), Inertia::new(mass, Vector3::zeros(), *inertia))?;
     let shape = Shape::Box { size: *size };
     builder.add_geometry(Geometry { link: "load".into(), frame, placement: SE3::identity(), shape, role: GeometryRole::Collision })?;
     builder.gravity(gravity);
@@ -304,4 +323,28 @@ fn face_grid(size: &Vector3, n: usize) -> Vec<Vector3> {
         }
     }
     points
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stick_rate_is_the_inverse_effective_mass_at_the_points() {
+        let size = Vector3::new(0.6, 0.3, 0.2);
+        let (mass, inertia) = (10.0, box_inertia(10.0, &size));
+        // One point at the centre moves the whole mass; n of them, n times as fast.
+        assert!((stick_rate(&[Vector3::zeros()], mass, &inertia) - 1.0 / mass).abs() < 1e-12);
+        assert!((stick_rate(&[Vector3::zeros(); 4], mass, &inertia) - 4.0 / mass).abs() < 1e-12);
+        // A point at (d, 0, 0): pushed along y it also turns the box about z, along z about y,
+        // so its inverse effective mass is 1/m + d^2 / min(I_yy, I_zz).
+        let d = 0.3;
+        let expected = 1.0 / mass + d * d / inertia[(1, 1)].min(inertia[(2, 2)]);
+        assert!((stick_rate(&[Vector3::new(d, 0.0, 0.0)], mass, &inertia) - expected).abs() < 1e-12);
+        // It scales with 1/m at a fixed shape.
+        let grid = face_grid(&size, 3);
+        let light = stick_rate(&grid[..9], 1.0, &box_inertia(1.0, &size));
+        let heavy = stick_rate(&grid[..9], 60.0, &box_inertia(60.0, &size));
+        assert!((light / heavy - 60.0).abs() < 1e-9, "{light} / {heavy}");
+    }
 }

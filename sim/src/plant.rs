@@ -4,10 +4,10 @@
 use nalgebra::UnitQuaternion;
 use spatial::{JointKind, Model, Shape, Vector3};
 
-use crate::contact::{ContactPoint, ContactReport, GroundContacts, PointKind};
+use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind};
 use crate::error::{Result, SimError, check_finite, invalid};
 use crate::integrator::Articulation;
-use crate::payload::{LoadParams, LoadState, Payload, TopFace, box_corners};
+use crate::payload::{LoadState, Payload, TopFace, box_corners};
 use crate::scenario::{ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached};
 use crate::sensor::{Observation, Sensor};
 use crate::terrain::Terrain;
@@ -109,7 +109,7 @@ impl Plant {
         set_initial_velocity(&mut robot, scenario, actuated)?;
         robot.forward_kinematics()?;
         let extra = scenario.contact.extra_spheres.clone().unwrap_or_else(|| scenario.model.default_extra_spheres());
-        let ground = GroundContacts::new(robot_points(robot.model(), &extra)?);
+        let ground = GroundContacts::new(robot_points(robot.model(), &extra)?, ContactLaw::new(scenario.contact.ground));
         let loads = load_schedule(scenario, TopFace::of(robot.model()))?;
         if let Some(k) = scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating) {
             return Err(invalid(format!("events[{k}]"), "a push needs a floating base"));
@@ -233,10 +233,9 @@ impl Plant {
         self.robot.forward_kinematics()?;
         self.fire_load_events(t)?;
         self.set_joint_torques();
-        self.ground.apply(&mut self.robot, &self.terrain, &self.contact.ground, weight, t)?;
+        self.ground.apply(&mut self.robot, &self.terrain, weight, t)?;
         if let (Some(payload), Some(loads)) = (&mut self.payload, &self.loads) {
-            let params = LoadParams { ground: &self.contact.ground, load: &self.contact.load };
-            payload.apply_contacts(&mut self.robot, &loads.face, &self.terrain, &params, weight, t)?;
+            payload.apply_contacts(&mut self.robot, &loads.face, &self.terrain, weight, t)?;
         }
         self.check_energy(t)?;
         self.apply_pushes(t);
@@ -258,7 +257,7 @@ impl Plant {
             match event {
                 LoadEvent::Drop(drop) => {
                     let gravity = self.robot.model().gravity();
-                    self.payload = Some(Payload::drop_onto(&drop, &loads.face, &self.robot, self.contact.load_grid, gravity)?);
+                    self.payload = Some(Payload::drop_onto(&drop, &loads.face, &self.robot, &self.contact, self.dt, gravity)?);
                 }
                 LoadEvent::Removal(r) => {
                     if let Some(p) = &mut self.payload {

@@ -1,7 +1,7 @@
 //! The plant's fault injection and its limits under faults: the sensor model's delay and noise
 //! act on the observation as documented (the controller-in-the-loop fault tests are in
-//! controller/tests/faults.rs), and loads from light to heavy land on the vehicle without the
-//! plant diverging, down to a documented lightest load.
+//! controller/tests/faults.rs), and loads from 10 g to 80 kg land on the vehicle without the
+//! plant diverging.
 //!
 //! Closed-loop runs of several seconds: ignored in debug builds, run in release by
 //! `scripts/test` (`cargo test --release -p sim --test faults`).
@@ -49,9 +49,9 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
 
 /// Drops a load of `mass` kg from 10 cm onto the standing vehicle (held by a joint PD) and
 /// runs 3 s; returns the largest angular rate of the load and the plant's verdict.
-fn drop_load(mass: f64) -> (f64, sim::Result<()>) {
+fn drop_load(mass: f64, height: f64) -> (f64, sim::Result<()>) {
     let s = scenario(&format!(
-        r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}}]}}"#
+        r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": {height}}}]}}"#
     ));
     let mut plant = Plant::new(&s).unwrap();
     let mut rate: f64 = 0.0;
@@ -67,29 +67,23 @@ fn drop_load(mass: f64) -> (f64, sim::Result<()>) {
     (rate, Ok(()))
 }
 
-/// Loads from 2 to 80 kg land on the standing vehicle, rock and settle.
+/// Loads from 10 g to 80 kg land on the standing vehicle from 10 cm and from 50 cm, rock and
+/// settle.
+///
+/// Regression (found by the soak): a load under about 2 kg made the plant diverge, its contact
+/// too stiff for its mass at the 0.5 ms sub-step; a light box's contact gains are now lowered
+/// to what the sub-step takes (`ContactLaw::for_body` in contact.rs).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "several seconds of plant: run in release")]
-fn loads_from_2_to_80_kg_land_and_settle() {
-    for mass in [2.0, 3.0, 5.0, 10.0, 30.0, 60.0, 80.0] {
-        let (rate, result) = drop_load(mass);
-        println!("{mass} kg load: largest angular rate {rate:.2} rad/s, {result:?}");
-        assert!(result.is_ok(), "{mass} kg: {result:?}");
-        assert!(rate < 5.0, "{mass} kg: the load rocks at {rate} rad/s");
+fn loads_from_10_g_to_80_kg_land_and_settle() {
+    for height in [0.1, 0.5] {
+        for mass in [0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0, 60.0, 80.0] {
+            let (rate, result) = drop_load(mass, height);
+            println!("{mass} kg load from {height} m: largest angular rate {rate:.2} rad/s, {result:?}");
+            assert!(result.is_ok(), "{mass} kg from {height} m: {result:?}");
+            assert!(rate < 5.0, "{mass} kg from {height} m: the load rocks at {rate} rad/s");
+        }
     }
-}
-
-/// Known bug, found by the soak (README, reliability): a load lighter than about 2 kg on a
-/// standing vehicle, or about 4 kg on a trotting one, makes the plant diverge: the load's
-/// contact (9 grid points, each with the ground's 1e3 N s/m tangential damping) is too stiff
-/// for its mass at the 0.5 ms sub-step (semi-implicit Euler needs `b dt / m < 2`; the box's
-/// sliding-and-rocking mode sees about half its mass). The run then stops with
-/// `SimError::Divergence`, an error and not a panic, but the load cannot be simulated.
-#[test]
-#[ignore = "known bug: a load under about 2 kg makes the plant diverge (see the doc comment)"]
-fn a_one_kilogram_load_lands_without_diverging() {
-    let (rate, result) = drop_load(1.0);
-    assert!(result.is_ok(), "1 kg: {result:?} (largest angular rate {rate:.0} rad/s)");
 }
 
 /// Regression (found by the soak, fixed in payload.rs): a load that lands overhanging the

@@ -7,7 +7,7 @@
 //!
 //! The schedule, per seed:
 //! - loads: after 4 to 10 s without one, a box of 0.6 x 0.3 x 0.2 m and a mass uniform in
-//!   (0, 80] kg (or from a lightest mass given) is dropped from 2 to 20 cm above the torso; it stays 6 to 15 s, then is lifted
+//!   (0, 80] kg is dropped from 2 to 20 cm above the torso; it stays 6 to 15 s, then is lifted
 //!   off;
 //! - pushes: every 5 to 15 s, a horizontal force of 100 to 500 N in a random direction for 0.1
 //!   to 0.3 s at the torso's origin (at most 150 N s);
@@ -68,7 +68,7 @@ struct Schedule {
 /// estimate and the height count as settled.
 pub const SETTLE: f64 = 3.0;
 
-fn schedule(seconds: f64, seed: u64, lightest: f64) -> Schedule {
+fn schedule(seconds: f64, seed: u64) -> Schedule {
     let mut rng = Rng(seed);
     let (mut loads, mut events, mut commands) = (Vec::new(), Vec::new(), Vec::new());
     let mut t = 3.0;
@@ -78,7 +78,7 @@ fn schedule(seconds: f64, seed: u64, lightest: f64) -> Schedule {
         if t + stay > seconds {
             break;
         }
-        let mass = lightest + (80.0 - lightest) * (1.0 - rng.uniform(0.0, 1.0)); // (lightest, 80]
+        let mass = 80.0 * (1.0 - rng.uniform(0.0, 1.0)); // (0, 80]
         let drop_height = rng.uniform(0.02, 0.2);
         loads.push(LoadWindow { drop: t, removal: t + stay, mass });
         events.push(Event::LoadDrop(LoadDrop {
@@ -125,7 +125,6 @@ fn schedule(seconds: f64, seed: u64, lightest: f64) -> Schedule {
 #[derive(Clone, Debug, Default)]
 pub struct SoakReport {
     pub seed: u64,
-    pub lightest: f64,
     pub simulated: f64,
     pub wall: Duration,
     pub loads: usize,
@@ -177,8 +176,8 @@ impl std::fmt::Display for SoakReport {
         writeln!(f, "soak, seed {}: {:.0} s simulated in {:.1} s of wall time", self.seed, self.simulated, self.wall.as_secs_f64())?;
         writeln!(
             f,
-            "  {} loads ({}-80 kg) dropped and lifted off, {} pushes, {} command changes",
-            self.loads, self.lightest, self.pushes, self.commands
+            "  {} loads (0-80 kg) dropped and lifted off, {} pushes, {} command changes",
+            self.loads, self.pushes, self.commands
         )?;
         writeln!(f, "  falls: {}", self.falls.len())?;
         for fall in &self.falls {
@@ -215,17 +214,15 @@ impl std::fmt::Display for SoakReport {
     }
 }
 
-/// Runs a soak of `seconds` simulated seconds from `seed`, with loads from `lightest` (0 as
-/// the soak is specified; more to steer clear of the plant's known light-load divergence, see
-/// sim/tests/faults.rs) to 80 kg; `progress` is called each simulated minute with the time
-/// reached.
-pub fn soak(seconds: f64, seed: u64, lightest: f64, mut progress: impl FnMut(f64)) -> SoakReport {
+/// Runs a soak of `seconds` simulated seconds from `seed`; `progress` is called each simulated
+/// minute with the time reached.
+pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakReport {
     let started = Instant::now();
     let trace: Option<(f64, f64)> = std::env::var("SOAK_TRACE").ok().and_then(|v| {
         let (a, b) = v.split_once(',')?;
         Some((a.parse().ok()?, b.parse().ok()?))
     });
-    let plan = schedule(seconds, seed, lightest);
+    let plan = schedule(seconds, seed);
     if trace.is_some() {
         for w in &plan.loads { println!("PLAN {w:?}"); }
         for e in &plan.events { if let Event::Push(p) = e { println!("PLAN push at {:.2} for {:.2} force {:.0?}", p.time, p.duration, p.force); } }
@@ -233,7 +230,6 @@ pub fn soak(seconds: f64, seed: u64, lightest: f64, mut progress: impl FnMut(f64
     }
     let mut report = SoakReport {
         seed,
-        lightest,
         loads: plan.loads.len(),
         pushes: plan.events.iter().filter(|e| matches!(e, Event::Push(_))).count(),
         commands: plan.commands.len(),
