@@ -85,8 +85,9 @@ class ModelSpec:
 # Talos is read from the venv's example-robot-data rather than committed: its file header
 # licenses it CC BY-NC-ND 3.0, which this repository does not redistribute. Its fixture is
 # therefore checked only where the venv exists (the test command makes it).
-ERD_ROBOTS = Path(pin.__file__).resolve().parents[4] / "share" / "example-robot-data" / "robots"
-TALOS_URDF = os.path.relpath(ERD_ROBOTS / "talos_data" / "robots" / "talos_full_v2.urdf", REPO_ROOT)
+# The path goes through the venv's link to the wheels' prefix (made by scripts/venv), so that it
+# names no Python version.
+TALOS_URDF = "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"
 
 MODELS = (
     ModelSpec("solo12", "oracle-tests/urdf/solo12.urdf", "free_flyer",
