@@ -173,6 +173,7 @@ impl Controller {
         );
         let previous = self.output.diagnostics.phases;
         let phases = *self.gait.update(state.time, command.trot);
+        let command = &command.as_followed(self.gait.mode());
         let stance = self.touchdowns(&phases, state.contacts);
         let d = &mut self.output.diagnostics;
         (d.time, d.mode, d.phases, d.stance, d.height) = (state.time, self.gait.mode(), phases, stance, frame.height);

@@ -2,6 +2,7 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
+use crate::gait::GaitMode;
 use crate::{Error, Result};
 
 /// Legs, in the order of every per-leg array: FL, FR, RL, RR.
@@ -96,6 +97,10 @@ fn check_length(what: &'static str, expected: usize, got: usize) -> Result<()> {
 }
 
 /// What the operator asks for. Speeds are along the terrain in the heading frame.
+///
+/// The speeds and the yaw rate are followed while the vehicle trots (starting and stopping
+/// included). Standing, its feet stay planted, so the torso cannot travel: it holds still over
+/// them whatever the speeds say, and follows them once `trot` is set.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Command {
     /// Forward speed (m/s).
@@ -119,6 +124,15 @@ impl Default for Command {
 }
 
 impl Command {
+    /// The command as the controller follows it in gait `mode`: standing, without the speeds
+    /// and the yaw rate (see [`Command`]).
+    pub(crate) fn as_followed(&self, mode: GaitMode) -> Command {
+        match mode {
+            GaitMode::Standing => Command { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, ..*self },
+            _ => *self,
+        }
+    }
+
     /// Checks that every number is finite.
     pub(crate) fn check(&self) -> Result<()> {
         let all = [self.forward_speed, self.lateral_speed, self.yaw_rate, self.height];

@@ -81,6 +81,29 @@ fn vmc_standing_compensates_its_fixed_mass() {
 }
 
 #[test]
+fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_them() {
+    for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
+        let moving = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.3, ..Command::default() };
+        let (mut still, mut asked) = (controller(kind), controller(kind));
+        for k in 0..3 {
+            let t = 0.01 * k as f64;
+            let a = *still.tick(&standing(t), &Command::default()).unwrap();
+            let b = *asked.tick(&standing(t), &moving).unwrap();
+            assert_eq!(b.diagnostics.mode, GaitMode::Standing);
+            assert_eq!(a.torques, b.torques, "{kind:?}: standing, the speeds are not followed");
+            assert_eq!(a.diagnostics.desired_wrench, b.diagnostics.desired_wrench, "{kind:?}");
+        }
+        // Once trotting, the same speeds are: a forward speed error asks a forward force.
+        let trot = Command { trot: true, ..moving };
+        let out = *asked.tick(&standing(0.03), &trot).unwrap();
+        let still_trot = *still.tick(&standing(0.03), &Command { trot: true, ..Command::default() }).unwrap();
+        assert_eq!(out.diagnostics.mode, GaitMode::Trotting);
+        let push = out.diagnostics.desired_wrench.linear.x - still_trot.diagnostics.desired_wrench.linear.x;
+        assert!(push > 100.0, "{kind:?}: forward force for 0.8 m/s asked: {push} N");
+    }
+}
+
+#[test]
 fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = controller(kind);

@@ -13,7 +13,7 @@
 //!   to 0.3 s at the torso's origin (at most 150 N s);
 //! - commands: every 4 to 12 s, trotting with probability 0.85 at a forward speed uniform in
 //!   [-0.5, 1.0] m/s, lateral in [-0.3, 0.3] m/s, yaw rate in [-0.3, 0.3] rad/s, at the
-//!   paper's height; else standing still.
+//!   paper's height; else standing, with such speeds asked all the same.
 //!
 //! A fall (torso below 0.40 m or tilted over 0.7 rad, or the plant diverging) is counted with
 //! the load and the command at the time, and the run starts again standing, with the rest of
@@ -108,13 +108,8 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
     while t < seconds {
         let trot = rng.uniform(0.0, 1.0) < 0.85;
         let (forward, lateral, yaw) = (rng.uniform(-0.5, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
-        // Standing, the operator asks for no motion: speeds with `trot: false` make the torso
-        // PD push the body over planted feet (see the README's reliability section).
-        let command = if trot {
-            Command { forward_speed: forward, lateral_speed: lateral, yaw_rate: yaw, trot, ..Command::default() }
-        } else {
-            Command::default()
-        };
+        // Standing commands keep their speeds: the controller holds the torso still until trot.
+        let command = Command { forward_speed: forward, lateral_speed: lateral, yaw_rate: yaw, trot, ..Command::default() };
         commands.push((t, command));
         t += rng.uniform(4.0, 12.0);
     }
