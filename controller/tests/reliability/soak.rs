@@ -219,9 +219,7 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
     });
     let plan = schedule(seconds, seed);
     if trace.is_some() {
-        for w in &plan.loads { println!("PLAN {w:?}"); }
-        for e in &plan.events { if let Event::Push(p) = e { println!("PLAN push at {:.2} for {:.2} force {:.0?}", p.time, p.duration, p.force); } }
-        for c in &plan.commands { println!("PLAN command at {:.2}: {:?}", c.0, c.1); }
+        print_plan(&plan);
     }
     let mut report = SoakReport {
         seed,
@@ -288,13 +286,7 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
                 && t <= b
                 && ((t * 1000.0).round() as u64).is_multiple_of(10)
             {
-                {
-                    let d = l.controller.output().diagnostics;
-                    let ld = l.plant.load().map(|x| format!("load z {:.3} on {} w {:.2?} m {:.1}", x.position.z, x.on_torso, &x.v[3..6], x.mass)).unwrap_or_default();
-                    println!("TRACE t {t:.3} h {:.3} tilt {:.3} vel {:.2?} cmd ({:.2},{:.2},{:.2},{}) mode {:?} st {:?} m {:.0} sat {} fz {:.0?} {ld}",
-                        l.height(), l.tilt(), l.heading_velocity(), l.command.forward_speed, l.command.lateral_speed, l.command.yaw_rate, l.command.trot,
-                        d.mode, d.stance.map(u8::from), d.mass_estimate, d.saturated, d.forces.map(|f| f.z));
-                }
+                println!("{}", trace_line(&l, t));
             }
             if t > 2.0 {
                 let error = (l.height() - l.command.height).abs();
@@ -347,6 +339,46 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
     report.settled_fraction = settled_ticks as f64 / all_ticks.max(1) as f64;
     report.wall = started.elapsed();
     report
+}
+
+/// The schedule, a `PLAN` line an item (`SOAK_TRACE`).
+fn print_plan(plan: &Schedule) {
+    for w in &plan.loads {
+        println!("PLAN {w:?}");
+    }
+    for e in &plan.events {
+        if let Event::Push(p) = e {
+            println!("PLAN push at {:.2} for {:.2} force {:.0?}", p.time, p.duration, p.force);
+        }
+    }
+    for (t, c) in &plan.commands {
+        println!("PLAN command at {t:.2}: {c:?}");
+    }
+}
+
+/// One `TRACE` line of the state at soak time `t` (`SOAK_TRACE`): height, tilt, heading
+/// velocity, command, gait mode, stance feet, mass estimate, saturation, normal forces, load.
+fn trace_line(l: &ClosedLoop, t: f64) -> String {
+    let d = l.controller.output().diagnostics;
+    let c = l.command;
+    let load = l.plant.load().map_or_else(String::new, |x| {
+        format!("load z {:.3} on {} w {:.2?} m {:.1}", x.position.z, x.on_torso, &x.v[3..6], x.mass)
+    });
+    format!(
+        "TRACE t {t:.3} h {:.3} tilt {:.3} vel {:.2?} cmd ({:.2},{:.2},{:.2},{}) mode {:?} st {:?} m {:.0} sat {} fz {:.0?} {load}",
+        l.height(),
+        l.tilt(),
+        l.heading_velocity(),
+        c.forward_speed,
+        c.lateral_speed,
+        c.yaw_rate,
+        c.trot,
+        d.mode,
+        d.stance.map(u8::from),
+        d.mass_estimate,
+        d.saturated,
+        d.forces.map(|f| f.z)
+    )
 }
 
 fn describe(stop: &Stop) -> String {
