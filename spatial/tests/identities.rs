@@ -8,7 +8,8 @@
 //!   algorithms compute independently must agree to `TIGHT = 1e-12` relative to the size of
 //!   the terms summed (not of the result, which may cancel).
 //! - Solving with M loses cond(M): the forward error of a solve is bounded by
-//!   `TIGHT * cond(M)` relative, its backward error (the residual) by `TIGHT`.
+//!   `TIGHT * cond(M)` relative to the right-hand side's terms (for ABA inverting RNEA, `tau`
+//!   and `nle` as well as `M a`), its backward error (the residual) by `TIGHT`.
 //! - Central differences with step h have a truncation error h^2 |f'''| / 6 and a rounding
 //!   error about U |f| / h. With h = 1e-5, states of order one (|v|, |a| <= 1, so the motion's
 //!   time scale is about 1 s) and the O(1)-O(100) magnitudes of these models, both are below
@@ -19,7 +20,7 @@
 
 mod common;
 
-use common::{FD, H, State, TIGHT, amax, axpy, condition, dv, norm_inf, step};
+use common::{FD, H, State, TIGHT, amax, axpy, condition, dv, forward_error_scale, norm_inf, step};
 use nalgebra::{DMatrix, Matrix6xX};
 use rand::SeedableRng;
 use rand::rngs::SmallRng;
@@ -127,7 +128,7 @@ fn mass_matrix(case: &Case, data: &mut Data, q: &[f64]) -> DMatrix<f64> {
 
 #[test]
 fn aba_inverts_rnea() {
-    let mut forward = Worst::new("ABA(q, v, RNEA(q, v, a)) = a, |error| / (cond(M) |a|)", TIGHT);
+    let mut forward = Worst::new("ABA(q, v, RNEA(q, v, a)) = a, |error| / (cond(M) (|a| + (|tau| + |nle|) / ||M||))", TIGHT);
     let mut backward = Worst::new("RNEA(q, v, ABA(q, v, tau)) = tau, relative to the terms", TIGHT);
     let mut worst_cond: (f64, String) = (0.0, String::new());
     for_each_state(|case, data, s, at| {
@@ -137,13 +138,14 @@ fn aba_inverts_rnea() {
         if cond > worst_cond.0 {
             worst_cond = (cond, at.to_string());
         }
+        let nle = spatial::nonlinear_effects(model, data, &s.q, &s.v).unwrap().clone();
         let tau = spatial::rnea(model, data, &s.q, &s.v, &s.a).unwrap().clone();
         let a = spatial::aba(model, data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
-        forward.record(at, (&a - dv(&s.a)).amax() / (cond * amax(&s.a)));
+        let scale = forward_error_scale(&m, &s.a, tau.as_slice(), nle.as_slice());
+        forward.record(at, (&a - dv(&s.a)).amax() / scale);
 
         let a = spatial::aba(model, data, &s.q, &s.v, &s.tau).unwrap().clone();
         let tau = spatial::rnea(model, data, &s.q, &s.v, a.as_slice()).unwrap().clone();
-        let nle = spatial::nonlinear_effects(model, data, &s.q, &s.v).unwrap().clone();
         let scale = norm_inf(&m) * a.amax() + nle.amax() + amax(&s.tau);
         backward.record(at, (&tau - dv(&s.tau)).amax() / scale);
     });

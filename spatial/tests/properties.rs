@@ -25,7 +25,7 @@
 
 mod common;
 
-use common::{FD, H, State, TIGHT, amax, axpy, condition, dv, norm_inf, step};
+use common::{FD, H, State, TIGHT, amax, axpy, dv, forward_error_scale, norm_inf, step};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence, TestRunner};
 use spatial::algebra::exp3;
@@ -363,12 +363,12 @@ fn aba_inverts_rnea_and_m_aba_plus_nle_is_tau() {
         let (model, s) = case(&spec);
         let mut data = Data::new(&model);
         let m = spatial::crba(&model, &mut data, &s.q).unwrap().clone();
-        let cond = condition(&m);
+        let nle = spatial::nonlinear_effects(&model, &mut data, &s.q, &s.v).unwrap().clone();
         let tau = spatial::rnea(&model, &mut data, &s.q, &s.v, &s.a).unwrap().clone();
         let a = spatial::aba(&model, &mut data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
-        r.check("ABA(RNEA(a)) - a, of cond(M) |a|", (&a - dv(&s.a)).amax() / (cond * amax(&s.a)), TIGHT)?;
+        let scale = forward_error_scale(&m, &s.a, tau.as_slice(), nle.as_slice());
+        r.check("ABA(RNEA(a)) - a, of cond(M) (|a| + (|tau| + |nle|) / ||M||)", (&a - dv(&s.a)).amax() / scale, TIGHT)?;
         let a = spatial::aba(&model, &mut data, &s.q, &s.v, &s.tau).unwrap().clone();
-        let nle = spatial::nonlinear_effects(&model, &mut data, &s.q, &s.v).unwrap().clone();
         let scale = norm_inf(&m) * a.amax() + nle.amax() + amax(&s.tau);
         r.check("M ABA(tau) + nle - tau, of the terms", (&m * &a + &nle - dv(&s.tau)).amax() / scale, TIGHT)
     });

@@ -55,6 +55,14 @@ pub fn condition(m: &DMatrix<f64>) -> f64 {
     eigen.max() / eigen.min()
 }
 
+/// The scale of ABA's forward error when it inverts RNEA, `cond(M) (|a| + (|tau| + |nle|) /
+/// ||M||)`: solving `M a = tau - nle` loses cond(M), and `tau - nle` carries the rounding of
+/// its terms, which can be far larger than `M a` (gravity along a slow joint: a prismatic
+/// joint holding 69 N at 2 mm/s^2 cancels five digits).
+pub fn forward_error_scale(m: &DMatrix<f64>, a: &[f64], tau: &[f64], nle: &[f64]) -> f64 {
+    condition(m) * (amax(a) + (amax(tau) + amax(nle)) / norm_inf(m))
+}
+
 /// `q (+) (s v)`.
 pub fn step(model: &Model, q: &[f64], v: &[f64], s: f64) -> Vec<f64> {
     let sv: Vec<f64> = v.iter().map(|x| x * s).collect();
