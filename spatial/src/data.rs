@@ -24,6 +24,9 @@ pub struct Data {
     pub(crate) gravity_torque: DVector<f64>,
     pub(crate) ddq: DVector<f64>,
     pub(crate) mass_matrix: DMatrix<f64>,
+    /// The sparsity pattern (`Model::dof_parent`) whose structural zeros `mass_matrix` holds:
+    /// CRBA writes only the other entries.
+    pub(crate) mass_matrix_pattern: Vec<Option<usize>>,
     pub(crate) mass_factor: DMatrix<f64>,
     pub(crate) mass_inverse: DMatrix<f64>,
     pub(crate) composite: Vec<Inertia>,
@@ -67,6 +70,7 @@ impl Data {
             gravity_torque: DVector::zeros(nv),
             ddq: DVector::zeros(nv),
             mass_matrix: DMatrix::zeros(nv, nv),
+            mass_matrix_pattern: model.dof_parent().to_vec(),
             mass_factor: DMatrix::zeros(nv, nv),
             mass_inverse: DMatrix::zeros(nv, nv),
             composite: vec![Inertia::zero(); nj],

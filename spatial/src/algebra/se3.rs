@@ -109,7 +109,7 @@ impl SE3 {
         let outer = p * rh.transpose();
         let shift = outer + outer.transpose() + p * p.transpose() * m
             - Matrix3::from_diagonal_element(2.0 * rh.dot(p) + m * p.norm_squared());
-        let rotational = r * inertia.rotational_at_origin() * r.transpose() - shift;
+        let rotational = rotate_symmetric(r, &inertia.rotational_at_origin()) - shift;
         Inertia::from_moments(m, rh + p * m, rotational)
     }
 
@@ -173,6 +173,15 @@ impl Mul<&SE3> for &SE3 {
     fn mul(self, o: &SE3) -> SE3 {
         SE3::new(self.rotation * o.rotation, self.rotation * o.translation + self.translation)
     }
+}
+
+/// `R S R^T` for a symmetric `S`, computing only its six distinct entries: a third fewer
+/// products than the two matrix products, in the inner loop of CRBA.
+fn rotate_symmetric(r: &Matrix3, s: &Matrix3) -> Matrix3 {
+    let t = r * s;
+    let entry = |a: usize, b: usize| t[(a, 0)] * r[(b, 0)] + t[(a, 1)] * r[(b, 1)] + t[(a, 2)] * r[(b, 2)];
+    let (xx, xy, xz, yy, yz, zz) = (entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2));
+    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
 
 #[cfg(test)]
