@@ -176,9 +176,13 @@ impl ContactLaw {
         let separating = touch.velocity.dot(&n);
         let p = &self.params;
         let spring = self.spring(touch.depth);
-        let damping = (p.damping * spring).min(self.max_normal_damping);
         // Clamped at zero: when the surfaces separate fast enough, damping would pull.
-        let normal = (spring - damping * separating).max(0.0);
+        let normal = if p.damping * spring <= self.max_normal_damping {
+            spring * (1.0 - p.damping * separating)
+        } else {
+            spring - self.max_normal_damping * separating
+        }
+        .max(0.0);
         let sliding = touch.velocity - n * separating;
         let from_anchor = touch.point - *anchor.get_or_insert(touch.point);
         let displacement = from_anchor - n * from_anchor.dot(&n);
