@@ -79,12 +79,13 @@ impl ContactParams {
 /// The bounds [`ContactLaw::for_body`] keeps a light body's contact modes under, in the
 /// stiffest mode's `a = k rate dt^2` and `b = b rate dt` (see there). Semi-implicit Euler on a
 /// spring-damper mode is stable for `a + 2 b < 4` and `b < 2`. The stick spring and damper get
-/// `a + 2 b <= 1`, the normal stiffness `a <= 1`, the Hunt-Crossley damping `b <= 1.5`: each
-/// within the limit on its own, and the three together within it as long as the normal
-/// damping is not at its cap, which only a light body's impact reaches (when the stick spring
-/// mostly slips).
+/// `a + 2 b <= 1`, the normal stiffness `a <= 0.5`, the Hunt-Crossley damping `b <= 1.5`. At
+/// a point the normal and the stick gains act along orthogonal directions, so a mode's `a` and
+/// `b` are at most the larger of the two parts', not their sum: every mode keeps
+/// `a + 2 b <= 3.5` and `b <= 1.5`. (The Hunt-Crossley law's stiffening with the penetration
+/// rate is left out of this count.)
 const STICK_BOUND: f64 = 1.0;
-const NORMAL_STIFFNESS_BOUND: f64 = 1.0;
+const NORMAL_STIFFNESS_BOUND: f64 = 0.5;
 const NORMAL_DAMPING_BOUND: f64 = 1.5;
 
 /// A contact law as one body's points use it: the scenario's [`ContactParams`], with the gains
@@ -135,9 +136,9 @@ impl ContactLaw {
     /// bottom face has `rate` = 25.3 / m (its stiffest mode rolls it about its long axis); at
     /// the 0.5 ms sub-step it keeps the stick gains from 29 kg up (at 1 kg they would make
     /// `a + 2 b` = 28.5 and diverge); its normal force turns linear at a depth of
-    /// `0.17 m^2` mm (m in kg) and its damping is capped above `c f_n` = 118 m N s/m, neither
-    /// of which a box of 30 kg or more reaches when dropped from 50 cm
-    /// (sim/tests/faults.rs drops 10 g to 80 kg).
+    /// `0.043 m^2` mm (m in kg) and its damping is capped above `c f_n` = 118 m N s/m, neither
+    /// of which a box of 30 kg or more reached in drops from 10 and 50 cm onto the standing
+    /// vehicle (sim/tests/faults.rs drops 10 g to 80 kg).
     pub fn for_body(params: ContactParams, rate: f64, dt: f64) -> Self {
         let sum = (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt) * rate;
         let scale = (STICK_BOUND / sum).min(1.0);
@@ -381,6 +382,27 @@ mod tests {
             assert_eq!(law.params, params);
             assert_eq!(scale == 1.0, mass >= 30.0, "{mass} kg: stick gains scaled by {scale}");
         }
+    }
+
+    #[test]
+    fn beyond_its_stiffness_bound_the_normal_force_grows_linearly_and_continuously() {
+        let (params, dt, rate) = (ContactParams::load_default(), 5e-4, 25.344 / 0.1);
+        let law = ContactLaw::for_body(params, rate, dt);
+        let d = law.linear_from;
+        assert!(d > 0.0 && d < 1e-3, "a 100 g box turns linear at {d} m");
+        // At the bound the Hertz stiffness p k d^(p-1) equals the linear one, and the force is
+        // continuous.
+        let hertz = |d: f64| params.stiffness * d.powf(params.exponent);
+        assert!((params.exponent * params.stiffness * d.sqrt() - law.max_normal_stiffness).abs() < 1e-6 * law.max_normal_stiffness);
+        assert!((law.spring(d) - hertz(d)).abs() < 1e-9 * hertz(d));
+        assert!((law.spring(d * (1.0 + 1e-9)) - hertz(d)).abs() < 1e-6 * hertz(d));
+        // Beyond it, the force grows at that stiffness, below Hertz's.
+        let deeper = 3.0 * d;
+        assert!((law.spring(deeper) - (hertz(d) + law.max_normal_stiffness * 2.0 * d)).abs() < 1e-9 * hertz(deeper));
+        assert!(law.spring(deeper) < hertz(deeper));
+        // Below it, and for the robot's unchanged law everywhere, Hertz.
+        assert!((law.spring(0.5 * d) - hertz(0.5 * d)).abs() < 1e-12 * hertz(0.5 * d));
+        assert!((ContactLaw::new(params).spring(deeper) - hertz(deeper)).abs() < 1e-12 * hertz(deeper));
     }
 
     #[test]

@@ -59,8 +59,9 @@
 //! box on the torso at 0.5 ms did). So the load's contacts, on the torso and on the ground, get
 //! their gains lowered to what the sub-step takes for its mass: the stick spring and damper
 //! scaled down, the normal force linear beyond the depth where its stiffness would be too
-//! high, the normal damping capped. Loads of 30 kg or more keep the scenario's parameters
-//! exactly; loads from 10 g up land, settle and are carried.
+//! high, the normal damping capped. For the paper's 0.6 x 0.3 x 0.2 m box on the default grid
+//! and sub-step, boxes of 30 kg or more keep the scenario's parameters exactly (no cap engaged
+//! in drops from 10 and 50 cm onto the standing vehicle); loads from 10 g up land and settle.
 
 #![warn(missing_docs)]
 

@@ -346,5 +346,7 @@ mod tests {
         let light = stick_rate(&grid[..9], 1.0, &box_inertia(1.0, &size));
         let heavy = stick_rate(&grid[..9], 60.0, &box_inertia(60.0, &size));
         assert!((light / heavy - 60.0).abs() < 1e-9, "{light} / {heavy}");
+        // The figure the contact law's documentation quotes for this box: 25.3 / m.
+        assert!((light - 25.344).abs() < 1e-3, "{light}");
     }
 }

@@ -1,6 +1,6 @@
 //! The plant's fault injection and its limits under faults: the sensor model's delay and noise
 //! act on the observation as documented (the controller-in-the-loop fault tests are in
-//! controller/tests/faults.rs), and loads from 10 g to 80 kg land on the vehicle without the
+//! controller/tests/faults.rs), and loads from 1 g to 80 kg land on the vehicle without the
 //! plant diverging.
 //!
 //! Closed-loop runs of several seconds: ignored in debug builds, run in release by
@@ -47,41 +47,58 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
     }
 }
 
-/// Drops a load of `mass` kg from 10 cm onto the standing vehicle (held by a joint PD) and
-/// runs 3 s; returns the largest angular rate of the load and the plant's verdict.
-fn drop_load(mass: f64, height: f64) -> (f64, sim::Result<()>) {
+/// How a dropped load ended: its largest angular rate on the way (rad/s), whether it touches
+/// the torso at the end, and how far it moved relative to the torso over the last 0.5 s (m).
+struct Landing {
+    rate: f64,
+    on_torso: bool,
+    creep: f64,
+}
+
+/// Drops a load of `mass` kg from `height` m onto the standing vehicle (held by a joint PD)
+/// and runs 3 s; the plant's verdict, with how the load ended.
+fn drop_load(mass: f64, height: f64) -> sim::Result<Landing> {
     let s = scenario(&format!(
         r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": {height}}}]}}"#
     ));
     let mut plant = Plant::new(&s).unwrap();
-    let mut rate: f64 = 0.0;
-    for _ in 0..3000 {
+    let relative = |plant: &Plant| plant.load().map(|load| load.position - nalgebra::Vector3::from_column_slice(&plant.q()[..3]));
+    let (mut rate, mut before_end): (f64, _) = (0.0, None);
+    for k in 0..3000 {
         let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
-        if let Err(e) = plant.step(&tau) {
-            return (rate, Err(e));
-        }
+        plant.step(&tau)?;
         if let Some(load) = plant.load() {
             rate = rate.max(load.v[3..6].iter().fold(0.0, |m, x| m.max(x.abs())));
         }
+        if k == 2500 {
+            before_end = relative(&plant);
+        }
     }
-    (rate, Ok(()))
+    let on_torso = plant.load().is_some_and(|load| load.on_torso);
+    let creep = match (before_end, relative(&plant)) {
+        (Some(a), Some(b)) => (b - a).norm(),
+        _ => f64::INFINITY,
+    };
+    Ok(Landing { rate, on_torso, creep })
 }
 
-/// Loads from 10 g to 80 kg land on the standing vehicle from 10 cm and from 50 cm, rock and
-/// settle.
+/// Loads from 1 g to 80 kg land on the standing vehicle from 10 cm and from 50 cm, rock and
+/// come to rest on the torso.
 ///
 /// Regression (found by the soak): a load under about 2 kg made the plant diverge, its contact
 /// too stiff for its mass at the 0.5 ms sub-step; a light box's contact gains are now lowered
 /// to what the sub-step takes (`ContactLaw::for_body` in contact.rs).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "several seconds of plant: run in release")]
-fn loads_from_10_g_to_80_kg_land_and_settle() {
+fn loads_from_1_g_to_80_kg_land_and_settle() {
     for height in [0.1, 0.5] {
-        for mass in [0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0, 60.0, 80.0] {
-            let (rate, result) = drop_load(mass, height);
-            println!("{mass} kg load from {height} m: largest angular rate {rate:.2} rad/s, {result:?}");
-            assert!(result.is_ok(), "{mass} kg from {height} m: {result:?}");
-            assert!(rate < 5.0, "{mass} kg from {height} m: the load rocks at {rate} rad/s");
+        for mass in [0.001, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 30.0, 60.0, 80.0] {
+            let at = format!("{mass} kg from {height} m");
+            let landing = drop_load(mass, height).unwrap_or_else(|e| panic!("{at}: {e}"));
+            let Landing { rate, on_torso, creep } = landing;
+            println!("{at}: largest angular rate {rate:.2} rad/s; at the end on the torso {on_torso}, moved {creep:.1e} m on it in 0.5 s");
+            assert!(rate < 5.0, "{at}: the load rocks at {rate} rad/s");
+            assert!(on_torso && creep < 1e-3, "{at}: on the torso {on_torso}, moved {creep} m on it in the last 0.5 s");
         }
     }
 }
