@@ -12,12 +12,13 @@ use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
 
-/// The robots (free-flyer root) and their URDFs, relative to the repository root.
+/// The robots (free-flyer root) and their URDFs, relative to the repository root (Talos
+/// through the venv's link to the wheels' prefix, made by scripts/venv).
 pub const ROBOTS: [(&str, &str); 5] = [
     ("solo12", "oracle-tests/urdf/solo12.urdf"),
     ("hyq", "oracle-tests/urdf/hyq.urdf"),
     ("anymal_c", "oracle-tests/urdf/anymal_c.urdf"),
-    ("talos", "oracle-tests/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"),
+    ("talos", "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"),
     ("vehicle", "models/vehicle.urdf"),
 ];
 pub const COUNT: usize = 100;
