@@ -175,8 +175,8 @@ impl Mul<&SE3> for &SE3 {
     }
 }
 
-/// `R S R^T` for a symmetric `S`, computing only its six distinct entries: a third fewer
-/// products than the two matrix products, in the inner loop of CRBA.
+/// `R S R^T` for a symmetric `S`, computing only its six distinct entries: 45 products instead
+/// of the two matrix products' 54, in the inner loop of CRBA.
 fn rotate_symmetric(r: &Matrix3, s: &Matrix3) -> Matrix3 {
     let t = r * s;
     let entry = |a: usize, b: usize| t[(a, 0)] * r[(b, 0)] + t[(a, 1)] * r[(b, 1)] + t[(a, 2)] * r[(b, 2)];

@@ -57,8 +57,8 @@ pub fn condition(m: &DMatrix<f64>) -> f64 {
 
 /// The scale of ABA's forward error when it inverts RNEA, `cond(M) (|a| + (|tau| + |nle|) /
 /// ||M||)`: solving `M a = tau - nle` loses cond(M), and `tau - nle` carries the rounding of
-/// its terms, which can be far larger than `M a` (gravity along a slow joint: a prismatic
-/// joint holding 69 N at 2 mm/s^2 cancels five digits).
+/// its terms, which can be far larger than `M a` (a joint turning a 0.1 kg body at 1.7e-3
+/// rad/s^2 against 0.11 N m of gravity cancels four digits).
 pub fn forward_error_scale(m: &DMatrix<f64>, a: &[f64], tau: &[f64], nle: &[f64]) -> f64 {
     condition(m) * (amax(a) + (amax(tau) + amax(nle)) / norm_inf(m))
 }
