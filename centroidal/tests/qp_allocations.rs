@@ -21,12 +21,14 @@ fn a_reused_solve_allocates_nothing() {
         stance: [true, false, false, true],
         frame: Matrix3::identity(),
     };
-    for stance in [[true, false, false, true], [false, true, true, false], [true; 4]] {
-        p.stance = stance;
+    // Every one of the 15 contact patterns: clarabel solves each (its iterations count), and
+    // none allocates.
+    for pattern in 1..16usize {
+        p.stance = std::array::from_fn(|foot| pattern & (1 << foot) != 0);
         qp.solve(&p); // warm-up of this pattern
-        let (status, used) = count(|| qp.solve(&p).status);
-        assert_eq!(status, QpStatus::Solved);
-        assert_eq!(used, 0, "allocations of one solve with stance {stance:?}");
+        let (solution, used) = count(|| qp.solve(&p));
+        assert!(solution.status == QpStatus::Solved && solution.iterations > 0, "{:?}: {solution:?}", p.stance);
+        assert_eq!(used, 0, "allocations of one solve with stance {:?}", p.stance);
     }
     // The fallback and no-contact paths do not call clarabel and allocate nothing.
     p.wrench.linear.x = f64::NAN;
