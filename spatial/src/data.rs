@@ -30,6 +30,8 @@ pub struct Data {
     pub(crate) mass_factor: DMatrix<f64>,
     pub(crate) mass_inverse: DMatrix<f64>,
     pub(crate) composite: Vec<Inertia>,
+    /// Each body's own inertia in world axes, about the world origin (the centroidal passes).
+    pub(crate) world_inertia: Vec<Inertia>,
     pub(crate) articulated: Vec<Matrix6>,
     pub(crate) bias_force: Vec<Force>,
     pub(crate) bias_acceleration: Vec<Motion>,
@@ -74,6 +76,7 @@ impl Data {
             mass_factor: DMatrix::zeros(nv, nv),
             mass_inverse: DMatrix::zeros(nv, nv),
             composite: vec![Inertia::zero(); nj],
+            world_inertia: vec![Inertia::zero(); nj],
             articulated: vec![Matrix6::zeros(); nj],
             bias_force: vec![Force::zero(); nj],
             bias_acceleration: vec![Motion::zero(); nj],

@@ -92,9 +92,9 @@ pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Re
     ccrba(model, data, q, v)?;
     velocities(model, data, Some(v), None, &Motion::zero());
     let joints = model.joints();
-    for (i, joint) in joints.iter().enumerate() {
+    for i in 0..joints.len() {
         let twist = data.o_m_i[i].act_motion(&data.v[i]);
-        data.composite_rate[i] = InertiaRate::of(&data.o_m_i[i].act_inertia(&joint.inertia), &twist);
+        data.composite_rate[i] = InertiaRate::of(&data.world_inertia[i], &twist);
         data.world_twist[i] = twist;
     }
     for (i, joint) in joints.iter().enumerate().rev() {
@@ -108,10 +108,10 @@ pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Re
         let twist = data.world_twist[i];
         for c in joint.idx_v..joint.idx_v + joint.nv() {
             let column = Motion::from_vector(&data.jacobian.fixed_view::<6, 1>(0, c).into_owned());
-            let momentum = data.composite[i].mul_motion(&column);
+            let momentum_linear: Vector3 = data.momentum.fixed_view::<3, 1>(0, c).into_owned();
             let rate = data.composite_rate[i].mul_motion(&column) + data.composite[i].mul_motion(&twist.cross_motion(&column));
             let mut centroidal = rate.moment_about(&com);
-            centroidal.angular -= vcom.cross(&momentum.linear);
+            centroidal.angular -= vcom.cross(&momentum_linear);
             data.dag.set_column(c, &centroidal.to_vector());
         }
     }
@@ -147,12 +147,14 @@ fn com_of_placed_bodies(model: &Model, data: &Data) -> Vector3 {
 /// The world momentum that a unit velocity of each degree of freedom gives the subtree it
 /// moves: with `S_j` the world Jacobian column (written to `data.jacobian`) and `Ic_j` the
 /// world inertia of joint j's subtree, column `Ic_j S_j` of `data.momentum`, about the world
-/// origin. Returns the world inertia of the whole model. Placements must be current.
+/// origin. Also keeps each body's own world inertia in `data.world_inertia`. Returns the world
+/// inertia of the whole model. Placements must be current.
 pub(crate) fn momentum_columns(model: &Model, data: &mut Data) -> Inertia {
     world_columns(model, data);
     let joints = model.joints();
     for (i, joint) in joints.iter().enumerate() {
-        data.composite[i] = data.o_m_i[i].act_inertia(&joint.inertia);
+        let body = data.o_m_i[i].act_inertia(&joint.inertia);
+        (data.world_inertia[i], data.composite[i]) = (body, body);
     }
     let mut total = Inertia::zero();
     for (i, joint) in joints.iter().enumerate().rev() {
