@@ -234,8 +234,6 @@ pub struct Panel {
     pub shade_label: String,
     /// Vertical marker lines (t, legend text, colour).
     pub markers: Vec<(f64, String, RGBColor)>,
-    /// Fixed y range, or automatic.
-    pub y_range: Option<(f64, f64)>,
     /// The least span of an automatic y range (so that a flat line is not magnified).
     pub min_span: f64,
     /// Fixed time range, or the data's.
@@ -254,7 +252,6 @@ impl Panel {
             shade: Vec::new(),
             shade_label: "load on the torso".into(),
             markers: Vec::new(),
-            y_range: None,
             min_span: 0.0,
             x_range: None,
             legend: LegendAt::UpperRight,
@@ -276,12 +273,6 @@ impl Panel {
     /// Sets the least span of the automatic y range.
     pub fn min_span(mut self, span: f64) -> Panel {
         self.min_span = span;
-        self
-    }
-
-    /// Fixes the y range.
-    pub fn y_range(mut self, low: f64, high: f64) -> Panel {
-        self.y_range = Some((low, high));
         self
     }
 
@@ -318,9 +309,6 @@ impl Panel {
 
     /// The y range: the data's, at least `min_span` wide, with room for the legend on its side.
     fn auto_y_range(&self, legend_fraction: f64) -> (f64, f64) {
-        if let Some(r) = self.y_range {
-            return r;
-        }
         let all = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite());
         let (mut lo, mut hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
         if !lo.is_finite() {

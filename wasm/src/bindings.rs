@@ -138,7 +138,6 @@ impl JsRobotModel {
 #[wasm_bindgen]
 pub struct Simulation {
     demo: Demo,
-    buffer: Vec<f32>,
 }
 
 fn set(object: &Object, key: &str, value: JsValue) {
@@ -184,7 +183,7 @@ impl Simulation {
     #[wasm_bindgen(constructor)]
     pub fn new(terrain: Option<String>) -> Result<Simulation, JsError> {
         let terrain = TerrainChoice::parse(terrain.as_deref().unwrap_or("flat")).map_err(error)?;
-        Ok(Self { demo: Demo::new(terrain).map_err(error)?, buffer: Vec::new() })
+        Ok(Self { demo: Demo::new(terrain).map_err(error)? })
     }
 
     /// Advances by `seconds` of simulated time, as fast as it can.
@@ -260,8 +259,9 @@ impl Simulation {
     /// The world transforms of every link (feet included), then of the load: a Float32Array
     /// of column-major 4 x 4 matrices, the load's all zeros while there is none.
     pub fn transforms(&mut self) -> Vec<f32> {
-        self.demo.transforms(&mut self.buffer);
-        self.buffer.clone()
+        let mut out = Vec::new();
+        self.demo.transforms(&mut out);
+        out
     }
 
     /// The plot samples since the last call: a Float64Array of `[t, z, zDes, massEstimate,

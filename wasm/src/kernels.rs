@@ -5,7 +5,7 @@
 
 use rand::RngCore;
 use spatial::urdf::{self, Root};
-use spatial::{Data, Model, ReferenceFrame};
+use spatial::{Data, Model};
 
 /// The kernels, by the names the benchmark prints.
 pub const KERNELS: [&str; 7] = ["fk", "rnea", "crba", "aba", "ccrba", "jacobians", "dccrba"];
@@ -44,8 +44,6 @@ pub struct KernelBench {
     model: Model,
     data: Data,
     states: Vec<[Vec<f64>; 4]>,
-    jacobian: nalgebra::Matrix6xX<f64>,
-    foot: usize,
 }
 
 impl KernelBench {
@@ -63,9 +61,7 @@ impl KernelBench {
             states.push([q, v, a, tau]);
         }
         let data = Data::new(&model);
-        let jacobian = nalgebra::Matrix6xX::zeros(model.nv());
-        let foot = model.frames().len() - 1;
-        Ok(Self { model, data, states, jacobian, foot })
+        Ok(Self { model, data, states })
     }
 
     /// The model.
@@ -88,8 +84,6 @@ impl KernelBench {
                 "ccrba" => spatial::ccrba(model, data, q, v).map(|ag| ag[(0, 0)]),
                 "jacobians" => spatial::compute_joint_jacobians(model, data, q).map(|j| j[(0, 0)]),
                 "dccrba" => spatial::dccrba(model, data, q, v).map(|d| d[(0, 0)]),
-                "frame_jacobian" => spatial::compute_frame_jacobian(model, data, q, self.foot, ReferenceFrame::LocalWorldAligned, &mut self.jacobian)
-                    .map(|()| self.jacobian[(0, 0)]),
                 other => return Err(format!("unknown kernel '{other}': one of {KERNELS:?}")),
             };
             sum += r.map_err(|e| e.to_string())?;
