@@ -78,7 +78,7 @@
     </body>
     <body name="load" pos="0 0 0.912">
       <freejoint name="load_joint"/>
-      <inertial pos="0 0 0" mass="60" diaginertia="0.65 2 2.2499999999999996"/>
+      <inertial pos="0 0 0" mass="60" diaginertia="0.65 2 2.25"/>
       <geom name="load" type="box" size="0.3 0.15 0.1" contype="1" conaffinity="1" friction="0.5 0.005 0.0001"/>
     </body>
   </worldbody>

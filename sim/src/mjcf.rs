@@ -17,7 +17,7 @@
 
 use std::fmt::Write;
 
-use nalgebra::{Quaternion, UnitQuaternion};
+use nalgebra::UnitQuaternion;
 use spatial::{GeometryRole, JointKind, Model, SE3, Shape, Vector3};
 
 use crate::error::{Result, invalid};
@@ -186,15 +186,16 @@ fn write_body(xml: &mut String, geoms: &Geoms, joint: usize, depth: usize) {
 /// The load: a free box with its inertia, colliding with everything.
 fn write_load(xml: &mut String, load: &LoadBox, mu: f64) {
     let (s, p, m) = (load.size, load.position, load.mass);
-    let (a, b, c) = (s.x * s.x, s.y * s.y, s.z * s.z);
+    // The plant's own inertia of the box, so that both sides round it alike.
+    let inertia = crate::payload::box_inertia(m, &s);
     writeln!(xml, "    <body name=\"load\" pos=\"{} {} {}\">", p.x, p.y, p.z).unwrap();
     writeln!(xml, "      <freejoint name=\"load_joint\"/>").unwrap();
     writeln!(
         xml,
         "      <inertial pos=\"0 0 0\" mass=\"{m}\" diaginertia=\"{} {} {}\"/>",
-        m * (b + c) / 12.0,
-        m * (a + c) / 12.0,
-        m * (a + b) / 12.0
+        inertia[(0, 0)],
+        inertia[(1, 1)],
+        inertia[(2, 2)]
     )
     .unwrap();
     writeln!(
@@ -302,7 +303,7 @@ fn map_free_velocity(model: &Model, q: &[f64], v: &[f64], map: impl Fn(UnitQuate
     let mut out = v.to_vec();
     for j in model.joints().iter().filter(|j| j.kind == JointKind::FreeFlyer) {
         let c = &q[j.idx_q + 3..j.idx_q + 7];
-        let r = UnitQuaternion::new_normalize(Quaternion::new(c[3], c[0], c[1], c[2]));
+        let r = SE3::unit_quaternion_xyzw(c);
         let lin = map(r, Vector3::new(v[j.idx_v], v[j.idx_v + 1], v[j.idx_v + 2]));
         out[j.idx_v..j.idx_v + 3].copy_from_slice(lin.as_slice());
     }

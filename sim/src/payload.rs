@@ -113,7 +113,10 @@ impl Payload {
             size,
             anchors: vec![None; face_points.len()],
             face_points,
-            ground: GroundContacts::new(corner_points(&size), ContactLaw::for_body(contact.ground, corner_rate, dt)),
+            ground: GroundContacts::new(
+                corner_points("load", 0, &SE3::identity(), &size).collect(),
+                ContactLaw::for_body(contact.ground, corner_rate, dt),
+            ),
             on_torso: ContactLaw::for_body(contact.load, face_rate, dt),
             lift_until: None,
             force_on_torso: Vector3::zeros(),
@@ -201,7 +204,7 @@ impl Payload {
     /// The box's pose now (from its configuration: the kinematics lag by a sub-step).
     fn pose(&self) -> SE3 {
         let q = &self.body.q;
-        let rotation = UnitQuaternion::new_normalize(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+        let rotation = SE3::unit_quaternion_xyzw(&q[3..7]);
         SE3::from_quaternion(Vector3::new(q[0], q[1], q[2]), &rotation)
     }
 
@@ -253,7 +256,7 @@ pub struct LoadState {
 }
 
 /// The rotational inertia of a homogeneous box about its centre, in its own frame.
-fn box_inertia(mass: f64, size: &Vector3) -> Matrix3 {
+pub(crate) fn box_inertia(mass: f64, size: &Vector3) -> Matrix3 {
     let (a, b, c) = (size.x * size.x, size.y * size.y, size.z * size.z);
     Matrix3::from_diagonal(&Vector3::new(b + c, a + c, a + b)) * (mass / 12.0)
 }
@@ -287,24 +290,21 @@ fn box_model(mass: f64, size: &Vector3, inertia: &Matrix3, gravity: Vector3) -> 
     builder.build().map_err(SimError::from)
 }
 
-/// The eight corners, touching the ground.
-fn corner_points(size: &Vector3) -> Vec<ContactPoint> {
-    let max_depth = size.min() / 2.0;
-    box_corners(size)
-        .enumerate()
-        .map(|(k, local)| ContactPoint {
-            name: format!("load corner {k}"),
-            kind: PointKind::BoxCorner,
-            joint: 0,
-            local,
-            radius: 0.0,
-            max_depth,
-        })
-        .collect()
+/// The ground contact points of a box of `size` on `link` (joint `joint`), placed at `pose` in
+/// the joint's frame: its eight corners, each as deep as half the box's smallest side.
+pub(crate) fn corner_points<'a>(link: &'a str, joint: usize, pose: &'a SE3, size: &'a Vector3) -> impl Iterator<Item = ContactPoint> + 'a {
+    box_corners(size).enumerate().map(move |(k, corner)| ContactPoint {
+        name: format!("{link} corner {k}"),
+        kind: PointKind::BoxCorner,
+        joint,
+        local: pose.act_point(&corner),
+        radius: 0.0,
+        max_depth: size.min() / 2.0,
+    })
 }
 
 /// The corners of a box of `size` centred at the origin.
-pub(crate) fn box_corners(size: &Vector3) -> impl Iterator<Item = Vector3> + '_ {
+fn box_corners(size: &Vector3) -> impl Iterator<Item = Vector3> + '_ {
     (0..8).map(move |k| {
         let sign = |bit: usize| if k & bit == 0 { -0.5 } else { 0.5 };
         Vector3::new(sign(1) * size.x, sign(2) * size.y, sign(4) * size.z)

@@ -7,7 +7,7 @@ use spatial::{JointKind, Model, Shape, Vector3};
 use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind};
 use crate::error::{Result, SimError, check_finite, invalid};
 use crate::integrator::Articulation;
-use crate::payload::{LoadState, Payload, TopFace, box_corners};
+use crate::payload::{LoadState, Payload, TopFace, corner_points};
 use crate::scenario::{ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached};
 use crate::sensor::{Observation, Sensor};
 use crate::terrain::Terrain;
@@ -445,14 +445,7 @@ fn robot_points(model: &Model, extra: &[ExtraSphere]) -> Result<Vec<ContactPoint
                 radius,
                 max_depth: radius,
             }),
-            Shape::Box { size } => points.extend(box_corners(&size).enumerate().map(|(k, corner)| ContactPoint {
-                name: format!("{} corner {k}", g.link),
-                kind: PointKind::BoxCorner,
-                joint,
-                local: pose.act_point(&corner),
-                radius: 0.0,
-                max_depth: size.min() / 2.0,
-            })),
+            Shape::Box { size } => points.extend(corner_points(&g.link, joint, &pose, &size)),
             Shape::Cylinder { .. } | Shape::Mesh { .. } => {}
         }
     }

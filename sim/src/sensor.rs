@@ -1,11 +1,11 @@
 //! What a controller is given: what a real robot's state estimator would give, perfect by
 //! default, or with seeded Gaussian noise and a delay of whole control ticks.
 
-use nalgebra::{Quaternion, UnitQuaternion};
+use nalgebra::UnitQuaternion;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
-use spatial::Vector3;
+use spatial::{SE3, Vector3};
 
 use crate::error::{Result, invalid};
 
@@ -149,7 +149,7 @@ fn perturb(rng: &mut SmallRng, x: &mut [f64], std: f64) {
 fn perturb_orientation(rng: &mut SmallRng, xyzw: &mut [f64], std: f64) {
     if std > 0.0 {
         let turn = Vector3::new(gaussian(rng), gaussian(rng), gaussian(rng)) * std;
-        let q = UnitQuaternion::new_normalize(Quaternion::new(xyzw[3], xyzw[0], xyzw[1], xyzw[2]));
+        let q = SE3::unit_quaternion_xyzw(xyzw);
         let r = q * UnitQuaternion::from_scaled_axis(turn);
         xyzw.copy_from_slice(&[r.i, r.j, r.k, r.w]);
     }

@@ -11,9 +11,9 @@ mod common;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
-use nalgebra::{Quaternion, UnitQuaternion};
 use serde_json::json;
 use sim::{Plant, Scenario, VEHICLE_STANDING, mjcf};
+use spatial::SE3;
 
 /// A sampled trajectory in Pinocchio's layout.
 struct Trajectory {
@@ -109,7 +109,7 @@ fn free_fall_gaps(substeps: usize) -> (f64, f64, f64) {
     let mut gaps = (0.0f64, 0.0f64, joint_gap(&ours, &theirs.q, 7));
     for (a, b) in ours.iter().zip(&theirs.q) {
         let p = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
-        let quat = |x: &[f64]| UnitQuaternion::new_normalize(Quaternion::new(x[6], x[3], x[4], x[5]));
+        let quat = |x: &[f64]| SE3::unit_quaternion_xyzw(&x[3..7]);
         gaps = (gaps.0.max(p), gaps.1.max(quat(a).angle_to(&quat(b))), gaps.2);
     }
     gaps

@@ -455,9 +455,8 @@ impl Demo {
         let q = self.plant.q();
         let v = self.plant.v();
         let d = &self.controller.output().diagnostics;
-        let (qx, qy, qz, qw) = (q[3], q[4], q[5], q[6]);
         // World velocity of the base: R v_base.
-        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(qw, qx, qy, qz));
+        let r = spatial::SE3::unit_quaternion_xyzw(&q[3..7]);
         let world = r * Vector3::new(v[0], v[1], v[2]);
         let heading = r * Vector3::x();
         let yaw = heading.y.atan2(heading.x);

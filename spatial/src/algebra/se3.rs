@@ -154,8 +154,14 @@ impl SE3 {
         h
     }
 
-    /// The unit quaternion of Pinocchio's `[qx, qy, qz, qw]` coordinates, normalised.
-    pub(crate) fn unit_quaternion_xyzw(c: &[f64]) -> UnitQuaternion<f64> {
+    /// The unit quaternion of Pinocchio's `[qx, qy, qz, qw]` coordinates (a free-flyer's
+    /// `q[3..7]`), normalised.
+    ///
+    /// ```
+    /// let r = spatial::SE3::unit_quaternion_xyzw(&[0.0, 0.0, 2.0, 0.0]); // a half turn about z
+    /// assert!((r * spatial::Vector3::x() + spatial::Vector3::x()).norm() < 1e-15);
+    /// ```
+    pub fn unit_quaternion_xyzw(c: &[f64]) -> UnitQuaternion<f64> {
         UnitQuaternion::new_normalize(Quaternion::new(c[3], c[0], c[1], c[2]))
     }
 }
