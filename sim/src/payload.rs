@@ -58,12 +58,13 @@ impl TopFace {
     }
 }
 
-/// The deepest a face point of the load can be when it first touches the torso's top face:
-/// what one sub-step takes it at 10 m/s (0.5 ms). A point found deeper with no contact before
-/// came in through a side of the torso, as when the box has tipped over an edge of the face
-/// and swings back; pressing it out at once would launch the box (the soak's finding:
-/// 60 kg thrown off at 20 rad/s by a few points found 2 to 4 cm deep).
-const FIRST_TOUCH_DEPTH: f64 = 0.005;
+/// The fastest a face point of the load is taken to approach the torso's top face (m/s): one
+/// sub-step at this speed is the deepest it can be when it first touches (5 mm at the default
+/// 0.5 ms). A point found deeper with no contact before came in through a side of the torso,
+/// as when the box has tipped over an edge of the face and swings back; pressing it out at
+/// once would launch the box (the soak's finding: 60 kg thrown off at 20 rad/s by a few points
+/// found 2 to 4 cm deep).
+const FIRST_TOUCH_SPEED: f64 = 10.0;
 
 /// The load, from its drop to its removal.
 #[derive(Clone, Debug)]
@@ -78,6 +79,9 @@ pub(crate) struct Payload {
     /// The contact law of the face points on the torso (the scenario's, made stable for this
     /// box's mass: [`ContactLaw::for_body`]).
     on_torso: ContactLaw,
+    /// The deepest a face point can first touch the torso at (m): [`FIRST_TOUCH_SPEED`] times
+    /// the sub-step.
+    first_touch_depth: f64,
     /// When the lift ends, once the removal has started.
     lift_until: Option<f64>,
     /// The load's force on the torso, averaged over the control period (N, world).
@@ -118,6 +122,7 @@ impl Payload {
                 ContactLaw::for_body(contact.ground, corner_rate, dt),
             ),
             on_torso: ContactLaw::for_body(contact.load, face_rate, dt),
+            first_touch_depth: FIRST_TOUCH_SPEED * dt,
             lift_until: None,
             force_on_torso: Vector3::zeros(),
             touching: false,
@@ -166,7 +171,7 @@ impl Payload {
             // side (ignored): the box tipped over an edge of the face and swung back. Unless it
             // was pressing already: then a point deeper than the face can push back was pushed
             // through (a divergence).
-            if !over || depth <= 0.0 || (depth > FIRST_TOUCH_DEPTH && anchor.is_none()) {
+            if !over || depth <= 0.0 || (depth > self.first_touch_depth && anchor.is_none()) {
                 *anchor = None;
                 continue;
             }
