@@ -273,18 +273,21 @@ impl GrfQp {
         let settings = &self.settings;
         self.solution = match self.patterns[pattern].as_mut() {
             None => GrfSolution::zero(),
-            Some(_) if !is_finite(problem) => fallback(settings, problem, FallbackReason::NonFiniteInput),
-            Some(solver) => match run(solver, problem, settings) {
-                Ok((status, iterations)) => in_world(problem, &solver.forces(settings), status, iterations),
-                Err(reason) => fallback(settings, problem, reason),
-            },
+            Some(_) if !is_finite(problem) => fallback(settings, problem, &grasp_matrix(problem), FallbackReason::NonFiniteInput),
+            Some(solver) => {
+                let a = grasp_matrix(problem);
+                match run(solver, problem, &a, settings) {
+                    Ok((status, iterations)) => in_world(problem, &a, &solver.forces(settings), status, iterations),
+                    Err(reason) => fallback(settings, problem, &a, reason),
+                }
+            }
         };
         &self.solution
     }
 }
 
 /// The safe distribution (see [`GrfQp::solve`]).
-fn fallback(settings: &QpSettings, problem: &ContactProblem, reason: FallbackReason) -> GrfSolution {
+fn fallback(settings: &QpSettings, problem: &ContactProblem, a: &GraspMatrix, reason: FallbackReason) -> GrfSolution {
     let count = stance_count(problem) as f64;
     let (low, high) = (settings.min_normal_force, settings.max_normal_force);
     let wanted = problem.wrench.linear.dot(&problem.frame.column(2));
@@ -293,7 +296,7 @@ fn fallback(settings: &QpSettings, problem: &ContactProblem, reason: FallbackRea
     for foot in (0..FEET).filter(|&f| problem.stance[f]) {
         local[foot] = Vector3::new(0.0, 0.0, each);
     }
-    in_world(problem, &local, QpStatus::Fallback(reason), 0)
+    in_world(problem, a, &local, QpStatus::Fallback(reason), 0)
 }
 
 /// Clamps a contact-frame force onto the bounds and the pyramid.
@@ -303,14 +306,15 @@ fn project(settings: &QpSettings, f: Vector3<f64>) -> Vector3<f64> {
     Vector3::new(f.x.clamp(-limit, limit), f.y.clamp(-limit, limit), normal)
 }
 
-/// Maps contact-frame forces to the world and computes the wrench they produce.
-fn in_world(problem: &ContactProblem, local: &[Vector3<f64>; FEET], status: QpStatus, iterations: u32) -> GrfSolution {
+/// Maps contact-frame forces to the world and computes the wrench they produce (`a` is the
+/// problem's grasp matrix).
+fn in_world(problem: &ContactProblem, a: &GraspMatrix, local: &[Vector3<f64>; FEET], status: QpStatus, iterations: u32) -> GrfSolution {
     let forces = local.map(|f| problem.frame * f);
     let mut stacked = SVector::<f64, MAX_VARS>::zeros();
     for (foot, f) in local.iter().enumerate() {
         stacked.fixed_rows_mut::<3>(3 * foot).copy_from(f);
     }
-    let achieved = Force::from_vector(&(grasp_matrix(problem) * stacked));
+    let achieved = Force::from_vector(&(a * stacked));
     GrfSolution { forces, status, iterations, achieved }
 }
 
@@ -318,8 +322,8 @@ fn in_world(problem: &ContactProblem, local: &[Vector3<f64>; FEET], status: QpSt
 /// contact-frame force of foot `i` to the wrench it produces at the centre of mass in world
 /// axes, `[R_c; [p_i - c]x R_c]`; the blocks of swing feet are zero. It is eq. 14's
 /// `X_G^T J_1^T` for point feet.
-pub fn grasp_matrix(problem: &ContactProblem) -> SMatrix<f64, 6, MAX_VARS> {
-    let mut a = SMatrix::<f64, 6, MAX_VARS>::zeros();
+pub fn grasp_matrix(problem: &ContactProblem) -> GraspMatrix {
+    let mut a = GraspMatrix::zeros();
     for foot in (0..FEET).filter(|&f| problem.stance[f]) {
         let lever = spatial::algebra::skew(&(problem.feet[foot] - problem.com));
         a.fixed_view_mut::<3, 3>(0, 3 * foot).copy_from(&problem.frame);
@@ -328,17 +332,27 @@ pub fn grasp_matrix(problem: &ContactProblem) -> SMatrix<f64, 6, MAX_VARS> {
     a
 }
 
+/// The grasp matrix of eq. 15 ([`grasp_matrix`]).
+pub type GraspMatrix = SMatrix<f64, 6, MAX_VARS>;
+
+/// The wrench-tracking term of eq. 15, `(A f - b)^T S (A f - b)`, expanded: `A^T S A` and
+/// `A^T S b`, for the grasp matrix `a`, the desired wrench `b` and the diagonal `weights` of
+/// `S`. The QP and VMC's weighted least squares both start from it.
+pub fn wrench_tracking(a: &GraspMatrix, wrench: &Force, weights: &[f64; 6]) -> (SMatrix<f64, MAX_VARS, MAX_VARS>, SVector<f64, MAX_VARS>) {
+    let s = Vector6::from(*weights);
+    let sa = GraspMatrix::from_fn(|r, c| s[r] * a[(r, c)]);
+    (a.transpose() * sa, sa.transpose() * wrench.to_vector())
+}
+
 /// Writes this tick's `P` and `q` into the pattern's solver and solves.
 fn run(
     p: &mut PatternSolver,
     problem: &ContactProblem,
+    a: &GraspMatrix,
     settings: &QpSettings,
 ) -> std::result::Result<(QpStatus, u32), FallbackReason> {
-    let a = grasp_matrix(problem);
-    let s = Vector6::from(settings.wrench_weights);
-    let sa = SMatrix::<f64, 6, MAX_VARS>::from_fn(|r, c| s[r] * a[(r, c)]);
-    let hessian = a.transpose() * sa;
-    let gradient = -(sa.transpose() * problem.wrench.to_vector());
+    let (hessian, rhs) = wrench_tracking(a, &problem.wrench, &settings.wrench_weights);
+    let gradient = -rhs;
     let n = 3 * p.count;
     let mut k = 0;
     for j in 0..n {

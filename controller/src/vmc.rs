@@ -8,8 +8,8 @@
 //! of classical VMC, regularised so that two feet can carry it); a foot asked to pull is given
 //! no force at all, since the ground cannot pull.
 
-use centroidal::{ContactProblem, FEET, QpSettings, grasp_matrix};
-use nalgebra::{SMatrix, SVector, Vector3};
+use centroidal::{ContactProblem, FEET, QpSettings, grasp_matrix, wrench_tracking};
+use nalgebra::{SVector, Vector3};
 use spatial::Force;
 
 use crate::params::VmcParams;
@@ -37,15 +37,11 @@ pub fn virtual_wrench(params: &VmcParams, frame: &TorsoFrame, command: &Command,
 /// `(A f - b)^T S (A f - b) + f^T W f`, then the force of a foot asked to pull set to zero. Returns the
 /// forces on the robot in world axes (zero for swing feet).
 pub fn distribute(problem: &ContactProblem, settings: &QpSettings) -> [Vector3<f64>; FEET] {
-    let a = grasp_matrix(problem);
-    let s = SVector::<f64, 6>::from(settings.wrench_weights);
-    let sa = SMatrix::<f64, 6, 12>::from_fn(|r, c| s[r] * a[(r, c)]);
-    let mut hessian = a.transpose() * sa;
+    let (mut hessian, rhs) = wrench_tracking(&grasp_matrix(problem), &problem.wrench, &settings.wrench_weights);
     for i in 0..12 {
         // Swing feet's blocks are zero: their unit diagonal pins their forces at zero.
         hessian[(i, i)] += if problem.stance[i / 3] { settings.force_weights[i % 3] } else { 1.0 };
     }
-    let rhs = sa.transpose() * problem.wrench.to_vector();
     let local = hessian.cholesky().map_or(SVector::zeros(), |c| c.solve(&rhs));
     std::array::from_fn(|foot| {
         let f = local.fixed_rows::<3>(3 * foot);
