@@ -121,8 +121,9 @@ impl Robot {
     /// Computes every leg's kinematics at `state`, without allocating.
     pub fn update(&mut self, state: &RobotState) -> Result<()> {
         self.write_generalized(state);
-        // The feet's drift accelerations (forward kinematics at zero acceleration) and the
-        // inertia first: the calls below overwrite the twists and accelerations.
+        // The feet's drift accelerations (forward kinematics at zero acceleration) first: the
+        // dynamics calls below do not promise to leave Data's twists and accelerations as
+        // forward kinematics left them.
         spatial::forward_kinematics_velocity(&self.model, &mut self.data, &self.q, &self.v)?;
         for leg in 0..LEGS {
             let foot = self.feet[leg];
