@@ -35,8 +35,6 @@ const TROT_START: f64 = 1.0;
 const STEADY: f64 = 3.0;
 /// The whole vehicle of models/vehicle.urdf, legs included (kg).
 const VEHICLE_MASS: f64 = 210.0;
-/// Half the distance between the front and rear hips (m): where the terrain is sampled.
-const HALF_LENGTH: f64 = 0.475;
 
 /// One control tick of a run.
 #[derive(Clone, Copy, Debug)]
@@ -64,22 +62,16 @@ struct Run {
     fell: Option<String>,
 }
 
-/// The ground below the front and rear hips, as one plane: what the controller is told.
-fn estimated_terrain(terrain: &sim::Terrain, x: f64, y: f64) -> Terrain {
-    let (front, rear) = (x + HALF_LENGTH, x - HALF_LENGTH);
-    let (hf, hr) = (terrain.height_at(front, y), terrain.height_at(rear, y));
-    let slope = ((hf - hr) / (front - rear)).atan();
-    Terrain { height: hr + (x - rear) * slope.tan(), slope }
+/// The ground below the front and rear hips along the heading, as one plane: what the
+/// controller is told (as `trot` and the demo tell it).
+fn estimated_terrain(terrain: &sim::Terrain, x: f64, y: f64, yaw: f64) -> Terrain {
+    let (height, slope) = terrain.plane_between(x, y, yaw, sim::VEHICLE_HIP_HALF_BASE);
+    Terrain { height, slope }
 }
 
 /// The true ground plane directly below `x`: the face of the terrain under the torso.
 fn true_terrain(terrain: &sim::Terrain, x: f64, y: f64) -> Terrain {
-    let slope = match *terrain {
-        sim::Terrain::Incline { angle } => angle,
-        sim::Terrain::FlatThenSlope { start, angle } if x > start => angle,
-        _ => 0.0,
-    };
-    Terrain { height: terrain.height_at(x, y), slope }
+    Terrain { height: terrain.height_at(x, y), slope: terrain.slope_at(x) }
 }
 
 fn scenario(name: &str) -> Scenario {
@@ -97,7 +89,7 @@ fn run(label: &'static str, scenario: &Scenario, kind: ControllerKind, duration:
         let seen = plant.observe();
         let mut state = RobotState::from_generalized(seen.time, &seen.q, &seen.v).unwrap();
         state.contacts = Some(std::array::from_fn(|leg| seen.foot_contacts[leg]));
-        state.terrain = estimated_terrain(plant.terrain(), seen.q[0], seen.q[1]);
+        state.terrain = estimated_terrain(plant.terrain(), seen.q[0], seen.q[1], state.base_orientation.euler_angles().2);
         let ramp = ((seen.time - TROT_START) / 1.0).clamp(0.0, 1.0);
         let command = Command {
             forward_speed: ramp * forward,
@@ -233,7 +225,7 @@ fn on_the_slope(run: &Run) -> f64 {
     let sim::Terrain::FlatThenSlope { start, .. } = scenario("paper_slope").terrain else {
         panic!("paper_slope is not flat_then_slope")
     };
-    let first = run.samples.iter().find(|s| s.x - HALF_LENGTH > start + 0.2);
+    let first = run.samples.iter().find(|s| s.x - sim::VEHICLE_HIP_HALF_BASE > start + 0.2);
     first.unwrap_or_else(|| panic!("{} never got onto the slope", run.label)).time
 }
 

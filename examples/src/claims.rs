@@ -26,8 +26,8 @@ pub const FOLLOW_BAND: f64 = 0.10;
 pub const SLOW_RANGE: [f64; 2] = [0.20, 0.45];
 /// "Stays near the command": a shortfall (or excess) within this fraction.
 pub const NEAR_COMMAND: f64 = 0.10;
-/// On the slope once the torso centre is this far past its foot (m).
-pub const ON_SLOPE: f64 = 0.475 + 0.3;
+/// On the slope once the torso centre is this far past its foot (m): the rear hips 0.3 m up it.
+pub const ON_SLOPE: f64 = sim::VEHICLE_HIP_HALF_BASE + 0.3;
 
 /// How a claim came out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -50,7 +50,7 @@ fn slope_marks(r: &RunResult) -> Vec<(f64, String, plot::RGBColor)> {
     }
     let first = |x: f64| r.trace.iter().find(|s| s.x >= x).map(|s| s.t);
     let mut marks = Vec::new();
-    if let Some(t) = first(SLOPE_START - 0.475) {
+    if let Some(t) = first(SLOPE_START - sim::VEHICLE_HIP_HALF_BASE) {
         marks.push((t, "front feet reach the slope".to_string(), plot::REFERENCE));
     }
     if let Some(t) = first(SLOPE_START + crate::claims::ON_SLOPE) {

@@ -14,9 +14,6 @@ use sim::{Plant, PointKind};
 
 use crate::spec::RunSpec;
 
-/// Half the distance between the front and rear hips (m): the terrain estimate's baseline.
-const HIP_HALF_BASE: f64 = 0.475;
-
 /// A tilt past this is a fall (degrees).
 pub const FALL_TILT_DEG: f64 = 60.0;
 
@@ -140,18 +137,14 @@ impl std::error::Error for SetupError {}
 /// The terrain as the robot estimates it: the plane through the ground below its front and
 /// rear hips along its heading, at the torso's height.
 fn believed_terrain(terrain: &sim::Terrain, x: f64, y: f64, yaw: f64) -> Terrain {
-    let (c, s) = (yaw.cos(), yaw.sin());
-    let front = terrain.height_at(x + HIP_HALF_BASE * c, y + HIP_HALF_BASE * s);
-    let rear = terrain.height_at(x - HIP_HALF_BASE * c, y - HIP_HALF_BASE * s);
-    Terrain { height: 0.5 * (front + rear), slope: ((front - rear) / (2.0 * HIP_HALF_BASE)).atan() }
+    let (height, slope) = terrain.plane_between(x, y, yaw, sim::VEHICLE_HIP_HALF_BASE);
+    Terrain { height, slope }
 }
 
 /// The slope of the true terrain under `(x, y)` along a heading `yaw` (rad).
 fn true_slope(terrain: &sim::Terrain, x: f64, y: f64, yaw: f64) -> f64 {
-    let h = 1e-4;
-    let (c, s) = (yaw.cos(), yaw.sin());
-    let rise = terrain.height_at(x + h * c, y + h * s) - terrain.height_at(x - h * c, y - h * s);
-    (rise / (2.0 * h)).atan()
+    // The plane through the ground 0.1 mm either side.
+    terrain.plane_between(x, y, yaw, 1e-4).1
 }
 
 /// Runs `spec` to its end, a fall or a divergence. `progress` is called with the simulated

@@ -37,6 +37,9 @@ pub const VEHICLE_STANDING: [f64; 12] = {
 /// The paper's desired torso height above the ground (m).
 pub const VEHICLE_HEIGHT: f64 = 0.687;
 
+/// Half the distance between the paper's vehicle's front and rear hips along the torso (m).
+pub const VEHICLE_HIP_HALF_BASE: f64 = 0.475;
+
 /// Radius of the vehicle's knee spheres: the thigh's radius (models/README.md).
 pub const VEHICLE_KNEE_RADIUS: f64 = 0.04;
 

@@ -133,6 +133,27 @@ impl Terrain {
             }
         }
     }
+
+    /// The slope of the face below `x` (rad, rising along +x): the incline's angle, the
+    /// slope's angle from its start on, and 0 on flat ground.
+    pub fn slope_at(&self, x: f64) -> f64 {
+        match *self {
+            Terrain::Incline { angle } => angle,
+            Terrain::FlatThenSlope { start, angle } if x >= start => angle,
+            _ => 0.0,
+        }
+    }
+
+    /// The plane through the ground `half_base` ahead of and behind `(x, y)` along the heading
+    /// `yaw` (rad): its height midway and its slope (rad, positive rising ahead). It is what a
+    /// robot that measures the ground below its front and rear hips takes the terrain to be
+    /// (for the vehicle, `half_base` is [`VEHICLE_HIP_HALF_BASE`](crate::VEHICLE_HIP_HALF_BASE)).
+    pub fn plane_between(&self, x: f64, y: f64, yaw: f64, half_base: f64) -> (f64, f64) {
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let front = self.height_at(x + half_base * c, y + half_base * s);
+        let rear = self.height_at(x - half_base * c, y - half_base * s);
+        (0.5 * (front + rear), ((front - rear) / (2.0 * half_base)).atan())
+    }
 }
 
 #[cfg(test)]

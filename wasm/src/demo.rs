@@ -420,14 +420,12 @@ impl Demo {
     }
 
     /// The ground under the torso as the robot would estimate it: the plane through the
-    /// ground below the front and rear hips.
+    /// ground below the front and rear hips, along the heading.
     fn terrain_below(&self, q: &[f64]) -> controller::Terrain {
-        let terrain = self.plant.terrain();
-        let (x, y) = (q[0], q[1]);
-        let (front, rear) = (x + 0.475, x - 0.475);
-        let (hf, hr) = (terrain.height_at(front, y), terrain.height_at(rear, y));
-        let slope = ((hf - hr) / (front - rear)).atan();
-        controller::Terrain { height: hr + (x - rear) * slope.tan(), slope }
+        let heading = spatial::SE3::unit_quaternion_xyzw(&q[3..7]) * Vector3::x();
+        let yaw = heading.y.atan2(heading.x);
+        let (height, slope) = self.plant.terrain().plane_between(q[0], q[1], yaw, sim::VEHICLE_HIP_HALF_BASE);
+        controller::Terrain { height, slope }
     }
 
     fn check_fallen(&mut self) {

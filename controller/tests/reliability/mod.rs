@@ -75,7 +75,7 @@ impl ClosedLoop {
             state.contacts = Some(flags);
         }
         let (x, y) = (obs.q[0], obs.q[1]);
-        let slope = if self.tell_slope { slope_at(self.plant.terrain(), x) } else { 0.0 };
+        let slope = if self.tell_slope { self.plant.terrain().slope_at(x) } else { 0.0 };
         state.terrain = Terrain { height: self.plant.terrain().height_at(x, y), slope };
         Ok(state)
     }
@@ -128,15 +128,6 @@ impl ClosedLoop {
         let w = self.world_velocity();
         let (s, c) = yaw.sin_cos();
         (c * w.x + s * w.y, -s * w.x + c * w.y)
-    }
-}
-
-/// The slope angle of the terrain below `x` along +x (rad).
-pub fn slope_at(terrain: &sim::Terrain, x: f64) -> f64 {
-    match *terrain {
-        sim::Terrain::Incline { angle } => angle,
-        sim::Terrain::FlatThenSlope { start, angle } if x >= start => angle,
-        _ => 0.0,
     }
 }
 
