@@ -5,6 +5,7 @@
 
 use centroidal::{ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along, stance_leg_torques};
 use nalgebra::{Matrix3, Vector3};
+use serde::Serialize;
 use spatial::{Force, Model};
 
 use crate::gait::{GaitMode, GaitScheduler, LegPhase};
@@ -15,13 +16,47 @@ use crate::state::{Command, JOINTS, LEGS, RobotState};
 use crate::swing::{FootTarget, FootholdInputs, foothold, inertial_torques, swing_target, swing_torques, virtual_force};
 use crate::{Error, Params, Result, vmc};
 
-/// Which controller drives the torso.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which controller drives the torso. It serialises as its [`name`](ControllerKind::name).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum ControllerKind {
     /// Centroidal dynamics with adaptive sliding-mode height control (the paper's CD+SMC).
+    #[serde(rename = "cd-smc")]
     CentroidalSmc,
     /// Virtual model control with a fixed nominal mass (the paper's baseline).
+    #[serde(rename = "vmc")]
     Vmc,
+}
+
+impl ControllerKind {
+    /// Both kinds, the paper's method first.
+    pub const ALL: [ControllerKind; 2] = [ControllerKind::CentroidalSmc, ControllerKind::Vmc];
+
+    /// The short name front ends use: `"cd-smc"` or `"vmc"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::CentroidalSmc => "cd-smc",
+            ControllerKind::Vmc => "vmc",
+        }
+    }
+
+    /// The paper's label: `"CD+SMC"` or `"VMC"`.
+    pub fn label(self) -> &'static str {
+        match self {
+            ControllerKind::CentroidalSmc => "CD+SMC",
+            ControllerKind::Vmc => "VMC",
+        }
+    }
+
+    /// The kind of a [`name`](ControllerKind::name), if it is one.
+    pub fn from_name(name: &str) -> Option<ControllerKind> {
+        ControllerKind::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+impl std::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// What a tick computed besides the torques.

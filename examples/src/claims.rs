@@ -12,9 +12,11 @@
 
 use std::fmt;
 
+use controller::ControllerKind;
+
 use crate::metrics::{Errors, errors, mean_over, settle_times};
 use crate::run::{Ending, RunResult, Sample};
-use crate::spec::{Kind, SLOPE_START, TRANSIENT};
+use crate::spec::{SLOPE_START, TRANSIENT};
 
 /// VMC "sags" when its mean height under the load is at least this far below the desired (m).
 pub const SAG_MIN: f64 = 0.010;
@@ -388,7 +390,7 @@ pub fn sweep_trend(section: &'static str, symbol: &str, falls: bool, runs: &[(f6
 
 /// Every claim of sections 6.3 and 6.4, from the flat pair and the slope pair.
 pub fn all(flat: (&RunResult, &RunResult), slope: (&RunResult, &RunResult)) -> Vec<Claim> {
-    debug_assert!(flat.0.spec.controller == Kind::CdSmc && flat.1.spec.controller == Kind::Vmc);
+    debug_assert!(flat.0.spec.controller == ControllerKind::CentroidalSmc && flat.1.spec.controller == ControllerKind::Vmc);
     vec![
         height_under_load(flat.0, flat.1),
         estimate_follows(flat.0),

@@ -6,7 +6,8 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use trot::metrics::Summary;
 use trot::run::Ending;
-use trot::spec::{self, Ground, Kind, Load, Push, RunSpec, SmcOverrides};
+use controller::ControllerKind;
+use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides};
 
 /// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
 /// dynamics with adaptive sliding-mode height control, CD+SMC) against virtual model control
@@ -144,8 +145,8 @@ impl RunArgs {
         RunSpec {
             name: "run".into(),
             controller: match self.controller {
-                ControllerArg::CdSmc => Kind::CdSmc,
-                ControllerArg::Vmc => Kind::Vmc,
+                ControllerArg::CdSmc => ControllerKind::CentroidalSmc,
+                ControllerArg::Vmc => ControllerKind::Vmc,
             },
             ground: self.terrain,
             vx: self.vx,

@@ -7,7 +7,7 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use controller::Params;
+use controller::{ControllerKind, Params};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::claims::{self, Claim};
@@ -15,7 +15,7 @@ use crate::figures;
 use crate::metrics::Summary;
 use crate::output::{self, OutputError};
 use crate::run::{self, Ending, RunResult, SetupError};
-use crate::spec::{Ground, Kind, Load, Profile, RunSpec, SLOPE_START, SmcOverrides};
+use crate::spec::{Ground, Load, Profile, RunSpec, SLOPE_START, SmcOverrides};
 
 /// The slope of section 6.4 (degrees): the paper does not give its angle. Ten degrees is a
 /// clear climb (0.17 m of rise per metre) that both controllers can walk up with 30 kg on
@@ -45,7 +45,7 @@ pub fn sweep_spec(values: [f64; 4]) -> RunSpec {
     let [lambda, eta, d, gamma1] = values;
     RunSpec {
         name: format!("sweep_lambda{}_eta{}_d{}_gamma{}", lambda, eta, d, gamma1),
-        controller: Kind::CdSmc,
+        controller: ControllerKind::CentroidalSmc,
         vx: 0.8,
         vy: 0.0,
         profile: Profile::Trapezoid { up: 2.0, down: 7.0, end: 9.0 },
@@ -57,13 +57,13 @@ pub fn sweep_spec(values: [f64; 4]) -> RunSpec {
 }
 
 /// The flat-ground run of section 6.3 (the `trot run` default) with `kind`.
-pub fn flat_spec(kind: Kind) -> RunSpec {
+pub fn flat_spec(kind: ControllerKind) -> RunSpec {
     RunSpec { name: format!("flat_{}", kind.name()), controller: kind, ..RunSpec::default() }
 }
 
 /// The slope run of section 6.4 with `kind`: a 30 kg load lands at 1 s on the flat run-up and
 /// stays; 0.4 m/s forward, 0 lateral; the slope starts 2 m ahead; 16 s.
-pub fn slope_spec(kind: Kind) -> RunSpec {
+pub fn slope_spec(kind: ControllerKind) -> RunSpec {
     let duration = 16.0;
     RunSpec {
         name: format!("slope_{}", kind.name()),
@@ -90,10 +90,10 @@ pub fn all_specs() -> Vec<RunSpec> {
             }
         }
     }
-    for kind in [Kind::CdSmc, Kind::Vmc] {
+    for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         specs.push(flat_spec(kind));
     }
-    for kind in [Kind::CdSmc, Kind::Vmc] {
+    for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         specs.push(slope_spec(kind));
     }
     specs
@@ -308,8 +308,8 @@ pub fn report(runs: &[RunResult], claims: &[Claim], runs_s: f64, total_s: f64, t
             Ending::Diverged { time, .. } => format!("diverged at {time:.2} s"),
         };
         let smc = match r.spec.controller {
-            Kind::CdSmc => format!("{}, {}, {}, {}", s.smc.lambda, s.smc.eta, s.smc.d, s.smc.gamma1),
-            Kind::Vmc => "-".into(),
+            ControllerKind::CentroidalSmc => format!("{}, {}, {}, {}", s.smc.lambda, s.smc.eta, s.smc.d, s.smc.gamma1),
+            ControllerKind::Vmc => "-".into(),
         };
         let _ = writeln!(
             out,

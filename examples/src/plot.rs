@@ -19,7 +19,7 @@ use plotters::prelude::*;
 pub use plotters::style::RGBColor;
 
 use crate::run::Sample;
-use crate::spec::Kind;
+use controller::ControllerKind;
 
 /// CD+SMC's colour, in every figure.
 pub const CD_SMC: RGBColor = RGBColor(31, 119, 180);
@@ -39,10 +39,10 @@ const GRID: RGBColor = RGBColor(228, 228, 228);
 const FRAME: RGBColor = RGBColor(90, 90, 90);
 
 /// The colour of a controller.
-pub fn colour(kind: Kind) -> RGBColor {
+pub fn colour(kind: ControllerKind) -> RGBColor {
     match kind {
-        Kind::CdSmc => CD_SMC,
-        Kind::Vmc => VMC,
+        ControllerKind::CentroidalSmc => CD_SMC,
+        ControllerKind::Vmc => VMC,
     }
 }
 

@@ -8,7 +8,7 @@
 
 use std::time::Instant;
 
-use controller::{Command, Controller, RobotState, Terrain};
+use controller::{Command, Controller, ControllerKind, RobotState, Terrain};
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 use sim::{Plant, PointKind};
 
@@ -157,7 +157,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     let vehicle_mass = model.total_mass();
     let torso_mass = model.joints().first().map_or(0.0, |j| j.inertia.mass());
     let mut ctl =
-        Controller::new(model, spec.params(), spec.controller.controller()).map_err(|e| SetupError(format!("the controller: {e}")))?;
+        Controller::new(model, spec.params(), spec.controller).map_err(|e| SetupError(format!("the controller: {e}")))?;
     let terrain = *plant.terrain();
     let torso_corners: Vec<usize> =
         plant.contact_points().iter().enumerate().filter(|(_, p)| p.kind == PointKind::BoxCorner).map(|(k, _)| k).collect();
@@ -166,7 +166,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     let mut trace = Vec::with_capacity(steps + 1);
     let mut tick_us = Vec::with_capacity(steps);
     let mut mass_est = spec.params().smc.initial_mass;
-    if spec.controller == crate::spec::Kind::Vmc {
+    if spec.controller == ControllerKind::Vmc {
         mass_est = spec.params().vmc.nominal_mass;
     }
     let sample = |plant: &Plant, t: f64, mass_est: f64, saturated: bool| -> Sample {

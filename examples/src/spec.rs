@@ -44,49 +44,6 @@ pub mod limits {
     pub const MAX_DURATION: f64 = 600.0;
 }
 
-/// Which controller, by its command-line name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-pub enum Kind {
-    /// Centroidal dynamics with adaptive sliding-mode height control (`cd-smc`).
-    #[serde(rename = "cd-smc")]
-    CdSmc,
-    /// Virtual model control with a fixed nominal mass (`vmc`).
-    #[serde(rename = "vmc")]
-    Vmc,
-}
-
-impl Kind {
-    /// The command-line name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::CdSmc => "cd-smc",
-            Kind::Vmc => "vmc",
-        }
-    }
-
-    /// The paper's label.
-    pub fn label(self) -> &'static str {
-        match self {
-            Kind::CdSmc => "CD+SMC",
-            Kind::Vmc => "VMC",
-        }
-    }
-
-    /// The controller crate's kind.
-    pub fn controller(self) -> ControllerKind {
-        match self {
-            Kind::CdSmc => ControllerKind::CentroidalSmc,
-            Kind::Vmc => ControllerKind::Vmc,
-        }
-    }
-}
-
-impl fmt::Display for Kind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 /// The ground.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub enum Ground {
@@ -185,7 +142,7 @@ pub struct RunSpec {
     /// A name for the run (file names, legends).
     pub name: String,
     /// The controller.
-    pub controller: Kind,
+    pub controller: ControllerKind,
     /// The ground.
     pub ground: Ground,
     /// Forward speed command (m/s).
@@ -219,7 +176,7 @@ impl Default for RunSpec {
     fn default() -> Self {
         RunSpec {
             name: "run".into(),
-            controller: Kind::CdSmc,
+            controller: ControllerKind::CentroidalSmc,
             ground: Ground::Flat,
             vx: 0.8,
             vy: -0.2,

@@ -4,7 +4,8 @@
 use trot::claims::{self, Verdict};
 use trot::paper::{flat_spec, slope_spec};
 use trot::run::{Ending, RunResult, Sample};
-use trot::spec::{Kind, SLOPE_START};
+use controller::ControllerKind;
+use trot::spec::SLOPE_START;
 
 /// A synthetic run of `spec`'s shape at 1 kHz, each sample made by `f` from a default one.
 fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
@@ -43,7 +44,7 @@ fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
 /// CD+SMC on flat ground as the paper describes it: height held, estimate on the true mass
 /// plus 5 %, small speed errors, larger load forces.
 fn flat_cd() -> RunResult {
-    run(flat_spec(Kind::CdSmc), |s| {
+    run(flat_spec(ControllerKind::CentroidalSmc), |s| {
         s.mass_est = s.mass_true * 1.05;
         s.vx -= 0.03;
         s.vy += 0.02 * (10.0 * s.t).sin();
@@ -56,7 +57,7 @@ fn flat_cd() -> RunResult {
 /// VMC on flat ground as the paper describes it: sagging 30 mm under the load, larger speed
 /// errors.
 fn flat_vmc() -> RunResult {
-    run(flat_spec(Kind::Vmc), |s| {
+    run(flat_spec(ControllerKind::Vmc), |s| {
         if s.load_on {
             s.z -= 0.03;
             s.load_f = [30.0, 20.0, 600.0];
@@ -68,7 +69,7 @@ fn flat_vmc() -> RunResult {
 
 /// A slope run whose forward speed is `fraction` of the command, sagging by `sag` on the
 /// slope, with a lateral drift of `drift`; x follows the speed.
-fn slope(kind: Kind, fraction: f64, sag: f64, drift: f64) -> RunResult {
+fn slope(kind: ControllerKind, fraction: f64, sag: f64, drift: f64) -> RunResult {
     run(slope_spec(kind), |s| {
         s.vx = fraction * s.vx_des;
         s.vy += drift;
@@ -83,7 +84,7 @@ fn slope(kind: Kind, fraction: f64, sag: f64, drift: f64) -> RunResult {
 #[test]
 fn the_paper_s_behaviour_makes_every_claim_hold() {
     let (cd, vmc) = (flat_cd(), flat_vmc());
-    let (scd, svmc) = (slope(Kind::CdSmc, 0.98, 0.0, 0.01), slope(Kind::Vmc, 0.67, 0.02, 0.05));
+    let (scd, svmc) = (slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01), slope(ControllerKind::Vmc, 0.67, 0.02, 0.05));
     let all = claims::all((&cd, &vmc), (&scd, &svmc));
     for c in &all {
         assert_eq!(c.verdict, Verdict::Holds, "{}", c.line());
@@ -98,10 +99,10 @@ fn the_paper_s_behaviour_makes_every_claim_hold() {
 
 #[test]
 fn a_vmc_that_holds_its_height_breaks_the_sag_claim() {
-    let vmc_holds = run(flat_spec(Kind::Vmc), |s| s.z -= 0.002);
+    let vmc_holds = run(flat_spec(ControllerKind::Vmc), |s| s.z -= 0.002);
     assert_eq!(claims::height_under_load(&flat_cd(), &vmc_holds).verdict, Verdict::Partly);
     // A CD+SMC that sags too, beside a VMC that does not: it fails on both counts.
-    let cd_sags = run(flat_spec(Kind::CdSmc), |s| {
+    let cd_sags = run(flat_spec(ControllerKind::CentroidalSmc), |s| {
         if s.load_on {
             s.z -= 0.02;
         }
@@ -113,7 +114,7 @@ fn a_vmc_that_holds_its_height_breaks_the_sag_claim() {
 #[test]
 fn an_estimate_below_the_torso_and_load_breaks_that_claim() {
     // Reading the torso's mass only (150 + 60 under the load, minus 10 kg): below torso + load.
-    let cd = run(flat_spec(Kind::CdSmc), |s| s.mass_est = s.mass_true - 70.0);
+    let cd = run(flat_spec(ControllerKind::CentroidalSmc), |s| s.mass_est = s.mass_true - 70.0);
     let c = claims::estimate_above_torso_and_load(&cd);
     assert_eq!(c.verdict, Verdict::DoesNotHold, "{}", c.line());
     // It does not follow the true weight either (26 % low under the load).
@@ -122,7 +123,7 @@ fn an_estimate_below_the_torso_and_load_breaks_that_claim() {
 
 #[test]
 fn an_estimate_that_never_moves_does_not_follow() {
-    let cd = run(flat_spec(Kind::CdSmc), |s| s.mass_est = 210.0);
+    let cd = run(flat_spec(ControllerKind::CentroidalSmc), |s| s.mass_est = 210.0);
     let c = claims::estimate_follows(&cd);
     assert_eq!(c.verdict, Verdict::Partly, "{}", c.line());
     assert!(c.measured.contains("never after 5.0 s"), "{}", c.line());
@@ -130,7 +131,7 @@ fn an_estimate_that_never_moves_does_not_follow() {
 
 #[test]
 fn speed_errors_are_compared_forward_and_lateral_separately() {
-    let cd = run(flat_spec(Kind::CdSmc), |s| {
+    let cd = run(flat_spec(ControllerKind::CentroidalSmc), |s| {
         s.vx -= 0.05;
         s.vy += 0.2;
     });
@@ -141,10 +142,10 @@ fn speed_errors_are_compared_forward_and_lateral_separately() {
 
 #[test]
 fn the_slope_claim_needs_vmc_about_a_third_slower_and_cd_smc_near_the_command() {
-    let cd = slope(Kind::CdSmc, 0.98, 0.0, 0.01);
-    assert_eq!(claims::slope_speeds(&cd, &slope(Kind::Vmc, 0.67, 0.0, 0.05)).verdict, Verdict::Holds);
-    assert_eq!(claims::slope_speeds(&cd, &slope(Kind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::Partly);
-    assert_eq!(claims::slope_speeds(&slope(Kind::CdSmc, 0.8, 0.0, 0.01), &slope(Kind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::DoesNotHold);
+    let cd = slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01);
+    assert_eq!(claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.67, 0.0, 0.05)).verdict, Verdict::Holds);
+    assert_eq!(claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::Partly);
+    assert_eq!(claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 0.8, 0.0, 0.01), &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::DoesNotHold);
 }
 
 #[test]
@@ -156,13 +157,13 @@ fn a_run_that_fell_cannot_be_measured() {
     assert_eq!(c.verdict, Verdict::NotMeasurable);
     assert!(c.measured.contains("VMC fell at t = 6.00 s"), "{}", c.line());
     // A slope run that never reaches the slope cannot be measured either.
-    let stuck = run(slope_spec(Kind::Vmc), |s| s.x = 0.5);
-    assert_eq!(claims::slope_speeds(&slope(Kind::CdSmc, 1.0, 0.0, 0.01), &stuck).verdict, Verdict::NotMeasurable);
+    let stuck = run(slope_spec(ControllerKind::Vmc), |s| s.x = 0.5);
+    assert_eq!(claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 1.0, 0.0, 0.01), &stuck).verdict, Verdict::NotMeasurable);
 }
 
 #[test]
 fn sweep_trends_are_judged_step_by_step() {
-    let with = |err: f64| run(flat_spec(Kind::CdSmc), move |s| s.z += err * (20.0 * s.t).sin());
+    let with = |err: f64| run(flat_spec(ControllerKind::CentroidalSmc), move |s| s.z += err * (20.0 * s.t).sin());
     let (a, b, c) = (with(0.004), with(0.002), with(0.001));
     let falling = claims::sweep_trend("6.1.1", "λ", true, &[(3.0, &a), (30.0, &b), (60.0, &c)]);
     assert_eq!(falling.verdict, Verdict::Holds, "{}", falling.line());

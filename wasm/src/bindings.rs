@@ -4,7 +4,7 @@
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
-use crate::demo::{Demo, DemoState, TerrainChoice, kind_name, parse_kind};
+use crate::demo::{Demo, DemoState, TerrainChoice, parse_kind};
 use crate::dynamics::Dynamics;
 use crate::kernels::KernelBench;
 
@@ -165,8 +165,8 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
     ] {
         set(&o, key, JsValue::from_f64(value));
     }
-    set(&o, "controller", JsValue::from_str(kind_name(s.controller)));
-    set(&o, "pendingController", s.pending.map_or(JsValue::NULL, |k| JsValue::from_str(kind_name(k))));
+    set(&o, "controller", JsValue::from_str(s.controller.name()));
+    set(&o, "pendingController", s.pending.map_or(JsValue::NULL, |k| JsValue::from_str(k.name())));
     for (key, value) in [("fallen", s.fallen), ("loadPresent", s.load_present), ("loadCarried", s.load_carried), ("loadOn", s.load_on), ("trotting", s.trotting)] {
         set(&o, key, JsValue::from_bool(value));
     }

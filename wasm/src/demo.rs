@@ -90,21 +90,9 @@ impl TerrainChoice {
     }
 }
 
-/// From `"cd-smc"` or `"vmc"`.
+/// From `"cd-smc"` or `"vmc"` ([`ControllerKind::name`]).
 pub fn parse_kind(name: &str) -> Result<ControllerKind, String> {
-    match name {
-        "cd-smc" => Ok(ControllerKind::CentroidalSmc),
-        "vmc" => Ok(ControllerKind::Vmc),
-        other => Err(format!("unknown controller '{other}': use \"cd-smc\" or \"vmc\"")),
-    }
-}
-
-/// `"cd-smc"` or `"vmc"`.
-pub fn kind_name(kind: ControllerKind) -> &'static str {
-    match kind {
-        ControllerKind::CentroidalSmc => "cd-smc",
-        ControllerKind::Vmc => "vmc",
-    }
+    ControllerKind::from_name(name).ok_or_else(|| format!("unknown controller '{name}': use \"cd-smc\" or \"vmc\""))
 }
 
 /// What the page shows of the simulation now.
