@@ -383,14 +383,14 @@ showSmc();
 
 // ---------------------------------------------------------------- the loop
 
-/** Advances the simulation by `seconds`, timing it. */
-function advance(seconds) {
-  const before = sim.state().t;
+/** Advances the simulation by `seconds` from `state` (the current one), timing it; returns
+ * the simulated and CPU seconds and the state reached. */
+function advance(seconds, state = sim.state()) {
   const start = performance.now();
   sim.advance(seconds);
   const cpu = (performance.now() - start) / 1000;
-  const simulated = sim.state().t - before;
-  return { simulated, cpu };
+  const reached = sim.state();
+  return { simulated: reached.t - state.t, cpu, state: reached };
 }
 
 let last = performance.now();
@@ -421,9 +421,9 @@ function step(now) {
     // freezing the page.
     const cap = capacity();
     const seconds = cap ? Math.min(wall, MAX_FRAME_STEP, FRAME_BUDGET * cap) : Math.min(wall, 0.005);
-    const { simulated, cpu } = advance(seconds);
-    account(simulated, cpu, wall);
-    state = sim.state();
+    const advanced = advance(seconds, state);
+    account(advanced.simulated, advanced.cpu, wall);
+    state = advanced.state;
     dirty = true;
   }
   if (dirty) {
