@@ -21,11 +21,13 @@ pub(crate) struct Articulation {
     pub q: Vec<f64>,
     /// Velocity, Pinocchio's layout (free-flyer twist in the base frame).
     pub v: Vec<f64>,
-    /// Generalized force of the coming step, set by the caller; external forces are added to
-    /// it by [`Articulation::advance`].
+    /// Generalized force of the coming steps, set by the caller; it stays as set
+    /// ([`Articulation::advance`] adds the external forces to a copy).
     pub tau: Vec<f64>,
     /// External force on each joint's body, in the world frame about the world origin.
     wrenches: Vec<Force>,
+    /// `tau` plus the external forces, for the step being taken.
+    total_force: Vec<f64>,
     q_next: Vec<f64>,
     displacement: Vec<f64>,
     /// How errors name the velocity (`"v"`, `"load v"`).
@@ -41,6 +43,7 @@ impl Articulation {
             v: vec![0.0; nv],
             tau: vec![0.0; nv],
             wrenches: vec![Force::zero(); nj],
+            total_force: vec![0.0; nv],
             q_next: q.clone(),
             displacement: vec![0.0; nv],
             label,
@@ -88,8 +91,9 @@ impl Articulation {
     /// One semi-implicit Euler step of `dt` with the generalized force `tau` plus the applied
     /// external forces, which are then cleared. Kinematics must be current.
     pub fn advance(&mut self, dt: f64, time: f64) -> Result<()> {
+        self.total_force.copy_from_slice(&self.tau);
         self.add_external_forces();
-        let a = spatial::aba(&self.model, &mut self.data, &self.q, &self.v, &self.tau)?;
+        let a = spatial::aba(&self.model, &mut self.data, &self.q, &self.v, &self.total_force)?;
         for ((v, a), d) in self.v.iter_mut().zip(a.iter()).zip(&mut self.displacement) {
             *v += dt * a;
             *d = dt * *v;
@@ -112,15 +116,15 @@ impl Articulation {
         Ok(())
     }
 
-    /// `tau += J^T f` for all applied forces: the world force on each subtree, projected on
-    /// the world motion subspace of its root joint (one pass from the leaves, no Jacobian).
+    /// `total_force += J^T f` for all applied forces: the world force on each subtree, projected
+    /// on the world motion subspace of its root joint (one pass from the leaves, no Jacobian).
     fn add_external_forces(&mut self) {
         for (i, joint) in self.model.joints().iter().enumerate().rev() {
             let wrench = self.wrenches[i];
             let placement = &self.data.joint_placements()[i];
             for (k, column) in joint.kind.subspace().enumerate() {
                 let axis: Motion = placement.act_motion(&column);
-                self.tau[joint.idx_v + k] += axis.dot(&wrench);
+                self.total_force[joint.idx_v + k] += axis.dot(&wrench);
             }
             if let Some(parent) = joint.parent {
                 self.wrenches[parent] += wrench;
@@ -155,7 +159,7 @@ mod tests {
         let mut jac = nalgebra::Matrix6xX::zeros(model.nv());
         spatial::compute_frame_jacobian(&model, &mut data, &q, foot, spatial::ReferenceFrame::LocalWorldAligned, &mut jac).unwrap();
         let expected = jac.fixed_rows::<3>(0).transpose() * f;
-        for (k, (a, b)) in body.tau.iter().zip(expected.iter()).enumerate() {
+        for (k, (a, b)) in body.total_force.iter().zip(expected.iter()).enumerate() {
             assert!((a - b).abs() < 1e-9, "dof {k}: {a} vs {b}");
         }
     }

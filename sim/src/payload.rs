@@ -192,7 +192,6 @@ impl Payload {
 
     /// One step: dynamics while it is free, carried up while it is lifted.
     pub fn advance(&mut self, dt: f64, time: f64) -> Result<()> {
-        self.body.tau.fill(0.0);
         if self.lift_until.is_some() { self.body.carry(dt) } else { self.body.advance(dt, time) }
     }
 

@@ -270,10 +270,10 @@ impl Plant {
         Ok(())
     }
 
-    /// The command plus joint damping and regularised Coulomb friction.
+    /// The command plus joint damping and regularised Coulomb friction, on the actuated joints
+    /// (the base's part of `tau` stays zero).
     fn set_joint_torques(&mut self) {
         let a = self.actuated;
-        self.robot.tau[..a].fill(0.0);
         for k in 0..self.report.torque.len() {
             let rate = self.robot.v[a + k];
             let friction = if self.friction[k] > 0.0 { self.friction[k] * (rate / self.friction_velocity).tanh() } else { 0.0 };
