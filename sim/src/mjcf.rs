@@ -55,7 +55,7 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
     let (mu_ground, mu_load) = (scenario.contact.ground.friction, scenario.contact.load.friction);
     let mut xml = String::new();
     let g = scenario.gravity.0;
-    let dt = scenario.integration.control_period / scenario.integration.substeps as f64;
+    let dt = scenario.integration.substep();
     writeln!(xml, "<mujoco model=\"{}\">", model.name()).unwrap();
     writeln!(xml, "  <compiler angle=\"radian\" autolimits=\"true\"/>").unwrap();
     writeln!(xml, "  <option timestep=\"{dt}\" integrator=\"Euler\" gravity=\"{} {} {}\"/>", g[0], g[1], g[2]).unwrap();
@@ -68,16 +68,15 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
         )
         .unwrap();
     }
-    let extra = scenario.contact.extra_spheres.clone().unwrap_or_else(|| scenario.model.default_extra_spheres());
-    let spheres: Vec<(usize, SE3, f64, String)> = extra
+    let spheres: Vec<(usize, SE3, f64, String)> = scenario
+        .extra_spheres()
         .iter()
         .enumerate()
         .map(|(k, s)| {
-            let frame = &model.frames()[model.frame_index(&s.frame)?];
-            let placement = frame.placement * SE3::from_translation(Vector3::from(s.offset));
-            Ok((frame.parent_joint.unwrap_or(usize::MAX), placement, s.radius, format!("{}_sphere{k}", s.frame)))
+            let (joint, placement) = s.on_body(model, k)?;
+            Ok((joint, placement, s.radius, format!("{}_sphere{k}", s.frame)))
         })
-        .collect::<spatial::Result<_>>()?;
+        .collect::<Result<_>>()?;
     let geoms = Geoms { model, spheres: &spheres, mu_ground, mu_torso: mu_ground.min(mu_load) };
     geoms.write(&mut xml, None, 2);
     for root in model.joints().iter().enumerate().filter(|(_, j)| j.parent.is_none()).map(|(i, _)| i) {

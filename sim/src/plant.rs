@@ -108,8 +108,7 @@ impl Plant {
         let mut robot = Articulation::new(model, q, "v")?;
         set_initial_velocity(&mut robot, scenario, actuated)?;
         robot.forward_kinematics()?;
-        let extra = scenario.contact.extra_spheres.clone().unwrap_or_else(|| scenario.model.default_extra_spheres());
-        let ground = GroundContacts::new(robot_points(robot.model(), &extra)?, ContactLaw::new(scenario.contact.ground));
+        let ground = GroundContacts::new(robot_points(robot.model(), &scenario.extra_spheres())?, ContactLaw::new(scenario.contact.ground));
         let loads = load_schedule(scenario, TopFace::of(robot.model()))?;
         if let Some(k) = scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating) {
             return Err(invalid(format!("events[{k}]"), "a push needs a floating base"));
@@ -140,7 +139,7 @@ impl Plant {
             payload: None,
             pushes: pushes(scenario),
             sensor: Sensor::new(scenario.sensor, floating, nq, nv, feet),
-            dt: integration.control_period / integration.substeps as f64,
+            dt: integration.substep(),
             substeps: integration.substeps,
             divergence_speed: integration.divergence_speed,
             substep_count: 0,
@@ -450,16 +449,12 @@ fn robot_points(model: &Model, extra: &[ExtraSphere]) -> Result<Vec<ContactPoint
         }
     }
     for (k, s) in extra.iter().enumerate() {
-        let field = format!("contact.extra_spheres[{k}].frame");
-        let index = model.frame_index(&s.frame).map_err(|e| invalid(&field, e.to_string()))?;
-        let frame = &model.frames()[index];
-        let joint = frame.parent_joint.ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", s.frame)))?;
-        let local = frame.placement.act_point(&Vector3::from(s.offset));
+        let (joint, placement) = s.on_body(model, k)?;
         points.push(ContactPoint {
             name: s.frame.clone(),
             kind: PointKind::ExtraSphere,
             joint,
-            local,
+            local: placement.translation,
             radius: s.radius,
             max_depth: s.radius,
         });

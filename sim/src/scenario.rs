@@ -17,7 +17,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use spatial::{Model, urdf};
+use spatial::{Model, SE3, Vector3, urdf};
 
 use crate::contact::ContactParams;
 use crate::error::{Result, SimError, invalid};
@@ -145,6 +145,13 @@ pub struct Integration {
     pub divergence_speed: f64,
 }
 
+impl Integration {
+    /// The length of one sub-step (s).
+    pub fn substep(&self) -> f64 {
+        self.control_period / self.substeps as f64
+    }
+}
+
 impl Default for Integration {
     /// 1 ms control period, two sub-steps of 0.5 ms (see the crate documentation).
     fn default() -> Self {
@@ -185,6 +192,19 @@ pub struct ExtraSphere {
     pub offset: [f64; 3],
     /// Radius (m).
     pub radius: f64,
+}
+
+impl ExtraSphere {
+    /// The joint whose body carries this sphere, entry `k` of `contact.extra_spheres`, and its
+    /// centre's placement in that joint's frame. An error names the entry when the frame is
+    /// unknown or fixed to the world.
+    pub(crate) fn on_body(&self, model: &Model, k: usize) -> Result<(usize, SE3)> {
+        let field = format!("contact.extra_spheres[{k}].frame");
+        let index = model.frame_index(&self.frame).map_err(|e| invalid(&field, e.to_string()))?;
+        let frame = &model.frames()[index];
+        let joint = frame.parent_joint.ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", self.frame)))?;
+        Ok((joint, frame.placement * SE3::from_translation(Vector3::from(self.offset))))
+    }
 }
 
 /// Joint damping and Coulomb friction for every joint but the free-flyer; absent: each
@@ -375,6 +395,11 @@ pub(crate) fn reached(t: f64, at: f64, dt: f64) -> bool {
 }
 
 impl Scenario {
+    /// The extra contact spheres: `contact.extra_spheres`, or the model's defaults when absent.
+    pub fn extra_spheres(&self) -> Vec<ExtraSphere> {
+        self.contact.extra_spheres.clone().unwrap_or_else(|| self.model.default_extra_spheres())
+    }
+
     /// Reads a scenario from JSON; an error names the field and shows the line it is on.
     pub fn from_json(text: &str) -> Result<Scenario> {
         let scenario: Scenario = serde_json::from_str(text).map_err(|e| {

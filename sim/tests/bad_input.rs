@@ -91,3 +91,17 @@ fn a_bad_scenario_file_names_the_field() {
         assert!(err.to_string().contains(field), "{json}: {err}");
     }
 }
+
+/// An extra sphere on a link welded to the world cannot touch anything that moves: the plant
+/// and the MJCF export refuse it alike, naming the entry.
+#[test]
+fn an_extra_sphere_fixed_to_the_world_is_refused_by_the_plant_and_the_export() {
+    let json = r#"{"model": {"fixed_base": true}, "contact": {"extra_spheres": [{"frame": "torso", "radius": 0.1}]}}"#;
+    let scenario = Scenario::from_json(json).unwrap();
+    let model = scenario.model.load().unwrap();
+    let errors = [Plant::new(&scenario).unwrap_err(), sim::mjcf::to_mjcf(&model, &scenario, None).unwrap_err()];
+    for err in errors {
+        let message = err.to_string();
+        assert!(message.contains("contact.extra_spheres[0].frame") && message.contains("'torso' is fixed to the world"), "{message}");
+    }
+}
