@@ -18,7 +18,9 @@
 //! bounds `x_z <= 1`, `-x_z <= -f_min / F`.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 use spatial::Force;
@@ -84,7 +86,11 @@ impl QpSettings {
     /// Checks that every weight is positive and the limits are consistent.
     pub fn validate(&self) -> Result<()> {
         let positive = |what: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 { Ok(()) } else { Err(Error::BadSetting { what, value }) }
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::BadSetting { what, value })
+            }
         };
         for &w in &self.wrench_weights {
             positive("wrench_weights", w)?;
@@ -95,8 +101,14 @@ impl QpSettings {
         positive("friction", self.friction)?;
         positive("tolerance", self.tolerance)?;
         positive("max_iterations", f64::from(self.max_iterations))?;
-        if !(self.min_normal_force >= 0.0 && self.min_normal_force < self.max_normal_force && self.max_normal_force.is_finite()) {
-            return Err(Error::BadSetting { what: "min_normal_force < max_normal_force", value: self.min_normal_force });
+        if !(self.min_normal_force >= 0.0
+            && self.min_normal_force < self.max_normal_force
+            && self.max_normal_force.is_finite())
+        {
+            return Err(Error::BadSetting {
+                what: "min_normal_force < max_normal_force",
+                value: self.min_normal_force,
+            });
         }
         Ok(())
     }
@@ -165,7 +177,12 @@ pub struct GrfSolution {
 
 impl GrfSolution {
     fn zero() -> Self {
-        Self { forces: [Vector3::zeros(); FEET], status: QpStatus::NoContact, iterations: 0, achieved: Force::zero() }
+        Self {
+            forces: [Vector3::zeros(); FEET],
+            status: QpStatus::NoContact,
+            iterations: 0,
+            achieved: Force::zero(),
+        }
     }
 }
 
@@ -193,8 +210,8 @@ impl PatternSolver {
         let (a, b) = constraints(count, settings);
         let q = vec![0.0; n];
         let cones = [SupportedConeT::NonnegativeConeT(ROWS_PER_FOOT * count)];
-        let mut solver =
-            DefaultSolver::new(&p, &q, &a, &b, &cones, solver_settings(settings)?).map_err(|_| Error::SolverSetup { pattern })?;
+        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, solver_settings(settings)?)
+            .map_err(|_| Error::SolverSetup { pattern })?;
         // A first solve creates clarabel's internal bookkeeping (its timers), so that the
         // control loop's first tick costs what every other tick costs.
         solver.solve();
@@ -229,7 +246,10 @@ pub struct GrfQp {
 
 impl std::fmt::Debug for GrfQp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("GrfQp").field("settings", &self.settings).field("solution", &self.solution).finish_non_exhaustive()
+        f.debug_struct("GrfQp")
+            .field("settings", &self.settings)
+            .field("solution", &self.solution)
+            .finish_non_exhaustive()
     }
 }
 
@@ -273,11 +293,15 @@ impl GrfQp {
         let settings = &self.settings;
         self.solution = match self.patterns[pattern].as_mut() {
             None => GrfSolution::zero(),
-            Some(_) if !is_finite(problem) => fallback(settings, problem, &grasp_matrix(problem), FallbackReason::NonFiniteInput),
+            Some(_) if !is_finite(problem) => {
+                fallback(settings, problem, &grasp_matrix(problem), FallbackReason::NonFiniteInput)
+            }
             Some(solver) => {
                 let a = grasp_matrix(problem);
                 match run(solver, problem, &a, settings) {
-                    Ok((status, iterations)) => in_world(problem, &a, &solver.forces(settings), status, iterations),
+                    Ok((status, iterations)) => {
+                        in_world(problem, &a, &solver.forces(settings), status, iterations)
+                    }
                     Err(reason) => fallback(settings, problem, &a, reason),
                 }
             }
@@ -287,7 +311,12 @@ impl GrfQp {
 }
 
 /// The safe distribution (see [`GrfQp::solve`]).
-fn fallback(settings: &QpSettings, problem: &ContactProblem, a: &GraspMatrix, reason: FallbackReason) -> GrfSolution {
+fn fallback(
+    settings: &QpSettings,
+    problem: &ContactProblem,
+    a: &GraspMatrix,
+    reason: FallbackReason,
+) -> GrfSolution {
     let count = stance_count(problem) as f64;
     let (low, high) = (settings.min_normal_force, settings.max_normal_force);
     let wanted = problem.wrench.linear.dot(&problem.frame.column(2));
@@ -308,7 +337,13 @@ fn project(settings: &QpSettings, f: Vector3<f64>) -> Vector3<f64> {
 
 /// Maps contact-frame forces to the world and computes the wrench they produce (`a` is the
 /// problem's grasp matrix).
-fn in_world(problem: &ContactProblem, a: &GraspMatrix, local: &[Vector3<f64>; FEET], status: QpStatus, iterations: u32) -> GrfSolution {
+fn in_world(
+    problem: &ContactProblem,
+    a: &GraspMatrix,
+    local: &[Vector3<f64>; FEET],
+    status: QpStatus,
+    iterations: u32,
+) -> GrfSolution {
     let forces = local.map(|f| problem.frame * f);
     let mut stacked = SVector::<f64, MAX_VARS>::zeros();
     for (foot, f) in local.iter().enumerate() {
@@ -338,7 +373,11 @@ pub type GraspMatrix = SMatrix<f64, 6, MAX_VARS>;
 /// The wrench-tracking term of eq. 15, `(A f - b)^T S (A f - b)`, expanded: `A^T S A` and
 /// `A^T S b`, for the grasp matrix `a`, the desired wrench `b` and the diagonal `weights` of
 /// `S`. The QP and VMC's weighted least squares both start from it.
-pub fn wrench_tracking(a: &GraspMatrix, wrench: &Force, weights: &[f64; 6]) -> (SMatrix<f64, MAX_VARS, MAX_VARS>, SVector<f64, MAX_VARS>) {
+pub fn wrench_tracking(
+    a: &GraspMatrix,
+    wrench: &Force,
+    weights: &[f64; 6],
+) -> (SMatrix<f64, MAX_VARS, MAX_VARS>, SVector<f64, MAX_VARS>) {
     let s = Vector6::from(*weights);
     let sa = GraspMatrix::from_fn(|r, c| s[r] * a[(r, c)]);
     (a.transpose() * sa, sa.transpose() * wrench.to_vector())
@@ -385,8 +424,16 @@ fn stance_count(problem: &ContactProblem) -> usize {
 }
 
 fn is_finite(problem: &ContactProblem) -> bool {
-    let feet = (0..FEET).filter(|&f| problem.stance[f]).all(|f| problem.feet[f].iter().all(|x| x.is_finite()));
-    feet && problem.wrench.to_vector().iter().chain(problem.com.iter()).chain(problem.frame.iter()).all(|x| x.is_finite())
+    let feet = (0..FEET)
+        .filter(|&f| problem.stance[f])
+        .all(|f| problem.feet[f].iter().all(|x| x.is_finite()));
+    feet && problem
+        .wrench
+        .to_vector()
+        .iter()
+        .chain(problem.com.iter())
+        .chain(problem.frame.iter())
+        .all(|x| x.is_finite())
 }
 
 /// An `n x n` upper-triangular CSC matrix with every entry stored (identity values), so that
@@ -416,7 +463,9 @@ fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>
     let mut b = vec![0.0; rows];
     for foot in 0..count {
         let (r, c) = (ROWS_PER_FOOT * foot, 3 * foot);
-        for (face, (axis, sign)) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)].into_iter().enumerate() {
+        for (face, (axis, sign)) in
+            [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)].into_iter().enumerate()
+        {
             dense[r + face][c + axis] = sign;
             dense[r + face][c + 2] = -k;
         }

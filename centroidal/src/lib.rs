@@ -28,7 +28,10 @@ mod torques;
 mod wrench;
 
 pub use error::{Error, Result};
-pub use grf_qp::{ContactProblem, FEET, FallbackReason, GraspMatrix, GrfQp, GrfSolution, QpSettings, QpStatus, grasp_matrix, wrench_tracking};
+pub use grf_qp::{
+    ContactProblem, FEET, FallbackReason, GraspMatrix, GrfQp, GrfSolution, QpSettings, QpStatus,
+    grasp_matrix, wrench_tracking,
+};
 pub use model::TorsoModel;
 pub use torques::stance_leg_torques;
 pub use wrench::{TorsoAcceleration, desired_wrench, set_force_along};

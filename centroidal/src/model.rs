@@ -84,7 +84,11 @@ impl TorsoModel {
 
     /// Eq. 12 for the torso alone: `dA_G1 q1`, the rate of centroidal momentum at zero
     /// acceleration, which is the gyroscopic moment `w x (R I R^T) w` and no force.
-    pub fn momentum_drift(&self, rotation: &Matrix3<f64>, angular_velocity: &Vector3<f64>) -> Force {
+    pub fn momentum_drift(
+        &self,
+        rotation: &Matrix3<f64>,
+        angular_velocity: &Vector3<f64>,
+    ) -> Force {
         let spin = self.inertia_in_world(rotation) * angular_velocity;
         Force::new(Vector3::zeros(), angular_velocity.cross(&spin))
     }

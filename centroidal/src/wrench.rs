@@ -27,7 +27,8 @@ pub fn desired_wrench(
     acc: &TorsoAcceleration,
     gravity: &Vector3<f64>,
 ) -> Force {
-    let inertial = torso.centroidal_map(rotation) * Motion::new(acc.linear, acc.angular).to_vector();
+    let inertial =
+        torso.centroidal_map(rotation) * Motion::new(acc.linear, acc.angular).to_vector();
     let drift = torso.momentum_drift(rotation, angular_velocity);
     let weight = Force::new(-torso.mass() * gravity, Vector3::zeros());
     Force::from_vector(&inertial) + drift + weight

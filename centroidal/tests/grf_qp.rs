@@ -10,11 +10,18 @@ use spatial::Force;
 
 /// Foot centres of the vehicle standing 0.687 m above flat ground (torso at the origin).
 fn feet() -> [Vector3<f64>; FEET] {
-    [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.657))
+    [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
+        .map(|(x, y)| Vector3::new(x, y, -0.657))
 }
 
 fn problem(wrench: Force, stance: [bool; FEET]) -> ContactProblem {
-    ContactProblem { wrench, com: Vector3::zeros(), feet: feet(), stance, frame: Matrix3::identity() }
+    ContactProblem {
+        wrench,
+        com: Vector3::zeros(),
+        feet: feet(),
+        stance,
+        frame: Matrix3::identity(),
+    }
 }
 
 const ALL: [bool; FEET] = [true; FEET];
@@ -32,7 +39,11 @@ fn assert_admissible(qp: &GrfQp, p: &ContactProblem) {
         }
         let local = p.frame.transpose() * f;
         let eps = 1e-9 * s.max_normal_force;
-        assert!(local.z >= s.min_normal_force - eps && local.z <= s.max_normal_force + eps, "foot {foot}: f_z = {}", local.z);
+        assert!(
+            local.z >= s.min_normal_force - eps && local.z <= s.max_normal_force + eps,
+            "foot {foot}: f_z = {}",
+            local.z
+        );
         assert!(
             local.x.abs() <= slope * local.z + eps && local.y.abs() <= slope * local.z + eps,
             "foot {foot}: {local} outside the pyramid"
@@ -46,7 +57,11 @@ fn feasible_wrench(rng: &mut SmallRng, p: &ContactProblem) -> Force {
     let mut wrench = Force::zero();
     for foot in (0..FEET).filter(|&f| p.stance[f]) {
         let fz = rng.random_range(200.0..1500.0);
-        let local = Vector3::new(rng.random_range(-0.8..0.8) * slope * fz, rng.random_range(-0.8..0.8) * slope * fz, fz);
+        let local = Vector3::new(
+            rng.random_range(-0.8..0.8) * slope * fz,
+            rng.random_range(-0.8..0.8) * slope * fz,
+            fz,
+        );
         let world = p.frame * local;
         wrench += Force::new(world, (p.feet[foot] - p.com).cross(&world));
     }
@@ -102,7 +117,11 @@ fn constraints_hold_for_any_wrench_even_unreachable_ones() {
         p.frame = Rotation3::from_euler_angles(0.0, -0.3 * (trial % 3) as f64, 0.5).into_inner();
         let s = *qp.solve(&p);
         if stance.iter().any(|&x| x) {
-            assert!(matches!(s.status, QpStatus::Solved | QpStatus::AlmostSolved), "trial {trial}: {:?}", s.status);
+            assert!(
+                matches!(s.status, QpStatus::Solved | QpStatus::AlmostSolved),
+                "trial {trial}: {:?}",
+                s.status
+            );
             iterations.push(s.iterations);
         } else {
             assert_eq!(s.status, QpStatus::NoContact);
@@ -110,7 +129,11 @@ fn constraints_hold_for_any_wrench_even_unreachable_ones() {
         assert_admissible(&qp, &p);
     }
     iterations.sort();
-    println!("clarabel iterations: median {}, max {}", iterations[iterations.len() / 2], iterations.last().unwrap());
+    println!(
+        "clarabel iterations: median {}, max {}",
+        iterations[iterations.len() / 2],
+        iterations.last().unwrap()
+    );
 }
 
 #[test]
@@ -118,7 +141,11 @@ fn an_upward_pull_gets_the_minimum_force_not_a_negative_one() {
     let mut qp = GrfQp::new(QpSettings::default()).unwrap();
     let pull = Force::new(Vector3::new(0.0, 0.0, -1000.0), Vector3::zeros());
     let s = *qp.solve(&problem(pull, TROT_B));
-    assert!((s.forces[1].z - 10.0).abs() < 1e-2 && (s.forces[2].z - 10.0).abs() < 1e-2, "{:?}", s.forces);
+    assert!(
+        (s.forces[1].z - 10.0).abs() < 1e-2 && (s.forces[2].z - 10.0).abs() < 1e-2,
+        "{:?}",
+        s.forces
+    );
 }
 
 #[test]
@@ -144,15 +171,22 @@ fn non_finite_input_falls_back_to_the_safe_distribution() {
 #[test]
 fn no_stance_foot_means_no_force() {
     let mut qp = GrfQp::new(QpSettings::default()).unwrap();
-    let s = *qp.solve(&problem(Force::new(Vector3::new(0.0, 0.0, 2000.0), Vector3::zeros()), [false; FEET]));
+    let s = *qp.solve(&problem(
+        Force::new(Vector3::new(0.0, 0.0, 2000.0), Vector3::zeros()),
+        [false; FEET],
+    ));
     assert_eq!(s.status, QpStatus::NoContact);
     assert!(s.forces.iter().all(|f| *f == Vector3::zeros()));
 }
 
 #[test]
 fn bad_settings_are_refused() {
-    let cases: [fn(&mut QpSettings); 4] =
-        [|s| s.friction = 0.0, |s| s.wrench_weights[3] = -1.0, |s| s.min_normal_force = 3000.0, |s| s.tolerance = f64::NAN];
+    let cases: [fn(&mut QpSettings); 4] = [
+        |s| s.friction = 0.0,
+        |s| s.wrench_weights[3] = -1.0,
+        |s| s.min_normal_force = 3000.0,
+        |s| s.tolerance = f64::NAN,
+    ];
     for change in cases {
         let mut s = QpSettings::default();
         change(&mut s);

@@ -1,7 +1,9 @@
 //! The torso model against `spatial` (eqs. 11-12), the desired wrench (eq. 14) and the sign
 //! of the stance torques (eq. 16).
 
-use centroidal::{TorsoAcceleration, TorsoModel, desired_wrench, set_force_along, stance_leg_torques};
+use centroidal::{
+    TorsoAcceleration, TorsoModel, desired_wrench, set_force_along, stance_leg_torques,
+};
 use nalgebra::{Matrix3, Matrix3xX, Matrix6xX, UnitQuaternion, Vector3};
 use spatial::urdf::{self, Root};
 use spatial::{Data, Inertia, JointKind, JointLimits, Model, ModelBuilder, ReferenceFrame, SE3};
@@ -39,7 +41,15 @@ fn a_fixed_base_model_and_bad_masses_are_refused() {
 fn lone_body(torso: &TorsoModel) -> Model {
     let mut b = ModelBuilder::new("torso");
     let inertia = Inertia::new(torso.mass(), *torso.com(), *torso.inertia());
-    let root = b.add_joint(None, "root_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default()).unwrap();
+    let root = b
+        .add_joint(
+            None,
+            "root_joint",
+            JointKind::FreeFlyer,
+            SE3::identity(),
+            JointLimits::default(),
+        )
+        .unwrap();
     b.add_body(Some(root), "torso", SE3::identity(), inertia).unwrap();
     b.build().unwrap()
 }
@@ -90,7 +100,10 @@ fn the_wrench_is_newton_and_euler() {
     torso.set_mass(200.0).unwrap();
     let r = UnitQuaternion::from_euler_angles(0.0, 0.0, 0.7).to_rotation_matrix().into_inner();
     let omega = Vector3::new(0.2, -0.1, 0.5);
-    let acc = TorsoAcceleration { linear: Vector3::new(1.0, -0.5, 0.3), angular: Vector3::new(0.4, 0.2, -1.0) };
+    let acc = TorsoAcceleration {
+        linear: Vector3::new(1.0, -0.5, 0.3),
+        angular: Vector3::new(0.4, 0.2, -1.0),
+    };
     let w = desired_wrench(&torso, &r, &omega, &acc, &G);
     assert!((w.linear - 200.0 * (acc.linear - G)).norm() < 1e-9);
     let iw = r * torso.inertia() * r.transpose();
@@ -130,7 +143,15 @@ fn stance_torques_hold_the_standing_vehicle() {
     let mut jacobians = Vec::new();
     for &foot in &feet {
         let mut j = Matrix6xX::zeros(model.nv());
-        spatial::compute_frame_jacobian(&model, &mut data, &q, foot, ReferenceFrame::LocalWorldAligned, &mut j).unwrap();
+        spatial::compute_frame_jacobian(
+            &model,
+            &mut data,
+            &q,
+            foot,
+            ReferenceFrame::LocalWorldAligned,
+            &mut j,
+        )
+        .unwrap();
         jacobians.push(Matrix3xX::from(j.fixed_rows::<3>(0)));
     }
     // Ground forces: least squares on the six base rows, g_base = sum J_base^T f.

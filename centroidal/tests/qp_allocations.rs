@@ -13,7 +13,8 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 #[test]
 fn a_reused_solve_allocates_nothing() {
     let mut qp = GrfQp::new(QpSettings::default()).unwrap();
-    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.657));
+    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
+        .map(|(x, y)| Vector3::new(x, y, -0.657));
     let mut p = ContactProblem {
         wrench: Force::new(Vector3::new(50.0, -20.0, 2000.0), Vector3::new(5.0, -3.0, 1.0)),
         com: Vector3::zeros(),
@@ -27,7 +28,11 @@ fn a_reused_solve_allocates_nothing() {
         p.stance = std::array::from_fn(|foot| pattern & (1 << foot) != 0);
         qp.solve(&p); // warm-up of this pattern
         let (solution, used) = count(|| qp.solve(&p));
-        assert!(solution.status == QpStatus::Solved && solution.iterations > 0, "{:?}: {solution:?}", p.stance);
+        assert!(
+            solution.status == QpStatus::Solved && solution.iterations > 0,
+            "{:?}: {solution:?}",
+            p.stance
+        );
         assert_eq!(used, 0, "allocations of one solve with stance {:?}", p.stance);
     }
     // The fallback and no-contact paths do not call clarabel and allocate nothing.

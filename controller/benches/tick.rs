@@ -14,8 +14,12 @@ use support::trotting_state;
 
 fn ticks(c: &mut Criterion) {
     let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
-    let command = Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::default() };
-    for (name, kind) in [("tick CD+SMC trot", ControllerKind::CentroidalSmc), ("tick VMC trot", ControllerKind::Vmc)] {
+    let command =
+        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::default() };
+    for (name, kind) in [
+        ("tick CD+SMC trot", ControllerKind::CentroidalSmc),
+        ("tick VMC trot", ControllerKind::Vmc),
+    ] {
         let mut controller = Controller::new(model.clone(), Params::default(), kind).unwrap();
         let mut s = trotting_state(0.0, Terrain::default());
         // 1 kHz control: the gait cycles through both diagonal pairs as the benchmark runs.
@@ -31,9 +35,13 @@ fn ticks(c: &mut Criterion) {
 fn qp(c: &mut Criterion) {
     use centroidal::{ContactProblem, GrfQp, QpSettings};
     let mut qp = GrfQp::new(QpSettings::default()).unwrap();
-    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.687));
+    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
+        .map(|(x, y)| Vector3::new(x, y, -0.687));
     let mut problem = ContactProblem {
-        wrench: spatial::Force::new(Vector3::new(600.0, -150.0, 1471.5), Vector3::new(10.0, -20.0, 5.0)),
+        wrench: spatial::Force::new(
+            Vector3::new(600.0, -150.0, 1471.5),
+            Vector3::new(10.0, -20.0, 5.0),
+        ),
         com: Vector3::zeros(),
         feet,
         stance: [true, false, false, true],

@@ -26,7 +26,9 @@ fn main() -> std::process::ExitCode {
     while let Some(arg) = args.next() {
         let value = args.next();
         let parsed = match (arg.as_str(), value.as_deref()) {
-            ("--minutes", Some(v)) => v.parse::<f64>().ok().filter(|m| m.is_finite() && *m > 0.0).map(|m| minutes = m),
+            ("--minutes", Some(v)) => {
+                v.parse::<f64>().ok().filter(|m| m.is_finite() && *m > 0.0).map(|m| minutes = m)
+            }
             ("--seed", Some(v)) => v.parse::<u64>().ok().map(|s| seed = s),
             _ => None,
         };
@@ -38,5 +40,9 @@ fn main() -> std::process::ExitCode {
     let report = soak(60.0 * minutes + 1.0, seed, |t| eprintln!("soak: {t:.0} s simulated"));
     println!("{report}");
     let flat = report.resident_growth() <= 256 * 1024 && report.heap_growth() <= 64 * 1024;
-    if report.falls.is_empty() && flat { std::process::ExitCode::SUCCESS } else { std::process::ExitCode::FAILURE }
+    if report.falls.is_empty() && flat {
+        std::process::ExitCode::SUCCESS
+    } else {
+        std::process::ExitCode::FAILURE
+    }
 }

@@ -3,7 +3,10 @@
 //! the torso: centroidal dynamics with the sliding-mode height force, the identified mass and
 //! the force QP, against virtual spring-dampers with a fixed mass and least squares.
 
-use centroidal::{ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along, stance_leg_torques};
+use centroidal::{
+    ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along,
+    stance_leg_torques,
+};
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 use spatial::{Force, Model};
@@ -13,7 +16,10 @@ use crate::robot::Robot;
 use crate::smc::{HeightControl, HeightSmc, HeightTracking};
 use crate::stance::{TorsoFrame, task_space_acceleration};
 use crate::state::{Command, JOINTS, LEGS, RobotState};
-use crate::swing::{FootTarget, FootholdInputs, foothold, inertial_torques, swing_target, swing_torques, virtual_force};
+use crate::swing::{
+    FootTarget, FootholdInputs, foothold, inertial_torques, swing_target, swing_torques,
+    virtual_force,
+};
 use crate::{Error, Params, Result, vmc};
 
 /// Which controller drives the torso. It serialises as its [`name`](ControllerKind::name).
@@ -124,7 +130,10 @@ pub struct Controller {
 
 impl std::fmt::Debug for Controller {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Controller").field("kind", &self.kind).field("output", &self.output).finish_non_exhaustive()
+        f.debug_struct("Controller")
+            .field("kind", &self.kind)
+            .field("output", &self.output)
+            .finish_non_exhaustive()
     }
 }
 
@@ -211,7 +220,8 @@ impl Controller {
         let command = &command.as_followed(self.gait.mode());
         let stance = self.touchdowns(&phases, state.contacts);
         let d = &mut self.output.diagnostics;
-        (d.time, d.mode, d.phases, d.stance, d.height) = (state.time, self.gait.mode(), phases, stance, frame.height);
+        (d.time, d.mode, d.phases, d.stance, d.height) =
+            (state.time, self.gait.mode(), phases, stance, frame.height);
         self.free_legs(state, &frame, command, &previous, &stance);
         let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
         self.stance_legs(state, &frame, &rotation, wrench, &stance);
@@ -222,7 +232,11 @@ impl Controller {
     /// The feet that get ground force. Without contact flags, the scheduled stance feet.
     /// With them, the feet on the ground that are in their scheduled stance or past
     /// `gait.early_touchdown` of their swing (an early touchdown).
-    fn touchdowns(&self, phases: &[LegPhase; LEGS], contacts: Option<[bool; LEGS]>) -> [bool; LEGS] {
+    fn touchdowns(
+        &self,
+        phases: &[LegPhase; LEGS],
+        contacts: Option<[bool; LEGS]>,
+    ) -> [bool; LEGS] {
         let early = self.params.gait.early_touchdown;
         std::array::from_fn(|leg| match (phases[leg], contacts) {
             (LegPhase::Stance { .. }, None) => true,
@@ -236,7 +250,9 @@ impl Controller {
     fn advance_clock(&mut self, time: f64) -> Result<f64> {
         let dt = match self.last_time {
             None => 0.0,
-            Some(previous) if time < previous => return Err(Error::TimeWentBackwards { previous, now: time }),
+            Some(previous) if time < previous => {
+                return Err(Error::TimeWentBackwards { previous, now: time });
+            }
             Some(previous) => (time - previous).min(self.params.robot.max_dt),
         };
         self.last_time = Some(time);
@@ -258,8 +274,11 @@ impl Controller {
         for leg in 0..LEGS {
             let kin = self.robot.legs()[leg];
             if stance[leg] {
-                self.output.diagnostics.foot_targets[leg] =
-                    FootTarget { position: kin.position, velocity: kin.velocity, acceleration: Vector3::zeros() };
+                self.output.diagnostics.foot_targets[leg] = FootTarget {
+                    position: kin.position,
+                    velocity: kin.velocity,
+                    acceleration: Vector3::zeros(),
+                };
                 continue;
             }
             let target = match phases[leg] {
@@ -301,11 +320,21 @@ impl Controller {
             let force = virtual_force(&target, &kin.position, &kin.velocity, p);
             let compensation = if p.compensate_dynamics { kin.bias } else { Vector3::zeros() };
             let inertial = if p.feed_forward {
-                inertial_torques(&kin.jacobian, &kin.inertia, &kin.drift, &target.acceleration, p.feed_forward_damping)
+                inertial_torques(
+                    &kin.jacobian,
+                    &kin.inertia,
+                    &kin.drift,
+                    &target.acceleration,
+                    p.feed_forward_damping,
+                )
             } else {
                 Vector3::zeros()
             };
-            set_leg(&mut self.output.torques, leg, swing_torques(&kin.jacobian, &force) + compensation + inertial);
+            set_leg(
+                &mut self.output.torques,
+                leg,
+                swing_torques(&kin.jacobian, &force) + compensation + inertial,
+            );
             self.output.diagnostics.foot_targets[leg] = target;
         }
     }
@@ -322,7 +351,8 @@ impl Controller {
         let nominal = self.robot.nominal_feet()[leg];
         let hip = state.base_position + frame.axes * Vector3::new(nominal.x, nominal.y, 0.0);
         let normal = frame.normal();
-        let velocity = state.base_linear_velocity - state.base_linear_velocity.dot(&normal) * normal;
+        let velocity =
+            state.base_linear_velocity - state.base_linear_velocity.dot(&normal) * normal;
         let inputs = FootholdInputs {
             hip,
             velocity,
@@ -351,7 +381,13 @@ impl Controller {
             }
             ControllerKind::CentroidalSmc => {
                 let acc = task_space_acceleration(&self.params.torso, frame, command);
-                let mut wrench = desired_wrench(&self.torso, rotation, &state.base_angular_velocity, &acc, &gravity);
+                let mut wrench = desired_wrench(
+                    &self.torso,
+                    rotation,
+                    &state.base_angular_velocity,
+                    &acc,
+                    &gravity,
+                );
                 d.mass_estimate = self.torso.mass();
                 if self.params.smc.enabled {
                     // Eq. 38 with this tick's estimate replaces the height row; eq. 39's new
@@ -362,7 +398,8 @@ impl Controller {
                         desired: command.height,
                         ..Default::default()
                     };
-                    d.height_control = self.smc.update(&tracking, state.terrain.slope, gravity.norm(), dt);
+                    d.height_control =
+                        self.smc.update(&tracking, state.terrain.slope, gravity.norm(), dt);
                     set_force_along(&mut wrench, &frame.normal(), d.height_control.force);
                     self.torso.set_mass(self.smc.mass())?;
                 }
@@ -409,8 +446,16 @@ impl Controller {
         };
         for leg in (0..LEGS).filter(|&l| stance[l]) {
             let force = self.output.diagnostics.forces[leg];
-            let compensation = if self.params.stance.compensate_dynamics { legs[leg].bias } else { Vector3::zeros() };
-            set_leg(&mut self.output.torques, leg, stance_leg_torques(&legs[leg].jacobian, &force) + compensation);
+            let compensation = if self.params.stance.compensate_dynamics {
+                legs[leg].bias
+            } else {
+                Vector3::zeros()
+            };
+            set_leg(
+                &mut self.output.torques,
+                leg,
+                stance_leg_torques(&legs[leg].jacobian, &force) + compensation,
+            );
         }
     }
 

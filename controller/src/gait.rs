@@ -53,7 +53,12 @@ pub struct GaitScheduler {
 impl GaitScheduler {
     /// A standing scheduler.
     pub fn new(params: GaitParams) -> Self {
-        Self { params, mode: GaitMode::Standing, cycle_start: 0.0, phases: [LegPhase::Stance { progress: 0.0 }; LEGS] }
+        Self {
+            params,
+            mode: GaitMode::Standing,
+            cycle_start: 0.0,
+            phases: [LegPhase::Stance { progress: 0.0 }; LEGS],
+        }
     }
 
     /// Back to standing.
@@ -94,7 +99,9 @@ impl GaitScheduler {
         };
         match self.mode {
             GaitMode::Standing => self.phases = [LegPhase::Stance { progress: 0.0 }; LEGS],
-            GaitMode::Trotting => self.phases = std::array::from_fn(|leg| self.scheduled(time, leg)),
+            GaitMode::Trotting => {
+                self.phases = std::array::from_fn(|leg| self.scheduled(time, leg))
+            }
             GaitMode::Stopping => self.stop(time),
         }
         &self.phases
@@ -118,8 +125,14 @@ impl GaitScheduler {
             let next = self.scheduled(time, leg);
             // A swing goes on only if it had started and has not wrapped round to a new one.
             self.phases[leg] = match (self.phases[leg], next) {
-                (LegPhase::Swing { progress: before }, LegPhase::Swing { progress }) if progress >= before => next,
-                (LegPhase::Swing { .. }, _) | (LegPhase::Stance { .. }, _) => LegPhase::Stance { progress: 1.0 },
+                (LegPhase::Swing { progress: before }, LegPhase::Swing { progress })
+                    if progress >= before =>
+                {
+                    next
+                }
+                (LegPhase::Swing { .. }, _) | (LegPhase::Stance { .. }, _) => {
+                    LegPhase::Stance { progress: 1.0 }
+                }
             };
         }
         if self.phases.iter().all(LegPhase::is_stance) {

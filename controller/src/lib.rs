@@ -53,5 +53,7 @@ pub mod vmc;
 
 pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
-pub use params::{GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams, TorsoGains, VmcParams};
+pub use params::{
+    GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams, TorsoGains, VmcParams,
+};
 pub use state::{Command, JOINTS, LEGS, RobotState, Terrain};

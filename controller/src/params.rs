@@ -76,7 +76,10 @@ impl GaitParams {
             return Err(Error::BadParameter { what: "gait.duty (in (0, 1))", value: self.duty });
         }
         if self.early_touchdown.is_nan() || self.early_touchdown < 0.0 {
-            return Err(Error::BadParameter { what: "gait.early_touchdown (at least 0)", value: self.early_touchdown });
+            return Err(Error::BadParameter {
+                what: "gait.early_touchdown (at least 0)",
+                value: self.early_touchdown,
+            });
         }
         Ok(())
     }
@@ -169,7 +172,10 @@ impl SwingParams {
         non_negative("swing.probe_depth", self.probe_depth)?;
         non_negative("swing.feed_forward_damping", self.feed_forward_damping)?;
         if !(self.travel > 0.0 && self.travel <= 1.0) {
-            return Err(Error::BadParameter { what: "swing.travel (in (0, 1])", value: self.travel });
+            return Err(Error::BadParameter {
+                what: "swing.travel (in (0, 1])",
+                value: self.travel,
+            });
         }
         non_negative("swing.velocity_gain", self.velocity_gain)
     }
@@ -290,7 +296,10 @@ impl SmcParams {
         let [low, high] = self.mass_range;
         positive("smc.mass_range[0]", low)?;
         if !(low <= self.initial_mass && self.initial_mass <= high) {
-            return Err(Error::BadParameter { what: "smc.initial_mass (inside mass_range)", value: self.initial_mass });
+            return Err(Error::BadParameter {
+                what: "smc.initial_mass (inside mass_range)",
+                value: self.initial_mass,
+            });
         }
         Ok(())
     }
@@ -373,5 +382,9 @@ fn positive(what: &'static str, value: f64) -> Result<()> {
 }
 
 fn non_negative(what: &'static str, value: f64) -> Result<()> {
-    if value.is_finite() && value >= 0.0 { Ok(()) } else { Err(Error::BadParameter { what, value }) }
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::BadParameter { what, value })
+    }
 }

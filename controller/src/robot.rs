@@ -53,18 +53,26 @@ impl Robot {
         let mut joint_q = [0; JOINTS];
         let mut joint_v = [0; JOINTS];
         let mut effort = [0.0; JOINTS];
-        for (k, (leg, joint)) in params.legs.iter().flat_map(|l| params.joints.iter().map(move |j| (l, j))).enumerate() {
+        for (k, (leg, joint)) in
+            params.legs.iter().flat_map(|l| params.joints.iter().map(move |j| (l, j))).enumerate()
+        {
             let name = format!("{leg}_{joint}");
-            let j = &model.joints()[model.joint_index(&name).map_err(|_| Error::Model(format!("no joint named '{name}'")))?];
+            let j = &model.joints()[model
+                .joint_index(&name)
+                .map_err(|_| Error::Model(format!("no joint named '{name}'")))?];
             if j.nv() != 1 || j.nq() != 1 {
-                return Err(Error::Model(format!("joint '{name}' is not a revolute or prismatic joint")));
+                return Err(Error::Model(format!(
+                    "joint '{name}' is not a revolute or prismatic joint"
+                )));
             }
             (joint_q[k], joint_v[k], effort[k]) = (j.idx_q, j.idx_v, j.limits.effort);
         }
         let mut feet = [0; LEGS];
         for (leg, foot) in params.legs.iter().zip(&mut feet) {
             let name = format!("{leg}_{}", params.foot);
-            *foot = model.frame_index(&name).map_err(|_| Error::Model(format!("no frame named '{name}'")))?;
+            *foot = model
+                .frame_index(&name)
+                .map_err(|_| Error::Model(format!("no frame named '{name}'")))?;
         }
         let (nq, nv) = (model.nq(), model.nv());
         let mut robot = Self {
@@ -127,7 +135,12 @@ impl Robot {
         spatial::forward_kinematics_velocity(&self.model, &mut self.data, &self.q, &self.v)?;
         for leg in 0..LEGS {
             let foot = self.feet[leg];
-            let a = spatial::frame_classical_acceleration(&self.model, &self.data, foot, ReferenceFrame::LocalWorldAligned)?;
+            let a = spatial::frame_classical_acceleration(
+                &self.model,
+                &self.data,
+                foot,
+                ReferenceFrame::LocalWorldAligned,
+            )?;
             self.legs[leg].drift = a.linear;
         }
         spatial::crba(&self.model, &mut self.data, &self.q)?;
@@ -146,7 +159,8 @@ impl Robot {
                 ReferenceFrame::LocalWorldAligned,
                 &mut self.jacobian,
             )?;
-            let position = spatial::frame_placement(&self.model, &self.data, self.feet[leg])?.translation;
+            let position =
+                spatial::frame_placement(&self.model, &self.data, self.feet[leg])?.translation;
             let linear = self.jacobian.fixed_rows::<3>(0);
             let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
             let bias = self.data.nle();
@@ -162,8 +176,10 @@ impl Robot {
     /// Fills Pinocchio-layout `q` and `v` (base twist in the base frame) from `state`.
     fn write_generalized(&mut self, state: &RobotState) {
         let rotation = state.base_orientation.to_rotation_matrix();
-        let (v_base, w_base) =
-            (rotation.inverse() * state.base_linear_velocity, rotation.inverse() * state.base_angular_velocity);
+        let (v_base, w_base) = (
+            rotation.inverse() * state.base_linear_velocity,
+            rotation.inverse() * state.base_angular_velocity,
+        );
         let quaternion: &UnitQuaternion<f64> = &state.base_orientation;
         self.q[..3].copy_from_slice(state.base_position.as_slice());
         self.q[3..7].copy_from_slice(quaternion.coords.as_slice());

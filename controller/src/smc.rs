@@ -97,7 +97,13 @@ impl HeightSmc {
 
     /// Eq. 38's force for the current estimate, then eq. 39 integrated over `dt` seconds on a
     /// slope of `slope` rad with gravity `gravity` (m/s^2, positive).
-    pub fn update(&mut self, z: &HeightTracking, slope: f64, gravity: f64, dt: f64) -> HeightControl {
+    pub fn update(
+        &mut self,
+        z: &HeightTracking,
+        slope: f64,
+        gravity: f64,
+        dt: f64,
+    ) -> HeightControl {
         let p = &self.params;
         let (error, error_rate) = (z.height - z.desired, z.rate - z.desired_rate);
         let surface = error_rate + p.lambda * error;

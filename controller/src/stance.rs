@@ -66,7 +66,8 @@ impl TorsoFrame {
     /// position of `point`.
     pub fn above_ground(&self, point: &Vector3<f64>, clearance: f64) -> Vector3<f64> {
         let n = self.normal();
-        let ground_z = self.ground.z - (n.x * (point.x - self.ground.x) + n.y * (point.y - self.ground.y)) / n.z;
+        let ground_z = self.ground.z
+            - (n.x * (point.x - self.ground.x) + n.y * (point.y - self.ground.y)) / n.z;
         Vector3::new(point.x, point.y, ground_z + clearance / n.z)
     }
 
@@ -85,7 +86,11 @@ impl TorsoFrame {
 /// rate, forward and lateral speed and height, all in the terrain-heading frame with
 /// `alpha_d = beta_d = 0` relative to it and `z_d' = 0`. Angular accelerations about `T`'s
 /// axes stand for the roll, pitch and yaw accelerations (small-angle reading of eq. 13).
-pub fn task_space_acceleration(gains: &TorsoGains, frame: &TorsoFrame, command: &Command) -> TorsoAcceleration {
+pub fn task_space_acceleration(
+    gains: &TorsoGains,
+    frame: &TorsoFrame,
+    command: &Command,
+) -> TorsoAcceleration {
     let w = &frame.angular_velocity;
     let angular = Vector3::new(
         -gains.roll[0] * frame.roll - gains.roll[1] * w.x,

@@ -128,7 +128,9 @@ impl Command {
     /// and the yaw rate (see [`Command`]).
     pub(crate) fn as_followed(&self, mode: GaitMode) -> Command {
         match mode {
-            GaitMode::Standing => Command { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, ..*self },
+            GaitMode::Standing => {
+                Command { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, ..*self }
+            }
             _ => *self,
         }
     }
@@ -136,6 +138,10 @@ impl Command {
     /// Checks that every number is finite.
     pub(crate) fn check(&self) -> Result<()> {
         let all = [self.forward_speed, self.lateral_speed, self.yaw_rate, self.height];
-        if all.iter().all(|x| x.is_finite()) { Ok(()) } else { Err(Error::NonFinite { what: "command" }) }
+        if all.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(Error::NonFinite { what: "command" })
+        }
     }
 }

@@ -92,7 +92,8 @@ pub fn swing_target(
     FootTarget {
         position: start + s * stride + height * b * normal,
         velocity: (ds / travel * stride + height * db * normal) / duration,
-        acceleration: (dds / (travel * travel) * stride + height * ddb * normal) / (duration * duration),
+        acceleration: (dds / (travel * travel) * stride + height * ddb * normal)
+            / (duration * duration),
     }
 }
 
@@ -158,6 +159,7 @@ pub fn inertial_torques(
 ) -> Vector3<f64> {
     let jt = jacobian.transpose();
     let normal = jt * jacobian + Matrix3::identity() * (damping * damping);
-    let qdd = normal.cholesky().map_or(Vector3::zeros(), |c| c.solve(&(jt * (acceleration - drift))));
+    let qdd =
+        normal.cholesky().map_or(Vector3::zeros(), |c| c.solve(&(jt * (acceleration - drift))));
     inertia * qdd
 }

@@ -18,7 +18,12 @@ use crate::state::Command;
 
 /// The virtual wrench on the torso (world axes, at the centre of mass): the spring-dampers of
 /// the module docs plus `-m_nominal g`.
-pub fn virtual_wrench(params: &VmcParams, frame: &TorsoFrame, command: &Command, gravity: &Vector3<f64>) -> Force {
+pub fn virtual_wrench(
+    params: &VmcParams,
+    frame: &TorsoFrame,
+    command: &Command,
+    gravity: &Vector3<f64>,
+) -> Force {
     let (v, w) = (&frame.velocity, &frame.angular_velocity);
     let force = Vector3::new(
         params.forward * (command.forward_speed - v.x),
@@ -37,7 +42,8 @@ pub fn virtual_wrench(params: &VmcParams, frame: &TorsoFrame, command: &Command,
 /// `(A f - b)^T S (A f - b) + f^T W f`, then the force of a foot asked to pull set to zero. Returns the
 /// forces on the robot in world axes (zero for swing feet).
 pub fn distribute(problem: &ContactProblem, settings: &QpSettings) -> [Vector3<f64>; FEET] {
-    let (mut hessian, rhs) = wrench_tracking(&grasp_matrix(problem), &problem.wrench, &settings.wrench_weights);
+    let (mut hessian, rhs) =
+        wrench_tracking(&grasp_matrix(problem), &problem.wrench, &settings.wrench_weights);
     for i in 0..12 {
         // Swing feet's blocks are zero: their unit diagonal pins their forces at zero.
         hessian[(i, i)] += if problem.stance[i / 3] { settings.force_weights[i % 3] } else { 1.0 };

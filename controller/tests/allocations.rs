@@ -17,7 +17,13 @@ fn a_tick_allocates_nothing() {
     let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = Controller::new(model.clone(), Params::default(), kind).unwrap();
-        let trot = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, trot: true, ..Command::default() };
+        let trot = Command {
+            forward_speed: 0.8,
+            lateral_speed: -0.2,
+            yaw_rate: 0.1,
+            trot: true,
+            ..Command::default()
+        };
         let stand = Command::default();
         // Standing, starting, trotting through both pairs, a foot out of contact, stopping.
         let (mut worst, mut solves) = (0, 0);

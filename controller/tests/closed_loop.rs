@@ -80,7 +80,14 @@ fn scenario(name: &str) -> Scenario {
 }
 
 /// Runs `kind` on `scenario` for `duration` seconds, trotting at `forward` and `lateral` m/s.
-fn run(label: &'static str, scenario: &Scenario, kind: ControllerKind, duration: f64, forward: f64, lateral: f64) -> Run {
+fn run(
+    label: &'static str,
+    scenario: &Scenario,
+    kind: ControllerKind,
+    duration: f64,
+    forward: f64,
+    lateral: f64,
+) -> Run {
     let mut plant = Plant::new(scenario).unwrap();
     let mut controller = Controller::new(plant.model().clone(), Params::default(), kind).unwrap();
     let mut samples = Vec::with_capacity((duration / plant.control_period()) as usize + 1);
@@ -89,7 +96,12 @@ fn run(label: &'static str, scenario: &Scenario, kind: ControllerKind, duration:
         let seen = plant.observe();
         let mut state = RobotState::from_generalized(seen.time, &seen.q, &seen.v).unwrap();
         state.contacts = Some(std::array::from_fn(|leg| seen.foot_contacts[leg]));
-        state.terrain = estimated_terrain(plant.terrain(), seen.q[0], seen.q[1], state.base_orientation.euler_angles().2);
+        state.terrain = estimated_terrain(
+            plant.terrain(),
+            seen.q[0],
+            seen.q[1],
+            state.base_orientation.euler_angles().2,
+        );
         let ramp = ((seen.time - TROT_START) / 1.0).clamp(0.0, 1.0);
         let command = Command {
             forward_speed: ramp * forward,
@@ -115,7 +127,10 @@ fn run(label: &'static str, scenario: &Scenario, kind: ControllerKind, duration:
         );
         let tilt = rotation[(2, 2)].clamp(-1.0, 1.0).acos();
         if fell.is_none() && (frame.height < 0.5 || tilt > 0.5) {
-            fell = Some(format!("at {:.3} s: height {:.3} m, tilt {:.3} rad", seen.time, frame.height, tilt));
+            fell = Some(format!(
+                "at {:.3} s: height {:.3} m, tilt {:.3} rad",
+                seen.time, frame.height, tilt
+            ));
         }
         samples.push(Sample {
             time: seen.time,
@@ -163,7 +178,8 @@ impl Run {
     /// after), and when it last touched it.
     fn load_changes(&self) -> (f64, f64) {
         let landed = self.samples.iter().find(|s| s.load_on).expect("the load never landed").time;
-        let left = self.samples.iter().rev().find(|s| s.load_on).expect("the load never landed").time;
+        let left =
+            self.samples.iter().rev().find(|s| s.load_on).expect("the load never landed").time;
         assert!(left < self.samples.last().unwrap().time, "{}: the load never left", self.label);
         (landed, left)
     }
@@ -182,7 +198,12 @@ impl Run {
 
     /// Asserts that the run went to the end and the vehicle stayed up.
     fn assert_upright(&self) {
-        assert!(self.stopped.is_none(), "{} stopped: {}", self.label, self.stopped.as_deref().unwrap_or(""));
+        assert!(
+            self.stopped.is_none(),
+            "{} stopped: {}",
+            self.label,
+            self.stopped.as_deref().unwrap_or("")
+        );
         assert!(self.fell.is_none(), "{} fell {}", self.label, self.fell.as_deref().unwrap_or(""));
     }
 }
@@ -201,7 +222,9 @@ fn flat(kind: ControllerKind) -> &'static Run {
         ControllerKind::CentroidalSmc => (&SMC, "CD+SMC flat"),
         ControllerKind::Vmc => (&VMC, "VMC flat"),
     };
-    cell.get_or_init(|| run(label, &scenario("paper_flat"), kind, FLAT_END, FLAT_FORWARD, FLAT_LATERAL))
+    cell.get_or_init(|| {
+        run(label, &scenario("paper_flat"), kind, FLAT_END, FLAT_FORWARD, FLAT_LATERAL)
+    })
 }
 
 /// sim's paper_slope: flat ground, then a 10 degree slope from x = 2 m; 30 kg lands at about
@@ -237,17 +260,26 @@ fn on_the_slope(run: &Run) -> f64 {
 const SPEED_TOLERANCE: f64 = 0.05;
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop"
+)]
 fn cd_smc_stands_at_0_687_m_and_trots_at_the_commanded_speeds_on_flat_ground() {
     let r = flat(ControllerKind::CentroidalSmc);
     r.assert_upright();
     let standing = r.mean(0.5, TROT_START, |s| s.height);
-    let (forward, lateral) = (r.mean(STEADY, FLAT_END, |s| s.forward), r.mean(STEADY, FLAT_END, |s| s.lateral));
+    let (forward, lateral) =
+        (r.mean(STEADY, FLAT_END, |s| s.forward), r.mean(STEADY, FLAT_END, |s| s.lateral));
     let (landed, left) = r.load_changes();
     println!("CD+SMC on paper_flat: standing height {standing:.4} m (mean over [0.5, 1) s)");
-    println!("  mean speeds over [{STEADY}, {FLAT_END}) s: forward {forward:.3} (command {FLAT_FORWARD}), lateral {lateral:.3} m/s");
-    let windows =
-        [("before the load", STEADY, landed), ("under the load", landed + 1.0, left), ("after it", left + 1.0, FLAT_END)];
+    println!(
+        "  mean speeds over [{STEADY}, {FLAT_END}) s: forward {forward:.3} (command {FLAT_FORWARD}), lateral {lateral:.3} m/s"
+    );
+    let windows = [
+        ("before the load", STEADY, landed),
+        ("under the load", landed + 1.0, left),
+        ("after it", left + 1.0, FLAT_END),
+    ];
     for (name, from, to) in windows {
         println!(
             "  {name:>15} [{from:.2}, {to:.2}): forward {:.3}, lateral {:.3} m/s",
@@ -261,7 +293,10 @@ fn cd_smc_stands_at_0_687_m_and_trots_at_the_commanded_speeds_on_flat_ground() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop"
+)]
 fn cd_smc_holds_its_height_and_identifies_the_mass_as_60_kg_lands_and_leaves() {
     let r = flat(ControllerKind::CentroidalSmc);
     r.assert_upright();
@@ -269,11 +304,18 @@ fn cd_smc_holds_its_height_and_identifies_the_mass_as_60_kg_lands_and_leaves() {
     let loaded = VEHICLE_MASS + FLAT_LOAD;
     println!("CD+SMC on paper_flat: the load lands at {landed:.3} s and leaves at {left:.3} s");
     // The issue asks for 2 cm; the bound is 5 mm, so that a regression shows.
-    let windows =
-        [("before the load", TROT_START, landed), ("under the load", landed + 1.0, left), ("after it", left + 1.0, FLAT_END)];
+    let windows = [
+        ("before the load", TROT_START, landed),
+        ("under the load", landed + 1.0, left),
+        ("after it", left + 1.0, FLAT_END),
+    ];
     for (name, from, to) in windows {
         let (max, mean) = (r.height_error(from, to), r.mean_height_error(from, to));
-        println!("  height error {name:>15} [{from:.2}, {to:.2}): max {:.1} mm, mean {:.2} mm", 1e3 * max, 1e3 * mean);
+        println!(
+            "  height error {name:>15} [{from:.2}, {to:.2}): max {:.1} mm, mean {:.2} mm",
+            1e3 * max,
+            1e3 * mean
+        );
         assert!(max < 0.005, "{name}: height off by {max} m");
     }
     println!(
@@ -295,10 +337,14 @@ fn cd_smc_holds_its_height_and_identifies_the_mass_as_60_kg_lands_and_leaves() {
             100.0 * (steady - truth) / truth
         );
         if from > 0.0 {
-            let late = format!("{name}: the estimate took {settle:?} s to come within 10 % of {truth} kg");
+            let late =
+                format!("{name}: the estimate took {settle:?} s to come within 10 % of {truth} kg");
             assert!(settle.is_some_and(|t| t <= 1.5), "{late}");
         }
-        assert!((steady - truth).abs() < 0.1 * truth, "{name}: estimate {steady} kg for {truth} kg");
+        assert!(
+            (steady - truth).abs() < 0.1 * truth,
+            "{name}: estimate {steady} kg for {truth} kg"
+        );
     }
     // The paper: the estimate reads above the torso plus the load, since the legs are neglected.
     let under_load = r.mean(landed + 1.5, left, |s| s.mass);
@@ -306,7 +352,10 @@ fn cd_smc_holds_its_height_and_identifies_the_mass_as_60_kg_lands_and_leaves() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop"
+)]
 fn vmc_sags_under_the_load_where_cd_smc_does_not_and_neither_falls() {
     let (smc, vmc) = (flat(ControllerKind::CentroidalSmc), flat(ControllerKind::Vmc));
     smc.assert_upright();
@@ -315,8 +364,17 @@ fn vmc_sags_under_the_load_where_cd_smc_does_not_and_neither_falls() {
     let (from, to) = (landed + 1.0, left);
     let (e_smc, e_vmc) = (smc.mean_height_error(from, to), vmc.mean_height_error(from, to));
     println!("paper_flat, under the load [{from:.2}, {to:.2}) s:");
-    println!("  mean height: CD+SMC {:.4} m, VMC {:.4} m", smc.mean(from, to, |s| s.height), vmc.mean(from, to, |s| s.height));
-    println!("  mean |height error|: CD+SMC {:.2} mm, VMC {:.1} mm ({:.0} x)", 1e3 * e_smc, 1e3 * e_vmc, e_vmc / e_smc);
+    println!(
+        "  mean height: CD+SMC {:.4} m, VMC {:.4} m",
+        smc.mean(from, to, |s| s.height),
+        vmc.mean(from, to, |s| s.height)
+    );
+    println!(
+        "  mean |height error|: CD+SMC {:.2} mm, VMC {:.1} mm ({:.0} x)",
+        1e3 * e_smc,
+        1e3 * e_vmc,
+        e_vmc / e_smc
+    );
     println!(
         "  VMC unloaded: mean height {:.4} m before the load, {:.4} m after it; highest after the removal {:.4} m",
         vmc.mean(STEADY, landed, |s| s.height),
@@ -327,13 +385,18 @@ fn vmc_sags_under_the_load_where_cd_smc_does_not_and_neither_falls() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop"
+)]
 fn cd_smc_tracks_the_speeds_on_flat_ground_better_than_vmc() {
     let (smc, vmc) = (flat(ControllerKind::CentroidalSmc), flat(ControllerKind::Vmc));
     smc.assert_upright();
     vmc.assert_upright();
     // The paper's measure (its figure 11): the mean of the absolute speed error.
-    let error = |r: &Run, f: fn(&Sample) -> f64, command: f64| r.mean(STEADY, FLAT_END, |s| (f(s) - command).abs());
+    let error = |r: &Run, f: fn(&Sample) -> f64, command: f64| {
+        r.mean(STEADY, FLAT_END, |s| (f(s) - command).abs())
+    };
     let forward = [smc, vmc].map(|r| error(r, |s| s.forward, FLAT_FORWARD));
     let lateral = [smc, vmc].map(|r| error(r, |s| s.lateral, FLAT_LATERAL));
     println!("paper_flat, mean |speed error| over [{STEADY}, {FLAT_END}) s:");
@@ -351,7 +414,10 @@ fn cd_smc_tracks_the_speeds_on_flat_ground_better_than_vmc() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes unoptimised: cargo test --release -p controller --test closed_loop"
+)]
 fn on_a_10_degree_slope_with_30_kg_cd_smc_keeps_its_speed_and_vmc_runs_about_a_third_slower() {
     let (smc, vmc) = (slope(ControllerKind::CentroidalSmc), slope(ControllerKind::Vmc));
     smc.assert_upright();
@@ -362,7 +428,9 @@ fn on_a_10_degree_slope_with_30_kg_cd_smc_keeps_its_speed_and_vmc_runs_about_a_t
         (from, speed, r.mean_height_error(from, SLOPE_END), r.mean(from, SLOPE_END, |s| s.mass))
     });
     let loaded = VEHICLE_MASS + SLOPE_LOAD;
-    println!("paper_slope (10 degrees, 30 kg), command {SLOPE_FORWARD} m/s, on the slope until {SLOPE_END} s:");
+    println!(
+        "paper_slope (10 degrees, 30 kg), command {SLOPE_FORWARD} m/s, on the slope until {SLOPE_END} s:"
+    );
     for (r, (from, speed, height, mass)) in [smc, vmc].iter().zip(figures) {
         println!(
             "  {:>12} from {from:.2} s: speed {speed:.3} m/s ({:+.1} %), mean |height error| {:.1} mm, mass {mass:.1} kg",
@@ -378,6 +446,9 @@ fn on_a_10_degree_slope_with_30_kg_cd_smc_keeps_its_speed_and_vmc_runs_about_a_t
     assert!((0.2..0.45).contains(&shortfall), "VMC {:.1} % slower", 100.0 * shortfall);
     // ... its height deviates where CD+SMC's stays near the target, and the estimate follows
     // the vehicle's weight.
-    assert!(height_vmc > 3.0 * height_smc && height_smc < 0.005, "height error CD+SMC {height_smc} m, VMC {height_vmc} m");
+    assert!(
+        height_vmc > 3.0 * height_smc && height_smc < 0.005,
+        "height error CD+SMC {height_smc} m, VMC {height_vmc} m"
+    );
     assert!((mass_smc - loaded).abs() < 0.1 * loaded, "estimate {mass_smc} kg for {loaded} kg");
 }

@@ -45,8 +45,19 @@ fn the_nominal_posture_puts_the_foot_centres_0_657_m_below_the_torso() {
     }
     spatial::forward_kinematics(&model, &mut data, &q).unwrap();
     for leg in ["FL", "FR", "RL", "RR"] {
-        let p = spatial::frame_placement(&model, &data, model.frame_index(&format!("{leg}_foot")).unwrap()).unwrap().translation;
-        assert!((p.z + 0.657).abs() < 1e-5 && (p.y.abs() - 0.26).abs() < 1e-12 && (p.x.abs() - 0.475).abs() < 1e-5, "{leg}: {p}");
+        let p = spatial::frame_placement(
+            &model,
+            &data,
+            model.frame_index(&format!("{leg}_foot")).unwrap(),
+        )
+        .unwrap()
+        .translation;
+        assert!(
+            (p.z + 0.657).abs() < 1e-5
+                && (p.y.abs() - 0.26).abs() < 1e-12
+                && (p.x.abs() - 0.475).abs() < 1e-5,
+            "{leg}: {p}"
+        );
     }
 }
 
@@ -58,7 +69,11 @@ fn standing_still_the_wrench_is_the_estimated_weight_shared_by_four_feet() {
     assert_eq!(d.mode, GaitMode::Standing);
     assert_eq!(d.qp_status, Some(QpStatus::Solved));
     assert!((d.height - 0.687).abs() < 1e-12);
-    assert!((d.desired_wrench.linear - Vector3::new(0.0, 0.0, 150.0 * G)).norm() < 1e-6, "{:?}", d.desired_wrench);
+    assert!(
+        (d.desired_wrench.linear - Vector3::new(0.0, 0.0, 150.0 * G)).norm() < 1e-6,
+        "{:?}",
+        d.desired_wrench
+    );
     assert!(d.desired_wrench.angular.norm() < 1e-6);
     for f in &d.forces {
         assert!((f.z - 150.0 * G / 4.0).abs() < 1.0 && f.xy().norm() < 0.1, "{f}");
@@ -67,7 +82,11 @@ fn standing_still_the_wrench_is_the_estimated_weight_shared_by_four_feet() {
     // Eq. 16's signs: the foot is ahead of the knee, so pushing it down takes a positive knee
     // torque (about +y); a left foot is outboard of its roll axis, so pushing it down takes a
     // negative hip-roll torque (about +x), and a right foot a positive one.
-    assert!(out.torques[2] > 0.0 && out.torques[0] < 0.0 && out.torques[3] > 0.0, "{:?}", out.torques);
+    assert!(
+        out.torques[2] > 0.0 && out.torques[0] < 0.0 && out.torques[3] > 0.0,
+        "{:?}",
+        out.torques
+    );
 }
 
 #[test]
@@ -83,7 +102,12 @@ fn vmc_standing_compensates_its_fixed_mass() {
 #[test]
 fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_them() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
-        let moving = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.3, ..Command::default() };
+        let moving = Command {
+            forward_speed: 0.8,
+            lateral_speed: -0.2,
+            yaw_rate: 0.3,
+            ..Command::default()
+        };
         let (mut still, mut asked) = (controller(kind), controller(kind));
         for k in 0..3 {
             let t = 0.01 * k as f64;
@@ -96,9 +120,11 @@ fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_t
         // Once trotting, the same speeds are: a forward speed error asks a forward force.
         let trot = Command { trot: true, ..moving };
         let out = *asked.tick(&standing(0.03), &trot).unwrap();
-        let still_trot = *still.tick(&standing(0.03), &Command { trot: true, ..Command::default() }).unwrap();
+        let still_trot =
+            *still.tick(&standing(0.03), &Command { trot: true, ..Command::default() }).unwrap();
         assert_eq!(out.diagnostics.mode, GaitMode::Trotting);
-        let push = out.diagnostics.desired_wrench.linear.x - still_trot.diagnostics.desired_wrench.linear.x;
+        let push = out.diagnostics.desired_wrench.linear.x
+            - still_trot.diagnostics.desired_wrench.linear.x;
         assert!(push > 100.0, "{kind:?}: forward force for 0.8 m/s asked: {push} N");
     }
 }
@@ -109,18 +135,31 @@ fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
         let mut c = controller(kind);
         // Slow enough that the forces asked (k_x = k_y = 20 times the speed error) stay inside
         // the friction pyramids.
-        let trot = Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..Command::default() };
+        let trot =
+            Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..Command::default() };
         c.tick(&standing(0.0), &trot).unwrap();
         let out = *c.tick(&standing(0.1), &trot).unwrap();
         let d = &out.diagnostics;
-        assert!(matches!(d.phases[0], LegPhase::Swing { .. }) && matches!(d.phases[3], LegPhase::Swing { .. }));
+        assert!(
+            matches!(d.phases[0], LegPhase::Swing { .. })
+                && matches!(d.phases[3], LegPhase::Swing { .. })
+        );
         assert_eq!(d.stance, [false, true, true, false]);
         assert!(d.forces[0] == Vector3::zeros() && d.forces[3] == Vector3::zeros(), "{kind:?}");
         // Both stance feet push; the rear one more, since the forward acceleration asked
         // (k_x * 0.15 m/s) pitches the torso nose-up.
-        assert!(d.forces[1].z > 200.0 && d.forces[2].z > d.forces[1].z, "{kind:?} {:?} {:?}", d.forces, d.desired_wrench);
+        assert!(
+            d.forces[1].z > 200.0 && d.forces[2].z > d.forces[1].z,
+            "{kind:?} {:?} {:?}",
+            d.forces,
+            d.desired_wrench
+        );
         // 40 % through the swing the target is up in the air and moving forward.
-        assert!(d.foot_targets[0].position.z > 0.03 + 0.05 && d.foot_targets[0].velocity.x > 0.0, "{:?}", d.foot_targets[0]);
+        assert!(
+            d.foot_targets[0].position.z > 0.03 + 0.05 && d.foot_targets[0].velocity.x > 0.0,
+            "{:?}",
+            d.foot_targets[0]
+        );
         if kind == ControllerKind::CentroidalSmc {
             assert_eq!(d.qp_status, Some(QpStatus::Solved));
             // Two diagonal feet cannot make a moment about their diagonal, so a horizontal
@@ -129,8 +168,16 @@ fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
             // are reproduced.
             let f: Vector3<f64> = d.forces.iter().sum();
             let diagonal = (d.foot_targets[1].position - d.foot_targets[2].position).normalize();
-            assert!((f.z - d.desired_wrench.linear.z).abs() < 1.0, "{f} vs {:?}", d.desired_wrench.linear);
-            assert!((f - d.desired_wrench.linear).dot(&diagonal).abs() < 1.0, "{f} vs {:?}", d.desired_wrench.linear);
+            assert!(
+                (f.z - d.desired_wrench.linear.z).abs() < 1.0,
+                "{f} vs {:?}",
+                d.desired_wrench.linear
+            );
+            assert!(
+                (f - d.desired_wrench.linear).dot(&diagonal).abs() < 1.0,
+                "{f} vs {:?}",
+                d.desired_wrench.linear
+            );
         }
     }
 }
@@ -161,7 +208,11 @@ fn contact_flags_take_feet_out_of_the_qp() {
     assert_eq!(d.stance, [true, true, false, true]);
     assert_eq!(d.forces[2], Vector3::zeros());
     // The foot out of contact reaches for the ground below its hip.
-    assert!((d.foot_targets[2].position - Vector3::new(-0.475, 0.26, 0.03)).norm() < 1e-3, "{:?}", d.foot_targets[2]);
+    assert!(
+        (d.foot_targets[2].position - Vector3::new(-0.475, 0.26, 0.03)).norm() < 1e-3,
+        "{:?}",
+        d.foot_targets[2]
+    );
 }
 
 #[test]
@@ -200,8 +251,14 @@ fn a_foot_still_in_the_air_when_its_stance_is_due_reaches_down_for_the_ground() 
     assert!(matches!(d.phases[0], LegPhase::Stance { .. }) && !d.stance[0]);
     let target = d.foot_targets[0];
     let late = 0.27 - 0.25;
-    assert!((target.position.xy() - landing.position.xy()).norm() < 1e-3, "{target:?} against {landing:?}");
-    assert!((landing.position.z - target.position.z - p.probe_speed * late).abs() < 2e-3, "{target:?} against {landing:?}");
+    assert!(
+        (target.position.xy() - landing.position.xy()).norm() < 1e-3,
+        "{target:?} against {landing:?}"
+    );
+    assert!(
+        (landing.position.z - target.position.z - p.probe_speed * late).abs() < 2e-3,
+        "{target:?} against {landing:?}"
+    );
     assert!((target.velocity - Vector3::new(0.0, 0.0, -p.probe_speed)).norm() < 1e-12);
 }
 
@@ -226,7 +283,12 @@ fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
     }
     let gravity = spatial::generalized_gravity(&model, &mut data, &q).unwrap();
     for k in 0..12 {
-        assert!((on[k] - off[k] - gravity[6 + k]).abs() < 1e-6, "joint {k}: {} against {}", on[k] - off[k], gravity[6 + k]);
+        assert!(
+            (on[k] - off[k] - gravity[6 + k]).abs() < 1e-6,
+            "joint {k}: {} against {}",
+            on[k] - off[k],
+            gravity[6 + k]
+        );
     }
     assert!(gravity.rows(6, 12).amax() > 1.0);
 }
@@ -270,16 +332,29 @@ fn from_generalized_turns_the_base_twist_into_world_axes() {
 #[test]
 fn the_parameters_default_to_the_papers_and_read_from_json() {
     let p = Params::default();
-    assert_eq!((p.smc.lambda, p.smc.eta, p.smc.disturbance_bound, p.smc.gamma), (30.0, 1500.0, 30.0, 150.0));
+    assert_eq!(
+        (p.smc.lambda, p.smc.eta, p.smc.disturbance_bound, p.smc.gamma),
+        (30.0, 1500.0, 30.0, 150.0)
+    );
     assert_eq!((p.gait.period, p.gait.duty, p.smc.initial_mass), (0.5, 0.5, 150.0));
     let json = serde_json::to_string(&p).unwrap();
     assert_eq!(serde_json::from_str::<Params>(&json).unwrap(), p);
-    let partial: Params = serde_json::from_str(r#"{"smc": {"gamma": 50}, "swing": {"height": 0.1}}"#).unwrap();
+    let partial: Params =
+        serde_json::from_str(r#"{"smc": {"gamma": 50}, "swing": {"height": 0.1}}"#).unwrap();
     assert_eq!((partial.smc.gamma, partial.smc.lambda, partial.swing.height), (50.0, 30.0, 0.1));
-    assert!(serde_json::from_str::<Params>(r#"{"smc": {"gama": 50}}"#).is_err(), "a misspelt field is refused");
-    let bad = Params { gait: controller::GaitParams { duty: 1.0, ..Default::default() }, ..Params::default() };
+    assert!(
+        serde_json::from_str::<Params>(r#"{"smc": {"gama": 50}}"#).is_err(),
+        "a misspelt field is refused"
+    );
+    let bad = Params {
+        gait: controller::GaitParams { duty: 1.0, ..Default::default() },
+        ..Params::default()
+    };
     assert!(Controller::new(vehicle(), bad, ControllerKind::Vmc).is_err());
     let mut renamed = Params::default();
     renamed.robot.foot = "toe".into();
-    assert!(matches!(Controller::new(vehicle(), renamed, ControllerKind::Vmc), Err(Error::Model(_))));
+    assert!(matches!(
+        Controller::new(vehicle(), renamed, ControllerKind::Vmc),
+        Err(Error::Model(_))
+    ));
 }

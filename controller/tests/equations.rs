@@ -7,9 +7,12 @@ use controller::gait::{GaitMode, GaitScheduler, LegPhase};
 use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
 use controller::stance::{TorsoFrame, task_space_acceleration};
 use controller::swing::{
-    FootholdInputs, foothold, inertial_torques, lift, lift_curvature, smoothstep, smoothstep_curvature, swing_target,
+    FootholdInputs, foothold, inertial_torques, lift, lift_curvature, smoothstep,
+    smoothstep_curvature, swing_target,
 };
-use controller::{Command, GaitParams, SmcParams, SwingParams, Terrain, TorsoGains, VmcParams, vmc};
+use controller::{
+    Command, GaitParams, SmcParams, SwingParams, Terrain, TorsoGains, VmcParams, vmc,
+};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use spatial::Force;
 
@@ -17,7 +20,9 @@ const G: f64 = 9.81;
 
 #[test]
 fn sat_is_the_identity_inside_and_the_sign_outside() {
-    for (y, expected) in [(0.0, 0.0), (0.5, 0.5), (-0.99, -0.99), (1.0, 1.0), (2.5, 1.0), (-7.0, -1.0)] {
+    for (y, expected) in
+        [(0.0, 0.0), (0.5, 0.5), (-0.99, -0.99), (1.0, 1.0), (2.5, 1.0), (-7.0, -1.0)]
+    {
         assert_eq!(sat(y), expected, "sat({y})");
     }
 }
@@ -64,7 +69,8 @@ fn the_estimate_is_frozen_inside_the_boundary_layer() {
 
 #[test]
 fn at_the_desired_height_the_force_is_the_estimated_weight_along_the_normal() {
-    let mut smc = HeightSmc::new(SmcParams { initial_mass: 200.0, ..SmcParams::default() }).unwrap();
+    let mut smc =
+        HeightSmc::new(SmcParams { initial_mass: 200.0, ..SmcParams::default() }).unwrap();
     let slope: f64 = 0.2;
     let step = smc.update(&tracking(0.687, 0.0), slope, G, 0.001);
     assert!((step.force - 200.0 * G * slope.cos()).abs() < 1e-9);
@@ -88,7 +94,14 @@ fn the_estimate_stays_in_its_range() {
         smc.update(&tracking(1.5, 0.1), 0.0, G, 0.02);
     }
     assert_eq!(smc.mass(), 100.0);
-    assert!(HeightSmc::new(SmcParams { initial_mass: 50.0, mass_range: [100.0, 300.0], ..SmcParams::default() }).is_err());
+    assert!(
+        HeightSmc::new(SmcParams {
+            initial_mass: 50.0,
+            mass_range: [100.0, 300.0],
+            ..SmcParams::default()
+        })
+        .is_err()
+    );
 }
 
 /// The sliding-mode controller alone on eq. 35's plant, a point mass of 270 kg (torso, legs
@@ -112,7 +125,11 @@ fn on_a_point_mass_the_height_and_the_mass_converge() {
             worst_late_error = worst_late_error.max((z - 0.687).abs());
         }
     }
-    println!("point mass: m_e = {:.2} kg, worst height error after 5 s = {:.2e} m", smc.mass(), worst_late_error);
+    println!(
+        "point mass: m_e = {:.2} kg, worst height error after 5 s = {:.2e} m",
+        smc.mass(),
+        worst_late_error
+    );
     assert!((smc.mass() - mass).abs() < 30.0 / G + 1.0, "m_e = {}", smc.mass());
     assert!(worst_late_error < 1e-3, "{worst_late_error}");
 }
@@ -129,7 +146,12 @@ fn the_trot_alternates_diagonal_pairs() {
     let phases = *gait.update(1.1, true);
     assert!(matches!(phases[3], LegPhase::Swing { progress } if (progress - 0.4).abs() < 1e-12));
     let phases = *gait.update(1.3, true);
-    assert!(phases[0].is_stance() && phases[3].is_stance() && !phases[1].is_stance() && !phases[2].is_stance());
+    assert!(
+        phases[0].is_stance()
+            && phases[3].is_stance()
+            && !phases[1].is_stance()
+            && !phases[2].is_stance()
+    );
     assert!(matches!(phases[0], LegPhase::Stance { progress } if (progress - 0.2).abs() < 1e-12));
 }
 
@@ -167,10 +189,14 @@ fn the_swing_profile_starts_and_ends_at_rest() {
     // Derivatives against finite differences.
     let h = 1e-6;
     for t in [0.1, 0.3, 0.5, 0.77, 0.9] {
-        assert!(((smoothstep(t + h).0 - smoothstep(t - h).0) / (2.0 * h) - smoothstep(t).1).abs() < 1e-6);
+        assert!(
+            ((smoothstep(t + h).0 - smoothstep(t - h).0) / (2.0 * h) - smoothstep(t).1).abs()
+                < 1e-6
+        );
         assert!(((lift(t + h).0 - lift(t - h).0) / (2.0 * h) - lift(t).1).abs() < 1e-6);
     }
-    let (start, end, up) = (Vector3::new(0.4, 0.26, 0.03), Vector3::new(0.6, 0.26, 0.03), Vector3::z());
+    let (start, end, up) =
+        (Vector3::new(0.4, 0.26, 0.03), Vector3::new(0.6, 0.26, 0.03), Vector3::z());
     let mid = swing_target(&start, &end, &up, 0.08, 0.5, 0.25, 1.0);
     assert!((mid.position - Vector3::new(0.5, 0.26, 0.11)).norm() < 1e-12);
     assert!((mid.velocity.x - 1.875 * 0.2 / 0.25).abs() < 1e-12, "peak speed {}", mid.velocity.x);
@@ -193,8 +219,12 @@ fn the_swing_target_s_velocity_and_acceleration_are_its_derivatives() {
     let at = |progress: f64| swing_target(&start, &end, &up, 0.08, progress, duration, travel);
     let dt = 1e-6;
     for progress in [0.1, 0.4, 0.6, 0.74, 0.8, 0.95] {
-        let (before, now, after) = (at(progress - dt / duration), at(progress), at(progress + dt / duration));
-        assert!(((after.position - before.position) / (2.0 * dt) - now.velocity).norm() < 1e-5, "velocity at {progress}");
+        let (before, now, after) =
+            (at(progress - dt / duration), at(progress), at(progress + dt / duration));
+        assert!(
+            ((after.position - before.position) / (2.0 * dt) - now.velocity).norm() < 1e-5,
+            "velocity at {progress}"
+        );
         let acceleration = (after.velocity - before.velocity) / (2.0 * dt);
         assert!((acceleration - now.acceleration).norm() < 1e-3, "acceleration at {progress}");
     }
@@ -204,7 +234,10 @@ fn the_swing_target_s_velocity_and_acceleration_are_its_derivatives() {
     assert!((along(done.position - start) - along(end - start)).norm() < 1e-12);
     for progress in [0.8, 0.9, 0.99] {
         let late = at(progress);
-        assert!((along(late.position - end)).norm() < 1e-12 && along(late.velocity).norm() < 1e-12, "{progress}: {late:?}");
+        assert!(
+            (along(late.position - end)).norm() < 1e-12 && along(late.velocity).norm() < 1e-12,
+            "{progress}: {late:?}"
+        );
         assert!(late.velocity.dot(&up) < 0.0, "descending at {progress}");
     }
     assert!((at(1.0).position - end).norm() < 1e-12 && at(1.0).velocity.norm() < 1e-12);
@@ -220,10 +253,13 @@ fn the_inertial_feed_forward_is_the_leg_inertia_times_the_joint_accelerations_as
     let qdd = inertia.try_inverse().unwrap() * tau;
     assert!((jacobian * qdd + drift - wanted).norm() < 1e-9, "{}", jacobian * qdd + drift);
     // Damped, they are smaller, and bounded for a singular leg.
-    let damped = inertia.try_inverse().unwrap() * inertial_torques(&jacobian, &inertia, &drift, &wanted, 0.02);
+    let damped = inertia.try_inverse().unwrap()
+        * inertial_torques(&jacobian, &inertia, &drift, &wanted, 0.02);
     assert!(damped.norm() < qdd.norm());
     let straight = Matrix3::new(0.0, -0.6, -0.3, 0.6, 0.0, 0.0, 0.0, 0.0, 0.0);
-    assert!(inertial_torques(&straight, &inertia, &drift, &wanted, 0.02).iter().all(|x| x.is_finite()));
+    assert!(
+        inertial_torques(&straight, &inertia, &drift, &wanted, 0.02).iter().all(|x| x.is_finite())
+    );
 }
 
 #[test]
@@ -238,7 +274,11 @@ fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
         stance_duration: 0.25,
     };
     assert_eq!(foothold(&still, &params), hip);
-    let moving = FootholdInputs { velocity: Vector3::new(0.6, 0.0, 0.0), desired_velocity: Vector3::new(0.8, 0.0, 0.0), ..still };
+    let moving = FootholdInputs {
+        velocity: Vector3::new(0.6, 0.0, 0.0),
+        desired_velocity: Vector3::new(0.8, 0.0, 0.0),
+        ..still
+    };
     // 0.6 * 0.1 carried + 0.8 * 0.125 half stride + 0.05 * (0.6 - 0.8) error.
     let expected = hip + Vector3::new(0.06 + 0.1 - 0.01, 0.0, 0.0);
     assert!((foothold(&moving, &params) - expected).norm() < 1e-12);
@@ -248,10 +288,19 @@ fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
         time_to_touchdown: 0.0,
         ..still
     };
-    assert!(((foothold(&fast, &params) - hip).norm() - params.max_step).abs() < 1e-12, "the step is limited");
+    assert!(
+        ((foothold(&fast, &params) - hip).norm() - params.max_step).abs() < 1e-12,
+        "the step is limited"
+    );
 }
 
-fn level_frame(roll: f64, pitch: f64, velocity: Vector3<f64>, omega: Vector3<f64>, height: f64) -> TorsoFrame {
+fn level_frame(
+    roll: f64,
+    pitch: f64,
+    velocity: Vector3<f64>,
+    omega: Vector3<f64>,
+    height: f64,
+) -> TorsoFrame {
     let r = Rotation3::from_euler_angles(roll, pitch, 0.3).into_inner();
     TorsoFrame::new(&r, &Vector3::new(0.0, 0.0, height), &velocity, &omega, &Terrain::default())
 }
@@ -260,15 +309,20 @@ fn level_frame(roll: f64, pitch: f64, velocity: Vector3<f64>, omega: Vector3<f64
 fn the_task_space_pd_pushes_back_on_every_error() {
     let gains = TorsoGains::default();
     // Speeds small enough that the acceleration asked stays under `max_acceleration`.
-    let command = Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..Command::default() };
+    let command =
+        Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..Command::default() };
     let frame = level_frame(0.05, -0.04, Vector3::zeros(), Vector3::zeros(), 0.687);
     assert!((frame.roll - 0.05).abs() < 1e-12 && (frame.pitch + 0.04).abs() < 1e-12);
     let acc = task_space_acceleration(&gains, &frame, &command);
     let local_ang = frame.axes.transpose() * acc.angular;
     let local_lin = frame.axes.transpose() * acc.linear;
-    assert!((local_ang.x + 1500.0 * 0.05).abs() < 1e-9 && (local_ang.y - 600.0 * 0.04).abs() < 1e-9);
+    assert!(
+        (local_ang.x + 1500.0 * 0.05).abs() < 1e-9 && (local_ang.y - 600.0 * 0.04).abs() < 1e-9
+    );
     assert!((local_ang.z - 10.0 * 0.1).abs() < 1e-9, "eq. 13's first y row is the yaw-rate loop");
-    assert!((local_lin - Vector3::new(gains.forward * 0.1, gains.lateral * -0.05, 0.0)).norm() < 1e-9);
+    assert!(
+        (local_lin - Vector3::new(gains.forward * 0.1, gains.lateral * -0.05, 0.0)).norm() < 1e-9
+    );
     // A large speed error asks at most `max_acceleration` along the ground, in its direction.
     let fast = Command { forward_speed: 0.8, lateral_speed: -0.2, ..Command::default() };
     let local = frame.axes.transpose() * task_space_acceleration(&gains, &frame, &fast).linear;
@@ -289,8 +343,14 @@ fn on_a_slope_the_frame_follows_the_ground() {
         &Vector3::zeros(),
         &terrain,
     );
-    assert!(frame.roll.abs() < 1e-12 && frame.pitch.abs() < 1e-12, "parallel to the slope is level");
-    assert!((frame.velocity - Vector3::new(1.0, 0.0, 0.0)).norm() < 1e-12, "moving up the slope at 1 m/s");
+    assert!(
+        frame.roll.abs() < 1e-12 && frame.pitch.abs() < 1e-12,
+        "parallel to the slope is level"
+    );
+    assert!(
+        (frame.velocity - Vector3::new(1.0, 0.0, 0.0)).norm() < 1e-12,
+        "moving up the slope at 1 m/s"
+    );
     assert!((frame.height - 0.7 * slope.cos()).abs() < 1e-12);
     let ahead = frame.above_ground(&Vector3::new(3.0, 0.0, 0.0), 0.0);
     assert!((ahead.z - (0.5 + slope.tan())).abs() < 1e-12, "the ground rises ahead");
@@ -302,17 +362,34 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
     let frame = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.687);
     let gravity = Vector3::new(0.0, 0.0, -G);
     let w = vmc::virtual_wrench(&params, &frame, &Command::default(), &gravity);
-    assert!((w.linear - Vector3::new(0.0, 0.0, 210.0 * G)).norm() < 1e-9 && w.angular.norm() < 1e-9);
+    assert!(
+        (w.linear - Vector3::new(0.0, 0.0, 210.0 * G)).norm() < 1e-9 && w.angular.norm() < 1e-9
+    );
     let sagging = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.657);
     let w_sag = vmc::virtual_wrench(&params, &sagging, &Command::default(), &gravity);
     assert!((w_sag.linear.z - 210.0 * G - 20000.0 * 0.03).abs() < 1e-6, "the spring adds k dz");
 
-    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)].map(|(x, y)| Vector3::new(x, y, -0.687));
-    let problem =
-        ContactProblem { wrench: w, com: Vector3::zeros(), feet, stance: [true, false, false, true], frame: Matrix3::identity() };
+    let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
+        .map(|(x, y)| Vector3::new(x, y, -0.687));
+    let problem = ContactProblem {
+        wrench: w,
+        com: Vector3::zeros(),
+        feet,
+        stance: [true, false, false, true],
+        frame: Matrix3::identity(),
+    };
     let forces = vmc::distribute(&problem, &QpSettings::default());
     assert!(forces[1] == Vector3::zeros() && forces[2] == Vector3::zeros());
-    assert!((forces[0].z + forces[3].z - 210.0 * G).abs() < 0.5 && (forces[0].z - forces[3].z).abs() < 0.5);
-    let pull = ContactProblem { wrench: Force::new(Vector3::new(0.0, 0.0, -500.0), Vector3::zeros()), ..problem };
-    assert!(vmc::distribute(&pull, &QpSettings::default()).iter().all(|f| *f == Vector3::zeros()), "the ground cannot pull");
+    assert!(
+        (forces[0].z + forces[3].z - 210.0 * G).abs() < 0.5
+            && (forces[0].z - forces[3].z).abs() < 0.5
+    );
+    let pull = ContactProblem {
+        wrench: Force::new(Vector3::new(0.0, 0.0, -500.0), Vector3::zeros()),
+        ..problem
+    };
+    assert!(
+        vmc::distribute(&pull, &QpSettings::default()).iter().all(|f| *f == Vector3::zeros()),
+        "the ground cannot pull"
+    );
 }

@@ -44,7 +44,12 @@ struct Figures {
 }
 
 /// Runs the loop to `until`, measuring. `before_tick` may change the loop before each tick.
-fn run(l: &mut ClosedLoop, until: f64, figures: &mut Figures, mut before_tick: impl FnMut(&mut ClosedLoop)) -> Result<(), Stop> {
+fn run(
+    l: &mut ClosedLoop,
+    until: f64,
+    figures: &mut Figures,
+    mut before_tick: impl FnMut(&mut ClosedLoop),
+) -> Result<(), Stop> {
     let swing = {
         let g = &l.controller.params().gait;
         (1.0 - g.duty) * g.period
@@ -64,8 +69,12 @@ fn run(l: &mut ClosedLoop, until: f64, figures: &mut Figures, mut before_tick: i
             if now[leg] && !down[leg] && t > TROT + 0.5 {
                 figures.touchdowns += 1;
                 match d.phases[leg] {
-                    LegPhase::Swing { progress } => figures.early = figures.early.max((1.0 - progress) * swing),
-                    LegPhase::Stance { progress } => figures.late = figures.late.max(progress * stance),
+                    LegPhase::Swing { progress } => {
+                        figures.early = figures.early.max((1.0 - progress) * swing)
+                    }
+                    LegPhase::Stance { progress } => {
+                        figures.late = figures.late.max(progress * stance)
+                    }
                 }
             }
         }
@@ -89,14 +98,21 @@ fn run(l: &mut ClosedLoop, until: f64, figures: &mut Figures, mut before_tick: i
 /// Which feet touch the ground (the plant's truth, not the sensor's).
 fn feet_down(l: &ClosedLoop) -> [bool; 4] {
     let mut out = [false; 4];
-    for (slot, r) in out.iter_mut().zip(l.plant.ground_contacts().iter().filter(|r| r.kind == PointKind::Sphere)) {
+    for (slot, r) in
+        out.iter_mut().zip(l.plant.ground_contacts().iter().filter(|r| r.kind == PointKind::Sphere))
+    {
         *slot = r.in_contact;
     }
     out
 }
 
 /// Stands for `TROT` seconds, then trots at (forward, lateral) until `until`.
-fn stand_then_trot(l: &mut ClosedLoop, forward: f64, lateral: f64, until: f64) -> Result<Figures, Stop> {
+fn stand_then_trot(
+    l: &mut ClosedLoop,
+    forward: f64,
+    lateral: f64,
+    until: f64,
+) -> Result<Figures, Stop> {
     let mut f = Figures::default();
     run(l, TROT, &mut f, |_| {})?;
     l.command = trot(forward, lateral);
@@ -144,7 +160,8 @@ fn survived(what: &str, result: Result<Figures, Stop>) -> Figures {
 fn weaker_vehicle(scale: f64) -> spatial::Model {
     let mut text = sim::VEHICLE_URDF.to_string();
     for limit in [250.0, 300.0, 500.0] {
-        text = text.replace(&format!("effort=\"{limit}\""), &format!("effort=\"{}\"", limit * scale));
+        text =
+            text.replace(&format!("effort=\"{limit}\""), &format!("effort=\"{}\"", limit * scale));
     }
     assert_ne!(text, sim::VEHICLE_URDF);
     spatial::urdf::from_str(&text, spatial::urdf::Root::FreeFlyer).unwrap()
@@ -175,7 +192,9 @@ fn sensor_noise_on_the_base_twist_and_the_encoders() {
                 "joint_position": {jq}, "joint_velocity": {jv}}}}}}}"#
         ));
         let mut l = ClosedLoop::new(&s);
-        let what = format!("noise {lin} m/s, {ang} rad/s on the base twist, {jq} rad, {jv} rad/s on the joints");
+        let what = format!(
+            "noise {lin} m/s, {ang} rad/s on the base twist, {jq} rad, {jv} rad/s on the joints"
+        );
         let f = survived(&what, stand_then_trot(&mut l, 0.5, 0.0, 11.0));
         assert!(f.height_error < 0.01 * scale && f.tilt < 0.06, "{what}: {f:?}");
     }
@@ -226,7 +245,8 @@ fn torque_saturation_at_reduced_effort_limits() {
         run(&mut l, 7.0, &mut f, |_| {})?;
         Ok(f)
     })();
-    let f = survived("effort limits x 0.8, 60 kg, 1 m/s then -0.5 m/s and 0.3 m/s sideways", result);
+    let f =
+        survived("effort limits x 0.8, 60 kg, 1 m/s then -0.5 m/s and 0.3 m/s sideways", result);
     assert!(f.saturated_controller > 100, "the manoeuvre should saturate: {f:?}");
     assert_eq!(f.saturated_plant, 0, "the controller clamps first");
     assert!(f.height_error < 0.06 && f.tilt < 0.15, "{f:?}");

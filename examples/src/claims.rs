@@ -79,7 +79,10 @@ pub struct Claim {
 impl Claim {
     /// The claim as one Markdown line.
     pub fn line(&self) -> String {
-        format!("- {} ({}): **{}**. Measured: {}.", self.statement, self.figure, self.verdict, self.measured)
+        format!(
+            "- {} ({}): **{}**. Measured: {}.",
+            self.statement, self.figure, self.verdict, self.measured
+        )
     }
 }
 
@@ -91,11 +94,15 @@ fn not_measurable(figure: &'static str, statement: &str, why: String) -> Claim {
 fn unusable(r: &RunResult, to: f64) -> Option<String> {
     let end = r.trace.last().map_or(0.0, |s| s.t);
     match &r.ending {
-        Ending::Fell { time, reason } if *time < to => Some(format!("{} fell at t = {time:.2} s ({reason})", r.spec.controller.label())),
+        Ending::Fell { time, reason } if *time < to => {
+            Some(format!("{} fell at t = {time:.2} s ({reason})", r.spec.controller.label()))
+        }
         Ending::Diverged { time, reason } if *time < to => {
             Some(format!("{} diverged at t = {time:.2} s ({reason})", r.spec.controller.label()))
         }
-        _ if end < to.min(r.spec.duration) - 1e-9 => Some(format!("{} stopped at t = {end:.2} s", r.spec.controller.label())),
+        _ if end < to.min(r.spec.duration) - 1e-9 => {
+            Some(format!("{} stopped at t = {end:.2} s", r.spec.controller.label()))
+        }
         _ => None,
     }
 }
@@ -134,7 +141,12 @@ pub fn height_under_load(cd: &RunResult, vmc: &RunResult) -> Claim {
         1e3 * SAG_MIN,
         1e3 * HOLD_MAX
     );
-    Claim { figure: "fig. 10a", statement: statement.into(), measured, verdict: verdict(&[s_vmc >= SAG_MIN, s_cd.abs() <= HOLD_MAX]) }
+    Claim {
+        figure: "fig. 10a",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[s_vmc >= SAG_MIN, s_cd.abs() <= HOLD_MAX]),
+    }
 }
 
 /// Section 6.3, figure 10(b): the estimate follows the true weight.
@@ -156,8 +168,10 @@ pub fn estimate_follows(cd: &RunResult) -> Claim {
     let mut parts = Vec::new();
     let mut text = Vec::new();
     for (from, to, name) in windows {
-        let (Some(est), Some(truth)) = (mean_over(&cd.trace, from, to, |s| s.mass_est), mean_over(&cd.trace, from, to, |s| s.mass_true))
-        else {
+        let (Some(est), Some(truth)) = (
+            mean_over(&cd.trace, from, to, |s| s.mass_est),
+            mean_over(&cd.trace, from, to, |s| s.mass_true),
+        ) else {
             continue;
         };
         let off = est / truth - 1.0;
@@ -192,9 +206,10 @@ pub fn estimate_above_torso_and_load(cd: &RunResult) -> Claim {
         return not_measurable("fig. 10b", statement, why);
     }
     let torso = cd.torso_mass;
-    let (Some(loaded), Some(unloaded)) =
-        (mean_over(&cd.trace, t0 + 1.0, t1, |s| s.mass_est), mean_over(&cd.trace, TRANSIENT, t0, |s| s.mass_est))
-    else {
+    let (Some(loaded), Some(unloaded)) = (
+        mean_over(&cd.trace, t0 + 1.0, t1, |s| s.mass_est),
+        mean_over(&cd.trace, TRANSIENT, t0, |s| s.mass_est),
+    ) else {
         return not_measurable("fig. 10b", statement, "no samples in the windows".into());
     };
     let measured = format!(
@@ -203,7 +218,12 @@ pub fn estimate_above_torso_and_load(cd: &RunResult) -> Claim {
         torso + mass,
         cd.vehicle_mass
     );
-    Claim { figure: "fig. 10b", statement: statement.into(), measured, verdict: verdict(&[loaded > torso + mass, unloaded > torso]) }
+    Claim {
+        figure: "fig. 10b",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[loaded > torso + mass, unloaded > torso]),
+    }
 }
 
 fn run_errors(r: &RunResult) -> Option<Errors> {
@@ -256,7 +276,11 @@ pub fn slope_speeds(cd: &RunResult, vmc: &RunResult) -> Claim {
     }
     let (Some(a), Some(b)) = (slope_speed(cd), slope_speed(vmc)) else {
         let who = if slope_speed(cd).is_none() { "CD+SMC" } else { "VMC" };
-        return not_measurable("fig. 13b", statement, format!("{who} never got all four feet onto the slope"));
+        return not_measurable(
+            "fig. 13b",
+            statement,
+            format!("{who} never got all four feet onto the slope"),
+        );
     };
     let short = |(vx, des, ..): (f64, f64, f64, f64)| 1.0 - vx / des;
     let (s_cd, s_vmc) = (short(a), short(b));
@@ -280,19 +304,28 @@ pub fn slope_speeds(cd: &RunResult, vmc: &RunResult) -> Claim {
         figure: "fig. 13b",
         statement: statement.into(),
         measured,
-        verdict: verdict(&[(SLOW_RANGE[0]..=SLOW_RANGE[1]).contains(&s_vmc), s_cd.abs() <= NEAR_COMMAND]),
+        verdict: verdict(&[
+            (SLOW_RANGE[0]..=SLOW_RANGE[1]).contains(&s_vmc),
+            s_cd.abs() <= NEAR_COMMAND,
+        ]),
     }
 }
 
 /// Section 6.4, figure 13(a): on the slope VMC's height deviates, CD+SMC's stays near the
 /// target.
 pub fn slope_height(cd: &RunResult, vmc: &RunResult) -> Claim {
-    let statement = "on the slope VMC's height deviates from the desired one while CD+SMC's stays near it";
+    let statement =
+        "on the slope VMC's height deviates from the desired one while CD+SMC's stays near it";
     let window = |r: &RunResult| slope_speed(r).map(|(_, _, a, b)| (a, b));
     let (Some((a0, a1)), Some((b0, b1))) = (window(cd), window(vmc)) else {
-        return not_measurable("fig. 13a", statement, "a run never got all four feet onto the slope".into());
+        return not_measurable(
+            "fig. 13a",
+            statement,
+            "a run never got all four feet onto the slope".into(),
+        );
     };
-    let (Some(s_cd), Some(s_vmc)) = (sag(&cd.trace, a0, a1 + 1e-9), sag(&vmc.trace, b0, b1 + 1e-9)) else {
+    let (Some(s_cd), Some(s_vmc)) = (sag(&cd.trace, a0, a1 + 1e-9), sag(&vmc.trace, b0, b1 + 1e-9))
+    else {
         return not_measurable("fig. 13a", statement, "no samples on the slope".into());
     };
     let measured = format!(
@@ -303,7 +336,12 @@ pub fn slope_height(cd: &RunResult, vmc: &RunResult) -> Claim {
         1e3 * SAG_MIN,
         1e3 * HOLD_MAX
     );
-    Claim { figure: "fig. 13a", statement: statement.into(), measured, verdict: verdict(&[s_vmc.abs() >= SAG_MIN, s_cd.abs() <= HOLD_MAX]) }
+    Claim {
+        figure: "fig. 13a",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[s_vmc.abs() >= SAG_MIN, s_cd.abs() <= HOLD_MAX]),
+    }
 }
 
 /// Section 6.3, figure 11(a, b): the load-torso forces are greater with CD+SMC.
@@ -315,13 +353,20 @@ pub fn load_forces(cd: &RunResult, vmc: &RunResult) -> Claim {
     if let Some(why) = unusable(cd, t1).or_else(|| unusable(vmc, t1)) {
         return not_measurable("fig. 11a-b", statement, why);
     }
-    let mean = |r: &RunResult, axis: usize| mean_over(&r.trace, t0, t1, |s| s.load_f[axis].abs()).unwrap_or(f64::NAN);
+    let mean = |r: &RunResult, axis: usize| {
+        mean_over(&r.trace, t0, t1, |s| s.load_f[axis].abs()).unwrap_or(f64::NAN)
+    };
     let (fx, fy) = ((mean(cd, 0), mean(vmc, 0)), (mean(cd, 1), mean(vmc, 1)));
     let measured = format!(
         "mean |force| of the load on the torso from its landing to its lift-off, forward: CD+SMC {:.0} N, VMC {:.0} N; lateral: CD+SMC {:.0} N, VMC {:.0} N",
         fx.0, fx.1, fy.0, fy.1
     );
-    Claim { figure: "fig. 11a-b", statement: statement.into(), measured, verdict: verdict(&[fx.0 > fx.1, fy.0 > fy.1]) }
+    Claim {
+        figure: "fig. 11a-b",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[fx.0 > fx.1, fy.0 > fy.1]),
+    }
 }
 
 /// Section 6.4, figure 13(d): on the slope VMC's lateral speed error is greater.
@@ -333,20 +378,32 @@ pub fn slope_lateral(cd: &RunResult, vmc: &RunResult) -> Claim {
     let (Some(a), Some(b)) = (run_errors(cd), run_errors(vmc)) else {
         return not_measurable("fig. 13d", statement, "no samples after the first second".into());
     };
-    let measured =
-        format!("mean |lateral speed error| from {TRANSIENT:.0} s: VMC {:.3} m/s, CD+SMC {:.3} m/s", b.vy_mean_abs, a.vy_mean_abs);
-    Claim { figure: "fig. 13d", statement: statement.into(), measured, verdict: verdict(&[b.vy_mean_abs > a.vy_mean_abs]) }
+    let measured = format!(
+        "mean |lateral speed error| from {TRANSIENT:.0} s: VMC {:.3} m/s, CD+SMC {:.3} m/s",
+        b.vy_mean_abs, a.vy_mean_abs
+    );
+    Claim {
+        figure: "fig. 13d",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[b.vy_mean_abs > a.vy_mean_abs]),
+    }
 }
 
 /// Section 6.4, figure 13(e): on the slope the estimate follows the true weight.
 pub fn slope_estimate(cd: &RunResult) -> Claim {
     let statement = "on the slope the weight estimate follows the vehicle's weight";
     let Some((_, _, from, to)) = slope_speed(cd) else {
-        return not_measurable("fig. 13e", statement, "CD+SMC never got all four feet onto the slope".into());
+        return not_measurable(
+            "fig. 13e",
+            statement,
+            "CD+SMC never got all four feet onto the slope".into(),
+        );
     };
-    let (Some(est), Some(truth)) =
-        (mean_over(&cd.trace, from, to + 1e-9, |s| s.mass_est), mean_over(&cd.trace, from, to + 1e-9, |s| s.mass_true))
-    else {
+    let (Some(est), Some(truth)) = (
+        mean_over(&cd.trace, from, to + 1e-9, |s| s.mass_est),
+        mean_over(&cd.trace, from, to + 1e-9, |s| s.mass_true),
+    ) else {
         return not_measurable("fig. 13e", statement, "no samples on the slope".into());
     };
     let off = est / truth - 1.0;
@@ -355,14 +412,27 @@ pub fn slope_estimate(cd: &RunResult) -> Claim {
         100.0 * off,
         100.0 * FOLLOW_BAND
     );
-    Claim { figure: "fig. 13e", statement: statement.into(), measured, verdict: verdict(&[off.abs() <= FOLLOW_BAND]) }
+    Claim {
+        figure: "fig. 13e",
+        statement: statement.into(),
+        measured,
+        verdict: verdict(&[off.abs() <= FOLLOW_BAND]),
+    }
 }
 
 /// Section 6.1: the height error (RMS from 1 s) for each value of a swept parameter, and
 /// whether it falls as the value rises (`falls = true`) or rises (`falls = false`), as the
 /// paper says.
-pub fn sweep_trend(section: &'static str, symbol: &str, falls: bool, runs: &[(f64, &RunResult)]) -> Claim {
-    let statement = format!("as {symbol} increases, the height error {}", if falls { "decreases" } else { "increases" });
+pub fn sweep_trend(
+    section: &'static str,
+    symbol: &str,
+    falls: bool,
+    runs: &[(f64, &RunResult)],
+) -> Claim {
+    let statement = format!(
+        "as {symbol} increases, the height error {}",
+        if falls { "decreases" } else { "increases" }
+    );
     let mut values = Vec::new();
     for (v, r) in runs {
         if let Some(why) = unusable(r, r.spec.duration) {
@@ -370,14 +440,28 @@ pub fn sweep_trend(section: &'static str, symbol: &str, falls: bool, runs: &[(f6
         }
         match run_errors(r) {
             Some(e) => values.push((*v, e.height_rms)),
-            None => return not_measurable(section, &statement, format!("{symbol} = {v}: no samples after the first second")),
+            None => {
+                return not_measurable(
+                    section,
+                    &statement,
+                    format!("{symbol} = {v}: no samples after the first second"),
+                );
+            }
         }
     }
     let monotone = values.windows(2).all(|w| if falls { w[1].1 < w[0].1 } else { w[1].1 > w[0].1 });
-    let ends = values.len() >= 2 && if falls { values[values.len() - 1].1 < values[0].1 } else { values[values.len() - 1].1 > values[0].1 };
-    let list: Vec<String> = values.iter().map(|(v, e)| format!("{symbol} = {v}: {:.2} mm", 1e3 * e)).collect();
-    let measured =
-        format!("RMS height error from {TRANSIENT:.0} s, {}; counted as holding when it moves that way at every step", list.join(", "));
+    let ends = values.len() >= 2
+        && if falls {
+            values[values.len() - 1].1 < values[0].1
+        } else {
+            values[values.len() - 1].1 > values[0].1
+        };
+    let list: Vec<String> =
+        values.iter().map(|(v, e)| format!("{symbol} = {v}: {:.2} mm", 1e3 * e)).collect();
+    let measured = format!(
+        "RMS height error from {TRANSIENT:.0} s, {}; counted as holding when it moves that way at every step",
+        list.join(", ")
+    );
     let verdict = if monotone {
         Verdict::Holds
     } else if ends {
@@ -390,7 +474,10 @@ pub fn sweep_trend(section: &'static str, symbol: &str, falls: bool, runs: &[(f6
 
 /// Every claim of sections 6.3 and 6.4, from the flat pair and the slope pair.
 pub fn all(flat: (&RunResult, &RunResult), slope: (&RunResult, &RunResult)) -> Vec<Claim> {
-    debug_assert!(flat.0.spec.controller == ControllerKind::CentroidalSmc && flat.1.spec.controller == ControllerKind::Vmc);
+    debug_assert!(
+        flat.0.spec.controller == ControllerKind::CentroidalSmc
+            && flat.1.spec.controller == ControllerKind::Vmc
+    );
     vec![
         height_under_load(flat.0, flat.1),
         estimate_follows(flat.0),

@@ -3,7 +3,10 @@
 
 use std::path::Path;
 
-use crate::plot::{self, DESIRED, Figure, LegendAt, Panel, SWEEP, Series, colour, load_spans, moving_mean, points, running_mean};
+use crate::plot::{
+    self, DESIRED, Figure, LegendAt, Panel, SWEEP, Series, colour, load_spans, moving_mean, points,
+    running_mean,
+};
 use crate::run::{RunResult, Sample};
 use crate::spec::{SLOPE_START, TRANSIENT};
 
@@ -21,19 +24,34 @@ fn name(r: &RunResult) -> &'static str {
 }
 
 fn height_panel(title: &str, runs: &[&RunResult]) -> Panel {
-    let mut p = Panel::new(title, "torso height above ground (m)").min_span(0.03).shaded(load_spans(&runs[0].trace));
+    let mut p = Panel::new(title, "torso height above ground (m)")
+        .min_span(0.03)
+        .shaded(load_spans(&runs[0].trace));
     for r in runs {
-        p = p.with(Series::solid(name(r), colour(r.spec.controller), points(&r.trace, EVERY, |s| s.z)));
+        p = p.with(Series::solid(
+            name(r),
+            colour(r.spec.controller),
+            points(&r.trace, EVERY, |s| s.z),
+        ));
     }
-    p.with(Series::dashed("desired", DESIRED, points(&runs[0].trace, EVERY, |s| s.z_des))).legend(LegendAt::LowerRight)
+    p.with(Series::dashed("desired", DESIRED, points(&runs[0].trace, EVERY, |s| s.z_des)))
+        .legend(LegendAt::LowerRight)
 }
 
 fn mass_panel(title: &str, r: &RunResult, references: bool) -> Panel {
     let mut p = Panel::new(title, "mass (kg)")
         .min_span(40.0)
         .shaded(load_spans(&r.trace))
-        .with(Series::solid(format!("{} estimate", name(r)), colour(r.spec.controller), points(&r.trace, EVERY, |s| s.mass_est)))
-        .with(Series::dashed("true: vehicle + load on it", DESIRED, points(&r.trace, EVERY, |s| s.mass_true)));
+        .with(Series::solid(
+            format!("{} estimate", name(r)),
+            colour(r.spec.controller),
+            points(&r.trace, EVERY, |s| s.mass_est),
+        ))
+        .with(Series::dashed(
+            "true: vehicle + load on it",
+            DESIRED,
+            points(&r.trace, EVERY, |s| s.mass_true),
+        ));
     if references {
         let torso = r.torso_mass;
         let vehicle = r.vehicle_mass;
@@ -75,14 +93,19 @@ pub fn run_figures(r: &RunResult, dir: &Path) -> Result<(), PlotError> {
         name(r),
         match r.spec.ground {
             crate::spec::Ground::Flat => "flat ground".to_string(),
-            crate::spec::Ground::Slope(deg) => format!("a {deg} degree slope after a {SLOPE_START} m run-up"),
+            crate::spec::Ground::Slope(deg) =>
+                format!("a {deg} degree slope after a {SLOPE_START} m run-up"),
         },
         r.spec.vx,
         r.spec.vy
     );
     let e = crate::metrics::errors(&r.trace, TRANSIENT, f64::INFINITY);
     let height_title = match e {
-        Some(e) => format!("Height: RMS error {:.1} mm, largest {:.1} mm (from t = 1 s)", 1e3 * e.height_rms, 1e3 * e.height_max_abs),
+        Some(e) => format!(
+            "Height: RMS error {:.1} mm, largest {:.1} mm (from t = 1 s)",
+            1e3 * e.height_rms,
+            1e3 * e.height_max_abs
+        ),
         None => "Height".to_string(),
     };
     let marks = slope_marks(r);
@@ -137,8 +160,16 @@ pub fn run_figures(r: &RunResult, dir: &Path) -> Result<(), PlotError> {
     let errors = Panel::new(error_title, "mean |error| (m/s)")
         .min_span(0.02)
         .shaded(shade)
-        .with(Series::solid("forward", c, running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vx - s.vx_des).abs())))
-        .with(Series::dashed("lateral", c, running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vy - s.vy_des).abs())));
+        .with(Series::solid(
+            "forward",
+            c,
+            running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vx - s.vx_des).abs()),
+        ))
+        .with(Series::dashed(
+            "lateral",
+            c,
+            running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vy - s.vy_des).abs()),
+        ));
     Figure {
         title: format!("Speeds and their errors: {subtitle}"),
         panels: vec![forward, lateral, errors],
@@ -149,9 +180,18 @@ pub fn run_figures(r: &RunResult, dir: &Path) -> Result<(), PlotError> {
 }
 
 /// Figures 5-8: the height and estimated weight for each value of one parameter.
-pub fn sweep_figure(path: &Path, title: &str, symbol: &str, runs: &[(f64, &RunResult)]) -> Result<(), PlotError> {
-    let mut height = Panel::new("(a) Height of the vehicle", "torso height above ground (m)").min_span(0.02).legend(LegendAt::LowerRight);
-    let mut mass = Panel::new("(b) Estimated weight", "estimated mass (kg)").min_span(40.0).legend(LegendAt::LowerRight);
+pub fn sweep_figure(
+    path: &Path,
+    title: &str,
+    symbol: &str,
+    runs: &[(f64, &RunResult)],
+) -> Result<(), PlotError> {
+    let mut height = Panel::new("(a) Height of the vehicle", "torso height above ground (m)")
+        .min_span(0.02)
+        .legend(LegendAt::LowerRight);
+    let mut mass = Panel::new("(b) Estimated weight", "estimated mass (kg)")
+        .min_span(40.0)
+        .legend(LegendAt::LowerRight);
     for (k, (value, r)) in runs.iter().enumerate() {
         let c = SWEEP[k % SWEEP.len()];
         let label = format!("{symbol} = {}", trim(*value));
@@ -162,10 +202,16 @@ pub fn sweep_figure(path: &Path, title: &str, symbol: &str, runs: &[(f64, &RunRe
         mass = mass.with(line(points(&r.trace, EVERY, |s| s.mass_est)));
     }
     if let Some((_, r)) = runs.first() {
-        height = height.with(Series::dashed("desired", DESIRED, points(&r.trace, EVERY, |s| s.z_des)));
-        mass = mass.with(Series::dashed("true: whole vehicle", DESIRED, points(&r.trace, EVERY, |s| s.mass_true)));
+        height =
+            height.with(Series::dashed("desired", DESIRED, points(&r.trace, EVERY, |s| s.z_des)));
+        mass = mass.with(Series::dashed(
+            "true: whole vehicle",
+            DESIRED,
+            points(&r.trace, EVERY, |s| s.mass_true),
+        ));
     }
-    Figure { title: title.into(), panels: vec![height, mass], columns: 1, panel_size: (1300, 470) }.save(path)
+    Figure { title: title.into(), panels: vec![height, mass], columns: 1, panel_size: (1300, 470) }
+        .save(path)
 }
 
 fn trim(x: f64) -> String {
@@ -177,11 +223,8 @@ fn trim(x: f64) -> String {
 pub fn fig10(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotError> {
     let height = height_panel("(a) Height of the vehicle", &[cd, vmc]);
     let vmc_mass = points(&vmc.trace, EVERY, |s| s.mass_est);
-    let mass = mass_panel("(b) Estimated weight of the adaptive sliding-mode controller", cd, true).with(Series::dotted(
-        "VMC's fixed nominal mass",
-        colour(vmc.spec.controller),
-        vmc_mass,
-    ));
+    let mass = mass_panel("(b) Estimated weight of the adaptive sliding-mode controller", cd, true)
+        .with(Series::dotted("VMC's fixed nominal mass", colour(vmc.spec.controller), vmc_mass));
     Figure {
         title: "Figure 10: trotting on flat ground with a 60 kg load (0.8 m/s forward, -0.2 m/s lateral)".into(),
         panels: vec![height, mass],
@@ -196,17 +239,25 @@ pub fn fig10(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotErr
 pub fn fig11(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotError> {
     let end = cd.trace.last().map_or(1.0, |s| s.t).max(vmc.trace.last().map_or(1.0, |s| s.t));
     let period = cd.spec.params().gait.period;
-    let (landing, lift) = cd.spec.loads_in_order().first().map_or((0.0, end), |l| (l.t0, l.t1.min(end)));
+    let (landing, lift) =
+        cd.spec.loads_in_order().first().map_or((0.0, end), |l| (l.t0, l.t1.min(end)));
     let mut panels = Vec::new();
-    let forces: [(&str, usize); 2] = [("(a) Load on the torso, forward force", 0), ("(b) Load on the torso, lateral force", 1)];
+    let forces: [(&str, usize); 2] =
+        [("(a) Load on the torso, forward force", 0), ("(b) Load on the torso, lateral force", 1)];
     for (title, axis) in forces {
-        let mut p = Panel::new(format!("{title}: mean |F| over the last {period} s"), "mean |force| (N)")
-            .shaded(load_spans(&cd.trace))
-            .min_span(20.0);
+        let mut p =
+            Panel::new(format!("{title}: mean |F| over the last {period} s"), "mean |force| (N)")
+                .shaded(load_spans(&cd.trace))
+                .min_span(20.0);
         for r in [cd, vmc] {
-            let mean = crate::metrics::mean_over(&r.trace, landing, lift, |s| s.load_f[axis].abs()).unwrap_or(0.0);
+            let mean = crate::metrics::mean_over(&r.trace, landing, lift, |s| s.load_f[axis].abs())
+                .unwrap_or(0.0);
             let label = format!("{} (mean {mean:.0} N with the load on)", name(r));
-            p = p.with(Series::solid(label, colour(r.spec.controller), moving_mean(&r.trace, period, EVERY, |s| s.load_f[axis].abs())));
+            p = p.with(Series::solid(
+                label,
+                colour(r.spec.controller),
+                moving_mean(&r.trace, period, EVERY, |s| s.load_f[axis].abs()),
+            ));
         }
         panels.push(p.x_range(0.0, end));
     }
@@ -215,11 +266,16 @@ pub fn fig11(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotErr
         ("(d) Lateral speed: mean |error| since t = 1 s", |s| (s.vy - s.vy_des).abs()),
     ];
     for (title, f) in speeds {
-        let mut p = Panel::new(title, "mean |error| (m/s)").shaded(load_spans(&cd.trace)).min_span(0.02);
+        let mut p =
+            Panel::new(title, "mean |error| (m/s)").shaded(load_spans(&cd.trace)).min_span(0.02);
         for r in [cd, vmc] {
             let line = running_mean(&r.trace, TRANSIENT, EVERY, f);
             let last = line.last().map_or(0.0, |p| p.1);
-            p = p.with(Series::solid(format!("{} ({last:.3} m/s over the run)", name(r)), colour(r.spec.controller), line));
+            p = p.with(Series::solid(
+                format!("{} ({last:.3} m/s over the run)", name(r)),
+                colour(r.spec.controller),
+                line,
+            ));
         }
         panels.push(p.x_range(0.0, end));
     }
@@ -234,31 +290,55 @@ pub fn fig11(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotErr
 
 /// Figure 13: climbing the slope with a 30 kg load.
 pub fn fig13(path: &Path, cd: &RunResult, vmc: &RunResult, degrees: f64) -> Result<(), PlotError> {
-    let on_slope = |r: &RunResult| r.trace.iter().find(|s| s.x >= SLOPE_START + crate::claims::ON_SLOPE).map(|s| s.t);
+    let on_slope = |r: &RunResult| {
+        r.trace.iter().find(|s| s.x >= SLOPE_START + crate::claims::ON_SLOPE).map(|s| s.t)
+    };
     let mark = |mut p: Panel| {
         for r in [cd, vmc] {
             if let Some(t) = on_slope(r) {
-                p = p.marker(t, format!("{}: all four feet on the slope", name(r)), colour(r.spec.controller));
+                p = p.marker(
+                    t,
+                    format!("{}: all four feet on the slope", name(r)),
+                    colour(r.spec.controller),
+                );
             }
         }
         p
     };
-    let height = mark(height_panel("(a) Height of the vehicle (along the slope's normal)", &[cd, vmc]));
-    let mut forward = Panel::new("(b) Forward speed (along the ground)", "speed (m/s)").min_span(0.2).shaded(load_spans(&cd.trace));
-    let mut lateral = Panel::new("(c) Lateral speed", "speed (m/s)").min_span(0.2).shaded(load_spans(&cd.trace));
+    let height =
+        mark(height_panel("(a) Height of the vehicle (along the slope's normal)", &[cd, vmc]));
+    let mut forward = Panel::new("(b) Forward speed (along the ground)", "speed (m/s)")
+        .min_span(0.2)
+        .shaded(load_spans(&cd.trace));
+    let mut lateral =
+        Panel::new("(c) Lateral speed", "speed (m/s)").min_span(0.2).shaded(load_spans(&cd.trace));
     let mut lateral_err =
-        Panel::new("(d) Lateral speed: mean |error| since t = 1 s", "mean |error| (m/s)").min_span(0.02).shaded(load_spans(&cd.trace));
+        Panel::new("(d) Lateral speed: mean |error| since t = 1 s", "mean |error| (m/s)")
+            .min_span(0.02)
+            .shaded(load_spans(&cd.trace));
     for r in [cd, vmc] {
         let c = colour(r.spec.controller);
         forward = forward.with(Series::solid(name(r), c, points(&r.trace, EVERY, |s| s.vx)));
         lateral = lateral.with(Series::solid(name(r), c, points(&r.trace, EVERY, |s| s.vy)));
-        lateral_err = lateral_err.with(Series::solid(name(r), c, running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vy - s.vy_des).abs())));
+        lateral_err = lateral_err.with(Series::solid(
+            name(r),
+            c,
+            running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vy - s.vy_des).abs()),
+        ));
     }
-    forward = mark(forward.with(Series::dashed("commanded", DESIRED, points(&cd.trace, EVERY, |s| s.vx_des))).legend(LegendAt::LowerLeft));
-    lateral = lateral.with(Series::dashed("commanded", DESIRED, points(&cd.trace, EVERY, |s| s.vy_des))).legend(LegendAt::LowerRight);
+    forward = mark(
+        forward
+            .with(Series::dashed("commanded", DESIRED, points(&cd.trace, EVERY, |s| s.vx_des)))
+            .legend(LegendAt::LowerLeft),
+    );
+    lateral = lateral
+        .with(Series::dashed("commanded", DESIRED, points(&cd.trace, EVERY, |s| s.vy_des)))
+        .legend(LegendAt::LowerRight);
     let mass = mark(mass_panel("(e) Estimated weight", cd, true));
     let mut forward_err =
-        Panel::new("(f) Forward speed: mean |error| since t = 1 s", "mean |error| (m/s)").min_span(0.02).shaded(load_spans(&cd.trace));
+        Panel::new("(f) Forward speed: mean |error| since t = 1 s", "mean |error| (m/s)")
+            .min_span(0.02)
+            .shaded(load_spans(&cd.trace));
     for r in [cd, vmc] {
         let line = running_mean(&r.trace, TRANSIENT, EVERY, |s| (s.vx - s.vx_des).abs());
         forward_err = forward_err.with(Series::solid(name(r), colour(r.spec.controller), line));

@@ -4,9 +4,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use controller::ControllerKind;
 use trot::metrics::Summary;
 use trot::run::Ending;
-use controller::ControllerKind;
 use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides};
 
 /// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
@@ -154,7 +154,12 @@ impl RunArgs {
             height: self.height,
             loads,
             pushes: self.pushes.clone(),
-            smc: SmcOverrides { lambda: self.lambda, eta: self.eta, d: self.d, gamma1: self.gamma1 },
+            smc: SmcOverrides {
+                lambda: self.lambda,
+                eta: self.eta,
+                d: self.d,
+                gamma1: self.gamma1,
+            },
             duration: self.duration,
             seed: self.seed,
             noise: self.noise,
@@ -178,9 +183,11 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
     .map_err(|e| (format!("error: {e}"), 2))?;
     bar.finish_and_clear();
     let summary = Summary::of(&result);
-    trot::output::write_run(&args.out, &result.trace, &summary, args.trace_every as usize).map_err(|e| (format!("error: {e}"), 1))?;
+    trot::output::write_run(&args.out, &result.trace, &summary, args.trace_every as usize)
+        .map_err(|e| (format!("error: {e}"), 1))?;
     if !args.no_plots && result.trace.len() > 1 {
-        trot::figures::run_figures(&result, &args.out).map_err(|e| (format!("error: the plots: {e}"), 1))?;
+        trot::figures::run_figures(&result, &args.out)
+            .map_err(|e| (format!("error: the plots: {e}"), 1))?;
     }
     let code = match &result.ending {
         Ending::Completed => ExitCode::SUCCESS,
@@ -189,7 +196,9 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
             ExitCode::SUCCESS
         }
         Ending::Diverged { time, reason } => {
-            eprintln!("error: the run diverged at t = {time:.3} s: {reason}; wrote what it had up to then");
+            eprintln!(
+                "error: the run diverged at t = {time:.3} s: {reason}; wrote what it had up to then"
+            );
             ExitCode::from(3)
         }
     };
@@ -212,8 +221,12 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
 }
 
 fn paper_command(args: &PaperArgs) -> Result<ExitCode, (String, u8)> {
-    let threads = args.threads.map_or_else(|| std::thread::available_parallelism().map_or(1, usize::from), |t| t as usize);
-    let outcome = trot::paper::paper(&args.out, threads, args.quiet).map_err(|e| (format!("error: {e}"), 1))?;
+    let threads = args.threads.map_or_else(
+        || std::thread::available_parallelism().map_or(1, usize::from),
+        |t| t as usize,
+    );
+    let outcome = trot::paper::paper(&args.out, threads, args.quiet)
+        .map_err(|e| (format!("error: {e}"), 1))?;
     for c in &outcome.claims {
         eprintln!("{}", c.line());
     }
@@ -232,7 +245,9 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Some(Command::Run(args)) => run_command(args),
         Some(Command::Paper(args)) => paper_command(args),
-        None => paper_command(&PaperArgs { out: PathBuf::from("out"), threads: None, quiet: false }),
+        None => {
+            paper_command(&PaperArgs { out: PathBuf::from("out"), threads: None, quiet: false })
+        }
     };
     match result {
         Ok(code) => code,

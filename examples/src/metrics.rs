@@ -11,7 +11,10 @@ pub const SETTLE_BAND: f64 = 0.10;
 
 /// Mean of `f` over the samples with `from <= t < to` (None if there are none).
 pub fn mean_over(trace: &[Sample], from: f64, to: f64, f: impl Fn(&Sample) -> f64) -> Option<f64> {
-    let (sum, n) = trace.iter().filter(|s| s.t >= from && s.t < to).fold((0.0, 0usize), |(sum, n), s| (sum + f(s), n + 1));
+    let (sum, n) = trace
+        .iter()
+        .filter(|s| s.t >= from && s.t < to)
+        .fold((0.0, 0usize), |(sum, n), s| (sum + f(s), n + 1));
     (n > 0).then(|| sum / n as f64)
 }
 
@@ -32,7 +35,8 @@ pub fn settle_times(trace: &[Sample], changes: &[f64]) -> Vec<Option<f64>> {
         .enumerate()
         .map(|(k, &start)| {
             let stop = changes.get(k + 1).copied().unwrap_or(f64::INFINITY);
-            let window: Vec<&Sample> = trace.iter().filter(|s| s.t >= start && s.t < stop).collect();
+            let window: Vec<&Sample> =
+                trace.iter().filter(|s| s.t >= start && s.t < stop).collect();
             if window.is_empty() || start > end {
                 return None;
             }
@@ -163,8 +167,12 @@ impl Summary {
         let changes = r.spec.load_changes();
         let (ending, reason) = match &r.ending {
             Ending::Completed => ("completed", None),
-            Ending::Fell { time, reason } => ("fell", Some(format!("at t = {time:.3} s: {reason}"))),
-            Ending::Diverged { time, reason } => ("diverged", Some(format!("at t = {time:.3} s: {reason}"))),
+            Ending::Fell { time, reason } => {
+                ("fell", Some(format!("at t = {time:.3} s: {reason}")))
+            }
+            Ending::Diverged { time, reason } => {
+                ("diverged", Some(format!("at t = {time:.3} s: {reason}")))
+            }
         };
         let p = r.spec.params();
         Summary {

@@ -35,7 +35,9 @@ pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
     }
     std::fs::create_dir_all(dir).map_err(|e| error(dir, e))?;
     let probe = dir.join(".trot-write-check");
-    std::fs::File::create(&probe).and_then(|mut f| f.write_all(b"ok")).map_err(|e| error(dir, e))?;
+    std::fs::File::create(&probe)
+        .and_then(|mut f| f.write_all(b"ok"))
+        .map_err(|e| error(dir, e))?;
     std::fs::remove_file(&probe).map_err(|e| error(dir, e))?;
     Ok(())
 }
@@ -108,7 +110,12 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
 }
 
 /// Writes trace.csv and summary.json into `dir`.
-pub fn write_run(dir: &Path, trace: &[Sample], summary: &Summary, every: usize) -> Result<(), OutputError> {
+pub fn write_run(
+    dir: &Path,
+    trace: &[Sample],
+    summary: &Summary,
+    every: usize,
+) -> Result<(), OutputError> {
     write(&dir.join("trace.csv"), &trace_csv(trace, every))?;
     write(&dir.join("summary.json"), &(summary_json(summary) + "\n"))
 }

@@ -35,8 +35,12 @@ pub const SWEEPS: [(&str, &str, &str, &[f64]); 4] = [
 
 /// What section 6.1 says of the height error as each parameter rises: its section, and
 /// whether the error falls (`true`) or rises.
-pub const SWEEP_TRENDS: [(&str, bool); 4] =
-    [("6.1.1, fig. 5a", true), ("6.1.2, fig. 6a", true), ("6.1.3, fig. 7a", false), ("6.1.4, fig. 8a", true)];
+pub const SWEEP_TRENDS: [(&str, bool); 4] = [
+    ("6.1.1, fig. 5a", true),
+    ("6.1.2, fig. 6a", true),
+    ("6.1.3, fig. 7a", false),
+    ("6.1.4, fig. 8a", true),
+];
 
 /// A sweep run: CD+SMC on flat ground without load, the forward speed rising to 0.8 m/s over
 /// 2 s, held to 7 s and brought back to 0 by 9 s, 10 s in all; the four parameters at
@@ -50,7 +54,12 @@ pub fn sweep_spec(values: [f64; 4]) -> RunSpec {
         vy: 0.0,
         profile: Profile::Trapezoid { up: 2.0, down: 7.0, end: 9.0 },
         loads: Vec::new(),
-        smc: SmcOverrides { lambda: Some(lambda), eta: Some(eta), d: Some(d), gamma1: Some(gamma1) },
+        smc: SmcOverrides {
+            lambda: Some(lambda),
+            eta: Some(eta),
+            d: Some(d),
+            gamma1: Some(gamma1),
+        },
         duration: 10.0,
         ..RunSpec::default()
     }
@@ -101,12 +110,17 @@ pub fn all_specs() -> Vec<RunSpec> {
 
 /// Runs `specs` on `threads` threads, longest first, advancing `bar` by simulated
 /// milliseconds. Results come back in the order of `specs`.
-pub fn run_parallel(specs: &[RunSpec], threads: usize, bar: &ProgressBar) -> Vec<Result<RunResult, SetupError>> {
+pub fn run_parallel(
+    specs: &[RunSpec],
+    threads: usize,
+    bar: &ProgressBar,
+) -> Vec<Result<RunResult, SetupError>> {
     let mut order: Vec<usize> = (0..specs.len()).collect();
     order.sort_by(|&a, &b| specs[b].duration.total_cmp(&specs[a].duration));
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<RunResult, SetupError>>>> = Mutex::new((0..specs.len()).map(|_| None).collect());
+    let results: Mutex<Vec<Option<Result<RunResult, SetupError>>>> =
+        Mutex::new((0..specs.len()).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.max(1) {
             scope.spawn(|| {
@@ -128,16 +142,23 @@ pub fn run_parallel(specs: &[RunSpec], threads: usize, bar: &ProgressBar) -> Vec
             });
         }
     });
-    results.into_inner().expect("no thread panicked").into_iter().map(|r| r.expect("every run ran")).collect()
+    results
+        .into_inner()
+        .expect("no thread panicked")
+        .into_iter()
+        .map(|r| r.expect("every run ran"))
+        .collect()
 }
 
 /// A progress bar on stderr over `total_ms` simulated milliseconds.
 pub fn progress_bar(total_ms: u64) -> ProgressBar {
     let bar = ProgressBar::new(total_ms);
     bar.set_style(
-        ProgressStyle::with_template("{spinner} {elapsed_precise} [{bar:30.cyan/blue}] {percent:>3}% eta {eta} {msg}")
-            .expect("a valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{spinner} {elapsed_precise} [{bar:30.cyan/blue}] {percent:>3}% eta {eta} {msg}",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
     );
     bar
 }
@@ -230,7 +251,11 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
             .filter(|(j, _)| *j != k)
             .map(|(_, (s, v))| format!("{s} = {v}"))
             .collect();
-        let title = format!("Figure {}: effect of {symbol} on the sliding-mode controller ({})", 5 + k, others.join(", "));
+        let title = format!(
+            "Figure {}: effect of {symbol} on the sliding-mode controller ({})",
+            5 + k,
+            others.join(", ")
+        );
         figures::sweep_figure(&dir.join(file), &title, symbol, &sweep).map_err(plot_err)?;
         let (section, falls) = SWEEP_TRENDS[k];
         sweep_claims.push(claims::sweep_trend(section, symbol, falls, &sweep));
@@ -239,7 +264,8 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
     let (slope_cd, slope_vmc) = (find("slope_cd-smc"), find("slope_vmc"));
     figures::fig10(&dir.join("fig10_flat.png"), flat_cd, flat_vmc).map_err(plot_err)?;
     figures::fig11(&dir.join("fig11_flat_speed.png"), flat_cd, flat_vmc).map_err(plot_err)?;
-    figures::fig13(&dir.join("fig13_slope.png"), slope_cd, slope_vmc, SLOPE_DEG).map_err(plot_err)?;
+    figures::fig13(&dir.join("fig13_slope.png"), slope_cd, slope_vmc, SLOPE_DEG)
+        .map_err(plot_err)?;
     let mut claims = claims::all((flat_cd, flat_vmc), (slope_cd, slope_vmc));
     claims.extend(sweep_claims);
     let total_s = start.elapsed().as_secs_f64();
@@ -253,7 +279,13 @@ fn opt(x: Option<f64>, scale: f64, decimals: usize) -> String {
 }
 
 /// report.md.
-pub fn report(runs: &[RunResult], claims: &[Claim], runs_s: f64, total_s: f64, threads: usize) -> String {
+pub fn report(
+    runs: &[RunResult],
+    claims: &[Claim],
+    runs_s: f64,
+    total_s: f64,
+    threads: usize,
+) -> String {
     let p = Params::default();
     let mut out = String::new();
     let simulated: f64 = runs.iter().map(|r| r.trace.last().map_or(0.0, |s| s.t)).sum();
@@ -275,16 +307,25 @@ pub fn report(runs: &[RunResult], claims: &[Claim], runs_s: f64, total_s: f64, t
         ("fig06_eta.png", "section 6.1.2: η = 100, 500, 1500, 5000"),
         ("fig07_d.png", "section 6.1.3: D = 0.3, 3, 30, 300"),
         ("fig08_gamma1.png", "section 6.1.4: γ₁ = 5, 50, 150, 500"),
-        ("fig10_flat.png", "section 6.3: height of both controllers and CD+SMC's weight estimate with the 60 kg load"),
+        (
+            "fig10_flat.png",
+            "section 6.3: height of both controllers and CD+SMC's weight estimate with the 60 kg load",
+        ),
         (
             "fig11_flat_speed.png",
             "section 6.3: load-torso forces (mean |F| over each gait period) and speed errors (running means of |error|)",
         ),
-        ("fig13_slope.png", "section 6.4: height, forward and lateral speed, lateral and forward errors and weight estimate on the slope"),
+        (
+            "fig13_slope.png",
+            "section 6.4: height, forward and lateral speed, lateral and forward errors and weight estimate on the slope",
+        ),
     ] {
         let _ = writeln!(out, "- [`{file}`]({file}): {what}");
     }
-    let _ = writeln!(out, "\nFigures 9 and 12 of the paper are snapshots of the animation; there is no counterpart here.\n");
+    let _ = writeln!(
+        out,
+        "\nFigures 9 and 12 of the paper are snapshots of the animation; there is no counterpart here.\n"
+    );
     let _ = writeln!(out, "## Metrics\n");
     let _ = writeln!(
         out,
@@ -301,14 +342,20 @@ pub fn report(runs: &[RunResult], claims: &[Claim], runs_s: f64, total_s: f64, t
     let _ = writeln!(out, "|---|---|---|---|---:|---:|---:|---:|---:|---|---:|---:|");
     for r in runs {
         let s = Summary::of(r);
-        let settle: Vec<String> = s.mass_est_settle_s.iter().map(|x| x.map_or("never".into(), |x| format!("{x:.2}"))).collect();
+        let settle: Vec<String> = s
+            .mass_est_settle_s
+            .iter()
+            .map(|x| x.map_or("never".into(), |x| format!("{x:.2}")))
+            .collect();
         let ended = match &r.ending {
             Ending::Completed => format!("{:.0} s", s.duration_s),
             Ending::Fell { time, .. } => format!("fell at {time:.2} s"),
             Ending::Diverged { time, .. } => format!("diverged at {time:.2} s"),
         };
         let smc = match r.spec.controller {
-            ControllerKind::CentroidalSmc => format!("{}, {}, {}, {}", s.smc.lambda, s.smc.eta, s.smc.d, s.smc.gamma1),
+            ControllerKind::CentroidalSmc => {
+                format!("{}, {}, {}, {}", s.smc.lambda, s.smc.eta, s.smc.d, s.smc.gamma1)
+            }
             ControllerKind::Vmc => "-".into(),
         };
         let _ = writeln!(

@@ -32,7 +32,8 @@ pub const REFERENCE: RGBColor = RGBColor(120, 120, 120);
 /// The shading of the load's presence.
 pub const LOAD_SHADE: RGBColor = RGBColor(255, 214, 120);
 /// A sweep's values, first to last (a perceptual sequence, dark to light).
-pub const SWEEP: [RGBColor; 4] = [RGBColor(68, 1, 84), RGBColor(49, 104, 142), RGBColor(53, 183, 121), RGBColor(222, 165, 0)];
+pub const SWEEP: [RGBColor; 4] =
+    [RGBColor(68, 1, 84), RGBColor(49, 104, 142), RGBColor(53, 183, 121), RGBColor(222, 165, 0)];
 
 const TEXT: RGBColor = RGBColor(20, 20, 20);
 const GRID: RGBColor = RGBColor(228, 228, 228);
@@ -85,7 +86,14 @@ struct TextStyle {
 
 impl TextStyle {
     fn new(size: f32) -> Self {
-        TextStyle { size, bold: false, colour: TEXT, h: HAlign::Left, v: VAlign::Top, vertical: false }
+        TextStyle {
+            size,
+            bold: false,
+            colour: TEXT,
+            h: HAlign::Left,
+            v: VAlign::Top,
+            vertical: false,
+        }
     }
     fn bold(mut self) -> Self {
         self.bold = true;
@@ -119,7 +127,12 @@ fn text_size(text: &str, style: &TextStyle) -> (f32, f32) {
 }
 
 /// Draws `text` anchored at `at` (absolute pixels of `root`).
-fn draw_text(root: &DrawingArea<BitMapBackend<'_>, Shift>, text: &str, at: (i32, i32), style: &TextStyle) {
+fn draw_text(
+    root: &DrawingArea<BitMapBackend<'_>, Shift>,
+    text: &str,
+    at: (i32, i32),
+    style: &TextStyle,
+) {
     let font = if style.bold { &FONTS.bold } else { &FONTS.regular };
     let scale = PxScale::from(style.size);
     let scaled = font.as_scaled(scale);
@@ -151,8 +164,15 @@ fn draw_text(root: &DrawingArea<BitMapBackend<'_>, Shift>, text: &str, at: (i32,
             }
             let u = bounds.min.x + x as f32 - ox;
             let v = bounds.min.y + y as f32 - oy;
-            let (px, py) = if style.vertical { (at.0 as f32 + v, at.1 as f32 - u) } else { (at.0 as f32 + u, at.1 as f32 + v) };
-            let _ = root.draw_pixel((px.round() as i32, py.round() as i32), &style.colour.mix(f64::from(coverage.min(1.0))));
+            let (px, py) = if style.vertical {
+                (at.0 as f32 + v, at.1 as f32 - u)
+            } else {
+                (at.0 as f32 + u, at.1 as f32 + v)
+            };
+            let _ = root.draw_pixel(
+                (px.round() as i32, py.round() as i32),
+                &style.colour.mix(f64::from(coverage.min(1.0))),
+            );
         });
     }
 }
@@ -299,7 +319,8 @@ impl Panel {
             return r;
         }
         let all = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
-        let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+        let (lo, hi) =
+            all.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
         if lo.is_finite() && hi > lo { (lo, hi) } else { (0.0, 1.0) }
     }
 
@@ -309,8 +330,10 @@ impl Panel {
 
     /// The y range: the data's, at least `min_span` wide, with room for the legend on its side.
     fn auto_y_range(&self, legend_fraction: f64) -> (f64, f64) {
-        let all = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite());
-        let (mut lo, mut hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
+        let all =
+            self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite());
+        let (mut lo, mut hi) =
+            all.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
         if !lo.is_finite() {
             (lo, hi) = (0.0, 1.0);
         }
@@ -351,15 +374,24 @@ impl Figure {
     pub fn save(&self, path: &Path) -> Result<(), PlotError> {
         let columns = self.columns.max(1);
         let rows = self.panels.len().div_ceil(columns).max(1);
-        let size = (self.panel_size.0 * columns as u32, self.panel_size.1 * rows as u32 + TITLE_HEIGHT);
+        let size =
+            (self.panel_size.0 * columns as u32, self.panel_size.1 * rows as u32 + TITLE_HEIGHT);
         let root = BitMapBackend::new(path, size).into_drawing_area();
         root.fill(&WHITE)?;
-        draw_text(&root, &self.title, (size.0 as i32 / 2, 16), &TextStyle::new(24.0).bold().at(HAlign::Center, VAlign::Top));
+        draw_text(
+            &root,
+            &self.title,
+            (size.0 as i32 / 2, 16),
+            &TextStyle::new(24.0).bold().at(HAlign::Center, VAlign::Top),
+        );
         let (_, body) = root.split_vertically(TITLE_HEIGHT);
         let areas = body.split_evenly((rows, columns));
         // Every panel of a figure shares the time axis of the longest.
-        let mut span =
-            self.panels.iter().map(Panel::time_range).fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| (a.0.min(b.0), a.1.max(b.1)));
+        let mut span = self
+            .panels
+            .iter()
+            .map(Panel::time_range)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| (a.0.min(b.0), a.1.max(b.1)));
         // A trace's first box-filtered point is a little after 0: start the axis at 0.
         if span.0 > 0.0 && span.0 < 0.05 * (span.1 - span.0) {
             span.0 = 0.0;
@@ -383,7 +415,11 @@ pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
     }
     let raw = (hi - lo) / target.max(1) as f64;
     let magnitude = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0].iter().map(|m| m * magnitude).find(|s| *s >= raw).unwrap_or(10.0 * magnitude);
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * magnitude)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * magnitude);
     let first = (lo / step).ceil() as i64;
     let last = (hi / step).floor() as i64;
     (first..=last).map(|k| k as f64 * step).collect()
@@ -397,7 +433,11 @@ fn format_tick(v: f64, step: f64) -> String {
     });
     let decimals = decimals.unwrap_or(6) as usize;
     let s = format!("{v:.decimals$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_string() } else { s }
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
 }
 
 fn draw_panel(
@@ -421,25 +461,51 @@ fn draw_panel(
     let (px, py) = chart.plotting_area().get_pixel_range();
     let base = area.get_base_pixel();
     // Title.
-    draw_text(root, &panel.title, ((px.start + px.end) / 2, base.1 + 10), &TextStyle::new(CAPTION).bold().at(HAlign::Center, VAlign::Top));
+    draw_text(
+        root,
+        &panel.title,
+        ((px.start + px.end) / 2, base.1 + 10),
+        &TextStyle::new(CAPTION).bold().at(HAlign::Center, VAlign::Top),
+    );
     // Grid, ticks and their labels.
     let x_ticks = nice_ticks(x0, x1, (w as usize / 110).clamp(4, 14));
     let y_ticks = nice_ticks(y0, y1, (plot_height as usize / 55).clamp(3, 10));
     let step = |t: &[f64]| if t.len() > 1 { t[1] - t[0] } else { 1.0 };
     let (x_step, y_step) = (step(&x_ticks), step(&y_ticks));
     for &x in &x_ticks {
-        chart.draw_series(std::iter::once(PathElement::new(vec![(x, y0), (x, y1)], GRID.stroke_width(1))))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(x, y0), (x, y1)],
+            GRID.stroke_width(1),
+        )))?;
         let (bx, by) = chart.backend_coord(&(x, y0));
         root.draw(&PathElement::new(vec![(bx, by), (bx, by + 5)], FRAME.stroke_width(1)))?;
-        draw_text(root, &format_tick(x, x_step), (bx, by + 8), &TextStyle::new(TICK).at(HAlign::Center, VAlign::Top));
+        draw_text(
+            root,
+            &format_tick(x, x_step),
+            (bx, by + 8),
+            &TextStyle::new(TICK).at(HAlign::Center, VAlign::Top),
+        );
     }
     for &y in &y_ticks {
-        chart.draw_series(std::iter::once(PathElement::new(vec![(x0, y), (x1, y)], GRID.stroke_width(1))))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(x0, y), (x1, y)],
+            GRID.stroke_width(1),
+        )))?;
         let (bx, by) = chart.backend_coord(&(x0, y));
         root.draw(&PathElement::new(vec![(bx - 5, by), (bx, by)], FRAME.stroke_width(1)))?;
-        draw_text(root, &format_tick(y, y_step), (bx - 8, by), &TextStyle::new(TICK).at(HAlign::Right, VAlign::Middle));
+        draw_text(
+            root,
+            &format_tick(y, y_step),
+            (bx - 8, by),
+            &TextStyle::new(TICK).at(HAlign::Right, VAlign::Middle),
+        );
     }
-    draw_text(root, "time (s)", ((px.start + px.end) / 2, py.end + 30), &TextStyle::new(LABEL).at(HAlign::Center, VAlign::Top));
+    draw_text(
+        root,
+        "time (s)",
+        ((px.start + px.end) / 2, py.end + 30),
+        &TextStyle::new(LABEL).at(HAlign::Center, VAlign::Top),
+    );
     draw_text(
         root,
         &panel.y_label,
@@ -449,21 +515,36 @@ fn draw_panel(
     // Shading, markers, lines.
     let shade_style = LOAD_SHADE.mix(0.45).filled();
     for &(a, b) in &panel.shade {
-        chart.draw_series(std::iter::once(Rectangle::new([(a.max(x0), y0), (b.min(x1), y1)], shade_style)))?;
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(a.max(x0), y0), (b.min(x1), y1)],
+            shade_style,
+        )))?;
     }
     for (t, _, c) in &panel.markers {
-        chart.draw_series(DashedLineSeries::new(vec![(*t, y0), (*t, y1)], 4, 4, c.stroke_width(1)))?;
+        chart.draw_series(DashedLineSeries::new(
+            vec![(*t, y0), (*t, y1)],
+            4,
+            4,
+            c.stroke_width(1),
+        ))?;
     }
     for s in &panel.series {
         let style = s.colour.stroke_width(s.width);
         match s.stroke {
             Stroke::Solid => chart.draw_series(LineSeries::new(s.points.iter().copied(), style))?,
-            Stroke::Dashed => chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), 10, 6, style))?,
-            Stroke::Dotted => chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), 3, 4, style))?,
+            Stroke::Dashed => {
+                chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), 10, 6, style))?
+            }
+            Stroke::Dotted => {
+                chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), 3, 4, style))?
+            }
         };
     }
     // Frame.
-    root.draw(&Rectangle::new([(px.start, py.start), (px.end - 1, py.end - 1)], FRAME.stroke_width(1)))?;
+    root.draw(&Rectangle::new(
+        [(px.start, py.start), (px.end - 1, py.end - 1)],
+        FRAME.stroke_width(1),
+    ))?;
     draw_legend(root, panel, (px.start, px.end, py.start, py.end))?;
     Ok(())
 }
@@ -495,17 +576,28 @@ fn draw_legend(
     let style = TextStyle::new(LEGEND).at(HAlign::Left, VAlign::Middle);
     let text_width = entries.iter().map(|(_, t)| text_size(t, &style).0).fold(0.0, f32::max) as i32;
     let (w, h) = (text_width + 54, entries.len() as i32 * LEGEND_ROW + 10);
-    let left = if matches!(panel.legend, LegendAt::UpperRight | LegendAt::LowerRight) { x1 - w - 10 } else { x0 + 10 };
+    let left = if matches!(panel.legend, LegendAt::UpperRight | LegendAt::LowerRight) {
+        x1 - w - 10
+    } else {
+        x0 + 10
+    };
     let top = if panel.legend.upper() { y0 + 8 } else { y1 - h - 8 };
     root.draw(&Rectangle::new([(left, top), (left + w, top + h)], WHITE.mix(0.9).filled()))?;
-    root.draw(&Rectangle::new([(left, top), (left + w, top + h)], RGBColor(170, 170, 170).stroke_width(1)))?;
+    root.draw(&Rectangle::new(
+        [(left, top), (left + w, top + h)],
+        RGBColor(170, 170, 170).stroke_width(1),
+    ))?;
     for (k, (key, label)) in entries.iter().enumerate() {
         let y = top + 5 + LEGEND_ROW / 2 + k as i32 * LEGEND_ROW;
         let (a, b) = (left + 8, left + 38);
         match key {
-            Key::Shade => root.draw(&Rectangle::new([(a, y - 7), (b, y + 7)], LOAD_SHADE.mix(0.45).filled()))?,
+            Key::Shade => {
+                root.draw(&Rectangle::new([(a, y - 7), (b, y + 7)], LOAD_SHADE.mix(0.45).filled()))?
+            }
             Key::Marker(c) => dashes(root, (a, b), y, (4, 4), c.stroke_width(1))?,
-            Key::Line(c, Stroke::Solid) => root.draw(&PathElement::new(vec![(a, y), (b, y)], c.stroke_width(2)))?,
+            Key::Line(c, Stroke::Solid) => {
+                root.draw(&PathElement::new(vec![(a, y), (b, y)], c.stroke_width(2)))?
+            }
             Key::Line(c, Stroke::Dashed) => dashes(root, (a, b), y, (10, 6), c.stroke_width(2))?,
             Key::Line(c, Stroke::Dotted) => dashes(root, (a, b), y, (3, 4), c.stroke_width(2))?,
         }
@@ -543,7 +635,12 @@ pub fn points(trace: &[Sample], every: usize, f: impl Fn(&Sample) -> f64) -> Vec
 }
 
 /// The running mean of `f` from `from` on, one point every `every` samples.
-pub fn running_mean(trace: &[Sample], from: f64, every: usize, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+pub fn running_mean(
+    trace: &[Sample],
+    from: f64,
+    every: usize,
+    f: impl Fn(&Sample) -> f64,
+) -> Vec<(f64, f64)> {
     let mut sum = 0.0;
     let mut n = 0usize;
     let mut out = Vec::new();
@@ -558,7 +655,12 @@ pub fn running_mean(trace: &[Sample], from: f64, every: usize, f: impl Fn(&Sampl
 }
 
 /// The trailing mean of `f` over `window` seconds, one point every `every` samples.
-pub fn moving_mean(trace: &[Sample], window: f64, every: usize, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+pub fn moving_mean(
+    trace: &[Sample],
+    window: f64,
+    every: usize,
+    f: impl Fn(&Sample) -> f64,
+) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut sum = 0.0;
     let mut first = 0;

@@ -156,11 +156,16 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     let model = plant.model().clone();
     let vehicle_mass = model.total_mass();
     let torso_mass = model.joints().first().map_or(0.0, |j| j.inertia.mass());
-    let mut ctl =
-        Controller::new(model, spec.params(), spec.controller).map_err(|e| SetupError(format!("the controller: {e}")))?;
+    let mut ctl = Controller::new(model, spec.params(), spec.controller)
+        .map_err(|e| SetupError(format!("the controller: {e}")))?;
     let terrain = *plant.terrain();
-    let torso_corners: Vec<usize> =
-        plant.contact_points().iter().enumerate().filter(|(_, p)| p.kind == PointKind::BoxCorner).map(|(k, _)| k).collect();
+    let torso_corners: Vec<usize> = plant
+        .contact_points()
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.kind == PointKind::BoxCorner)
+        .map(|(k, _)| k)
+        .collect();
     let period = plant.control_period();
     let steps = (spec.duration / period).round() as usize;
     let mut trace = Vec::with_capacity(steps + 1);
@@ -180,7 +185,10 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         let mut state = match RobotState::from_generalized(obs.time, &obs.q, &obs.v) {
             Ok(s) => s,
             Err(e) => {
-                ending = Ending::Diverged { time: plant.time(), reason: format!("the observed state: {e}") };
+                ending = Ending::Diverged {
+                    time: plant.time(),
+                    reason: format!("the observed state: {e}"),
+                };
                 break;
             }
         };
@@ -188,14 +196,22 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         // observation has every foot out of contact, since the feet start just touching, and a
         // trot started on that observation finds no stance foot to stand on.)
         let yaw = yaw_of(&state.base_orientation);
-        state.terrain = believed_terrain(&terrain, state.base_position.x, state.base_position.y, yaw);
+        state.terrain =
+            believed_terrain(&terrain, state.base_position.x, state.base_position.y, yaw);
         let (vx, vy) = spec.speed_at(obs.time);
-        let command = Command { forward_speed: vx, lateral_speed: vy, yaw_rate: 0.0, height: spec.height, trot: true };
+        let command = Command {
+            forward_speed: vx,
+            lateral_speed: vy,
+            yaw_rate: 0.0,
+            height: spec.height,
+            trot: true,
+        };
         let t0 = Instant::now();
         let out = match ctl.tick(&state, &command) {
             Ok(out) => *out,
             Err(e) => {
-                ending = Ending::Diverged { time: plant.time(), reason: format!("the controller: {e}") };
+                ending =
+                    Ending::Diverged { time: plant.time(), reason: format!("the controller: {e}") };
                 break;
             }
         };
@@ -266,15 +282,25 @@ pub fn bridge_bounces(trace: &mut [Sample], vehicle_mass: f64) {
 }
 
 /// The trace row of the plant's true state.
-fn record(plant: &Plant, terrain: &sim::Terrain, spec: &RunSpec, t: f64, vehicle_mass: f64, mass_est: f64, saturated: bool) -> Sample {
+fn record(
+    plant: &Plant,
+    terrain: &sim::Terrain,
+    spec: &RunSpec,
+    t: f64,
+    vehicle_mass: f64,
+    mass_est: f64,
+    saturated: bool,
+) -> Sample {
     let q = plant.q();
     let v = plant.v();
-    let orientation = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+    let orientation =
+        UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
     let (roll, pitch, yaw) = orientation.euler_angles();
     let slope = true_slope(terrain, q[0], q[1], yaw);
     // The heading frame along the terrain: yaw, then pitched up the slope (the yaw-aligned
     // frame on flat ground).
-    let axes = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw) * Rotation3::from_axis_angle(&Vector3::y_axis(), -slope);
+    let axes = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), -slope);
     let world_velocity = orientation * Vector3::new(v[0], v[1], v[2]);
     let local = axes.inverse() * world_velocity;
     let height = (q[2] - terrain.height_at(q[0], q[1])) * slope.cos();

@@ -66,7 +66,9 @@ impl Ground {
     /// The plant's terrain.
     pub fn terrain(self) -> sim::Terrain {
         match self {
-            Ground::Slope(deg) if deg != 0.0 => sim::Terrain::FlatThenSlope { start: SLOPE_START, angle: deg.to_radians() },
+            Ground::Slope(deg) if deg != 0.0 => {
+                sim::Terrain::FlatThenSlope { start: SLOPE_START, angle: deg.to_radians() }
+            }
             _ => sim::Terrain::Flat { height: 0.0 },
         }
     }
@@ -222,9 +224,13 @@ pub fn parse_ground(text: &str) -> Result<Ground, String> {
     let Some(deg) = text.strip_prefix("slope:") else {
         return Err(format!("'{text}' is neither `flat` nor `slope:DEG` (e.g. slope:10)"));
     };
-    let deg: f64 = deg.parse().map_err(|_| format!("'{deg}' in '{text}' is not a number of degrees"))?;
+    let deg: f64 =
+        deg.parse().map_err(|_| format!("'{deg}' in '{text}' is not a number of degrees"))?;
     if !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG) {
-        return Err(format!("a slope of {deg} degrees is out of range: at most {} degrees either way", limits::MAX_SLOPE_DEG));
+        return Err(format!(
+            "a slope of {deg} degrees is out of range: at most {} degrees either way",
+            limits::MAX_SLOPE_DEG
+        ));
     }
     Ok(if deg == 0.0 { Ground::Flat } else { Ground::Slope(deg) })
 }
@@ -258,12 +264,18 @@ impl RunSpec {
     pub fn validate(&self) -> Result<(), SpecError> {
         let d = self.duration;
         if !(d.is_finite() && d > 0.0 && d <= limits::MAX_DURATION) {
-            return Err(bad(format!("--duration {d}"), format!("must be more than 0 s and at most {} s", limits::MAX_DURATION)));
+            return Err(bad(
+                format!("--duration {d}"),
+                format!("must be more than 0 s and at most {} s", limits::MAX_DURATION),
+            ));
         }
         if let Ground::Slope(deg) = self.ground
             && !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG)
         {
-            return Err(bad(format!("--terrain slope:{deg}"), format!("at most {} degrees either way", limits::MAX_SLOPE_DEG)));
+            return Err(bad(
+                format!("--terrain slope:{deg}"),
+                format!("at most {} degrees either way", limits::MAX_SLOPE_DEG),
+            ));
         }
         let range = |flag: &str, x: f64, low: f64, high: f64, unit: &str| {
             if x.is_finite() && (low..=high).contains(&x) {
@@ -279,7 +291,10 @@ impl RunSpec {
         for p in &self.pushes {
             let flag = format!("--push {}@{}-{}", p.force, p.t0, p.t1);
             if !(p.force.is_finite() && p.force.abs() <= limits::MAX_PUSH) {
-                return Err(bad(flag, format!("the force must be at most {} N either way", limits::MAX_PUSH)));
+                return Err(bad(
+                    flag,
+                    format!("the force must be at most {} N either way", limits::MAX_PUSH),
+                ));
             }
             if !(p.t0 >= 0.0 && p.t1 > p.t0) {
                 return Err(bad(flag, "needs 0 <= T0 < T1"));
@@ -290,7 +305,14 @@ impl RunSpec {
         }
         let positive = |flag: &str, x: Option<f64>, zero_ok: bool| match x {
             Some(x) if !(x.is_finite() && (x > 0.0 || (zero_ok && x == 0.0)) && x <= 1e6) => {
-                Err(bad(format!("{flag} {x}"), if zero_ok { "must be between 0 and 1e6" } else { "must be positive and at most 1e6" }))
+                Err(bad(
+                    format!("{flag} {x}"),
+                    if zero_ok {
+                        "must be between 0 and 1e6"
+                    } else {
+                        "must be positive and at most 1e6"
+                    },
+                ))
             }
             _ => Ok(()),
         };
@@ -298,8 +320,14 @@ impl RunSpec {
         positive("--eta", self.smc.eta, false)?;
         positive("--d", self.smc.d, false)?;
         positive("--gamma1", self.smc.gamma1, true)?;
-        if !(self.divergence_speed.is_finite() && self.divergence_speed > 0.0 && self.divergence_speed <= 1e3) {
-            return Err(bad(format!("--divergence-speed {}", self.divergence_speed), "must be more than 0 and at most 1000 m/s"));
+        if !(self.divergence_speed.is_finite()
+            && self.divergence_speed > 0.0
+            && self.divergence_speed <= 1e3)
+        {
+            return Err(bad(
+                format!("--divergence-speed {}", self.divergence_speed),
+                "must be more than 0 and at most 1000 m/s",
+            ));
         }
         if !(self.noise.is_finite() && (0.0..=10.0).contains(&self.noise)) {
             return Err(bad(format!("--noise {}", self.noise), "must be between 0 and 10"));
@@ -315,13 +343,19 @@ impl RunSpec {
         let flag = |l: &Load| format!("--load {}@{}-{}", l.mass, l.t0, l.t1);
         for l in &loads {
             if !(l.mass > 0.0 && l.mass <= limits::MAX_LOAD) {
-                return Err(bad(flag(l), format!("the mass must be more than 0 kg and at most {} kg", limits::MAX_LOAD)));
+                return Err(bad(
+                    flag(l),
+                    format!("the mass must be more than 0 kg and at most {} kg", limits::MAX_LOAD),
+                ));
             }
             if !(l.t0 >= 0.0 && l.t1 > l.t0) {
                 return Err(bad(flag(l), "needs 0 <= T0 < T1"));
             }
             if l.t0 >= self.duration {
-                return Err(bad(flag(l), format!("lands at or after the end of the run ({} s)", self.duration)));
+                return Err(bad(
+                    flag(l),
+                    format!("lands at or after the end of the run ({} s)", self.duration),
+                ));
             }
         }
         for pair in loads.windows(2) {
@@ -364,7 +398,8 @@ impl RunSpec {
 
     /// The times the mass on the vehicle changes within the run: landings and lift-offs.
     pub fn load_changes(&self) -> Vec<f64> {
-        let mut t: Vec<f64> = self.loads.iter().flat_map(|l| [l.t0, l.t1]).filter(|t| *t < self.duration).collect();
+        let mut t: Vec<f64> =
+            self.loads.iter().flat_map(|l| [l.t0, l.t1]).filter(|t| *t < self.duration).collect();
         t.sort_by(f64::total_cmp);
         t
     }
@@ -388,7 +423,11 @@ impl RunSpec {
                 velocity: None,
             }));
             if l.t1 < self.duration {
-                events.push(sim::Event::LoadRemoval(sim::LoadRemoval { time: l.t1, lift_speed: 1.0, lift_duration: 0.5 }));
+                events.push(sim::Event::LoadRemoval(sim::LoadRemoval {
+                    time: l.t1,
+                    lift_speed: 1.0,
+                    lift_duration: 0.5,
+                }));
             }
         }
         for p in &self.pushes {
@@ -401,8 +440,17 @@ impl RunSpec {
         }
         let mut sensor = sim::SensorModel { seed: self.seed, ..sim::SensorModel::default() };
         sensor.noise = noise_levels(self.noise);
-        let integration = sim::Integration { divergence_speed: self.divergence_speed, ..sim::Integration::default() };
-        sim::Scenario { terrain: self.ground.terrain(), events, sensor, integration, ..sim::Scenario::default() }
+        let integration = sim::Integration {
+            divergence_speed: self.divergence_speed,
+            ..sim::Integration::default()
+        };
+        sim::Scenario {
+            terrain: self.ground.terrain(),
+            events,
+            sensor,
+            integration,
+            ..sim::Scenario::default()
+        }
     }
 
     /// The speed command at `t`: (forward, lateral).

@@ -1,10 +1,10 @@
 //! The claims computation on synthetic traces: each claim holds, fails or cannot be measured
 //! as the numbers say.
 
+use controller::ControllerKind;
 use trot::claims::{self, Verdict};
 use trot::paper::{flat_spec, slope_spec};
 use trot::run::{Ending, RunResult, Sample};
-use controller::ControllerKind;
 use trot::spec::SLOPE_START;
 
 /// A synthetic run of `spec`'s shape at 1 kHz, each sample made by `f` from a default one.
@@ -38,7 +38,15 @@ fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
             s
         })
         .collect();
-    RunResult { spec, trace, ending: Ending::Completed, vehicle_mass: 210.0, torso_mass: 150.0, wall_s: 1.0, tick_us: vec![10.0] }
+    RunResult {
+        spec,
+        trace,
+        ending: Ending::Completed,
+        vehicle_mass: 210.0,
+        torso_mass: 150.0,
+        wall_s: 1.0,
+        tick_us: vec![10.0],
+    }
 }
 
 /// CD+SMC on flat ground as the paper describes it: height held, estimate on the true mass
@@ -84,16 +92,27 @@ fn slope(kind: ControllerKind, fraction: f64, sag: f64, drift: f64) -> RunResult
 #[test]
 fn the_paper_s_behaviour_makes_every_claim_hold() {
     let (cd, vmc) = (flat_cd(), flat_vmc());
-    let (scd, svmc) = (slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01), slope(ControllerKind::Vmc, 0.67, 0.02, 0.05));
+    let (scd, svmc) = (
+        slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01),
+        slope(ControllerKind::Vmc, 0.67, 0.02, 0.05),
+    );
     let all = claims::all((&cd, &vmc), (&scd, &svmc));
     for c in &all {
         assert_eq!(c.verdict, Verdict::Holds, "{}", c.line());
     }
     // The measured numbers are in the line.
     let sag = &all[0];
-    assert!(sag.measured.contains("VMC 30.0 mm") && sag.measured.contains("CD+SMC 0.0 mm"), "{}", sag.line());
+    assert!(
+        sag.measured.contains("VMC 30.0 mm") && sag.measured.contains("CD+SMC 0.0 mm"),
+        "{}",
+        sag.line()
+    );
     let slow = &all[5];
-    assert!(slow.measured.contains("33 % slower") && slow.measured.contains("2 % slower"), "{}", slow.line());
+    assert!(
+        slow.measured.contains("33 % slower") && slow.measured.contains("2 % slower"),
+        "{}",
+        slow.line()
+    );
     assert!(slow.line().contains("**holds**"));
 }
 
@@ -143,9 +162,22 @@ fn speed_errors_are_compared_forward_and_lateral_separately() {
 #[test]
 fn the_slope_claim_needs_vmc_about_a_third_slower_and_cd_smc_near_the_command() {
     let cd = slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01);
-    assert_eq!(claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.67, 0.0, 0.05)).verdict, Verdict::Holds);
-    assert_eq!(claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::Partly);
-    assert_eq!(claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 0.8, 0.0, 0.01), &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict, Verdict::DoesNotHold);
+    assert_eq!(
+        claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.67, 0.0, 0.05)).verdict,
+        Verdict::Holds
+    );
+    assert_eq!(
+        claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict,
+        Verdict::Partly
+    );
+    assert_eq!(
+        claims::slope_speeds(
+            &slope(ControllerKind::CentroidalSmc, 0.8, 0.0, 0.01),
+            &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)
+        )
+        .verdict,
+        Verdict::DoesNotHold
+    );
 }
 
 #[test]
@@ -158,12 +190,17 @@ fn a_run_that_fell_cannot_be_measured() {
     assert!(c.measured.contains("VMC fell at t = 6.00 s"), "{}", c.line());
     // A slope run that never reaches the slope cannot be measured either.
     let stuck = run(slope_spec(ControllerKind::Vmc), |s| s.x = 0.5);
-    assert_eq!(claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 1.0, 0.0, 0.01), &stuck).verdict, Verdict::NotMeasurable);
+    assert_eq!(
+        claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 1.0, 0.0, 0.01), &stuck).verdict,
+        Verdict::NotMeasurable
+    );
 }
 
 #[test]
 fn sweep_trends_are_judged_step_by_step() {
-    let with = |err: f64| run(flat_spec(ControllerKind::CentroidalSmc), move |s| s.z += err * (20.0 * s.t).sin());
+    let with = |err: f64| {
+        run(flat_spec(ControllerKind::CentroidalSmc), move |s| s.z += err * (20.0 * s.t).sin())
+    };
     let (a, b, c) = (with(0.004), with(0.002), with(0.001));
     let falling = claims::sweep_trend("6.1.1", "λ", true, &[(3.0, &a), (30.0, &b), (60.0, &c)]);
     assert_eq!(falling.verdict, Verdict::Holds, "{}", falling.line());

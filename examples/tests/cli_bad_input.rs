@@ -7,13 +7,15 @@ use std::time::{Duration, Instant};
 
 fn trot(args: &[&str]) -> (Output, Duration) {
     let start = Instant::now();
-    let out = Command::new(env!("CARGO_BIN_EXE_trot")).args(args).output().expect("the trot binary runs");
+    let out =
+        Command::new(env!("CARGO_BIN_EXE_trot")).args(args).output().expect("the trot binary runs");
     (out, start.elapsed())
 }
 
 /// A folder under the test's temporary directory that does not exist yet.
 fn fresh_dir(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("trot-bad-input-{name}-{}", std::process::id()));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("trot-bad-input-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     dir
 }
@@ -58,7 +60,11 @@ fn a_load_that_lands_after_the_run_is_refused() {
 
 #[test]
 fn overlapping_loads_are_refused_naming_both() {
-    refused("overlap", &["--load", "60@5-8", "--load", "30@7-9"], &["--load 60@5-8", "--load 30@7-9", "overlap"]);
+    refused(
+        "overlap",
+        &["--load", "60@5-8", "--load", "30@7-9"],
+        &["--load 60@5-8", "--load 30@7-9", "overlap"],
+    );
 }
 
 #[test]
@@ -115,7 +121,8 @@ fn an_unknown_controller_is_refused() {
 #[test]
 fn an_output_folder_that_cannot_be_written_is_named() {
     // A folder below a regular file cannot be created, even by root.
-    let file = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("trot-not-a-folder-{}", std::process::id()));
+    let file = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("trot-not-a-folder-{}", std::process::id()));
     std::fs::write(&file, "a file").unwrap();
     let out = file.join("out");
     for args in [vec!["run", "--duration", "1"], vec!["paper"]] {
@@ -124,7 +131,10 @@ fn an_output_folder_that_cannot_be_written_is_named() {
         let (result, took) = trot(&args);
         let stderr = String::from_utf8_lossy(&result.stderr);
         assert!(!result.status.success(), "{args:?}: {stderr}");
-        assert!(stderr.contains(out.to_str().unwrap()) && stderr.contains("cannot write"), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(out.to_str().unwrap()) && stderr.contains("cannot write"),
+            "{args:?}: {stderr}"
+        );
         assert!(took < Duration::from_secs(5), "{args:?} took {took:?}");
     }
     std::fs::remove_file(&file).unwrap();
@@ -153,5 +163,8 @@ fn help_explains_every_flag() {
     ] {
         assert!(help.contains(flag), "--help does not mention {flag}:\n{help}");
     }
-    assert!(help.contains("KG@T0-T1") && help.contains("slope:DEG") && help.contains("m/s"), "{help}");
+    assert!(
+        help.contains("KG@T0-T1") && help.contains("slope:DEG") && help.contains("m/s"),
+        "{help}"
+    );
 }

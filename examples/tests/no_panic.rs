@@ -18,7 +18,8 @@ fn run(args: &[OsString], out: &std::path::Path) -> (Option<i32>, String) {
 
 #[test]
 fn malformed_arguments_never_crash_trot() {
-    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("trot-no-panic-{}", std::process::id()));
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("trot-no-panic-{}", std::process::id()));
     let s = |x: &str| OsString::from(x);
     let mut cases: Vec<Vec<OsString>> = vec![
         vec![s("frobnicate")],
@@ -30,16 +31,69 @@ fn malformed_arguments_never_crash_trot() {
         vec![s("run"), s("--controller"), s("")],
     ];
     let long = "9".repeat(400);
-    let numbers = ["nan", "NaN", "inf", "-inf", "1e309", "-1e309", "1e-320", "", " ", "0x10", "1,5", "--", "-0", long.as_str()];
-    for flag in ["--vx", "--vy", "--height", "--lambda", "--eta", "--d", "--gamma1", "--duration", "--seed", "--noise", "--divergence-speed", "--trace-every"] {
+    let numbers = [
+        "nan",
+        "NaN",
+        "inf",
+        "-inf",
+        "1e309",
+        "-1e309",
+        "1e-320",
+        "",
+        " ",
+        "0x10",
+        "1,5",
+        "--",
+        "-0",
+        long.as_str(),
+    ];
+    for flag in [
+        "--vx",
+        "--vy",
+        "--height",
+        "--lambda",
+        "--eta",
+        "--d",
+        "--gamma1",
+        "--duration",
+        "--seed",
+        "--noise",
+        "--divergence-speed",
+        "--trace-every",
+    ] {
         for n in numbers {
             cases.push(vec![s("run"), s(flag), s(n), s("--duration"), s("0.01")]);
         }
     }
-    for terrain in ["slope", "slope:", "slope:nan", "slope:90", "slope:-1e308", "slope:1:2", "hill", "SLOPE:5", "slope:5deg"] {
+    for terrain in [
+        "slope",
+        "slope:",
+        "slope:nan",
+        "slope:90",
+        "slope:-1e308",
+        "slope:1:2",
+        "hill",
+        "SLOPE:5",
+        "slope:5deg",
+    ] {
         cases.push(vec![s("run"), s("--terrain"), s(terrain), s("--duration"), s("0.01")]);
     }
-    for load in ["", "@", "60", "60@", "60@5", "60@-5", "60@5-", "60@8-5", "nan@1-2", "60@nan-2", "-1@1-2", "1e309@1-2", "60@1-2@3", "60@1-2,30@1.5-3"] {
+    for load in [
+        "",
+        "@",
+        "60",
+        "60@",
+        "60@5",
+        "60@-5",
+        "60@5-",
+        "60@8-5",
+        "nan@1-2",
+        "60@nan-2",
+        "-1@1-2",
+        "1e309@1-2",
+        "60@1-2@3",
+        "60@1-2,30@1.5-3",
+    ] {
         cases.push(vec![s("run"), s("--load"), s(load), s("--duration"), s("0.01")]);
         cases.push(vec![s("run"), s("--push"), s(load), s("--duration"), s("0.01")]);
     }

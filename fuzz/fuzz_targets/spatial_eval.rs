@@ -26,7 +26,8 @@ const URDFS: [&str; 11] = [
 fuzz_target!(|bytes: &[u8]| {
     let Ok(mut request) = serde_json::from_slice::<oracle_tests::Request>(bytes) else { return };
     let pick = URDFS.iter().position(|u| *u == request.urdf).unwrap_or_else(|| {
-        request.urdf.bytes().fold(0usize, |h, b| h.wrapping_mul(31).wrapping_add(b as usize)) % URDFS.len()
+        request.urdf.bytes().fold(0usize, |h, b| h.wrapping_mul(31).wrapping_add(b as usize))
+            % URDFS.len()
     });
     request.urdf = URDFS[pick].to_string();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");

@@ -63,7 +63,9 @@ fn exercise(model: &Model) {
         let _ = spatial::update_frame_placements(model, &mut data);
         for frame in 0..model.frames().len() {
             let _ = spatial::frame_placement(model, &data, frame);
-            for reference in [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
+            for reference in
+                [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+            {
                 let _ = spatial::frame_velocity(model, &data, frame, reference);
                 let _ = spatial::frame_classical_acceleration(model, &data, frame, reference);
                 let _ = spatial::frame_jacobian(model, &data, frame, reference, &mut out);

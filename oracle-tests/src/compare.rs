@@ -51,7 +51,10 @@ impl Report {
 
 /// Compares `actual` with `reference`; `label` prefixes every path in the report.
 pub fn compare(label: &str, reference: &Response, actual: &Response) -> Report {
-    let (r, a) = (serde_json::to_value(reference).expect("a response serialises"), serde_json::to_value(actual).expect("a response serialises"));
+    let (r, a) = (
+        serde_json::to_value(reference).expect("a response serialises"),
+        serde_json::to_value(actual).expect("a response serialises"),
+    );
     let mut report = Report::default();
     walk(label, "", &r, &a, &mut report);
     report
@@ -60,7 +63,9 @@ pub fn compare(label: &str, reference: &Response, actual: &Response) -> Report {
 fn walk(label: &str, path: &str, reference: &Value, actual: &Value, report: &mut Report) {
     if let Some(numbers) = flatten(reference) {
         match flatten(actual) {
-            Some(got) if same_shape(reference, actual) => check(label, path, &numbers, &got, report),
+            Some(got) if same_shape(reference, actual) => {
+                check(label, path, &numbers, &got, report)
+            }
             _ => report.failures.push(format!("{label}{path}: shape differs from the reference")),
         }
         return;
@@ -93,7 +98,9 @@ fn flatten(v: &Value) -> Option<Vec<f64>> {
             for item in items {
                 match item {
                     Value::Number(n) => out.push(n.as_f64()?),
-                    Value::Array(row) => out.extend(row.iter().map(Value::as_f64).collect::<Option<Vec<_>>>()?),
+                    Value::Array(row) => {
+                        out.extend(row.iter().map(Value::as_f64).collect::<Option<Vec<_>>>()?)
+                    }
                     _ => return None,
                 }
             }
@@ -105,7 +112,9 @@ fn flatten(v: &Value) -> Option<Vec<f64>> {
 
 fn same_shape(a: &Value, b: &Value) -> bool {
     match (a, b) {
-        (Value::Array(x), Value::Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_shape(p, q)),
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_shape(p, q))
+        }
         (Value::Number(_), Value::Number(_)) => true,
         _ => false,
     }
@@ -119,14 +128,21 @@ fn check(label: &str, path: &str, reference: &[f64], actual: &[f64], report: &mu
     let kind = kind_of(path);
     // A NaN error compares false everywhere: count it as a failure explicitly.
     if error.is_nan() || error > tolerance {
-        report.failures.push(format!("{label}{path}: max abs error {error:.3e} > tolerance {tolerance:.3e}"));
+        report
+            .failures
+            .push(format!("{label}{path}: max abs error {error:.3e} > tolerance {tolerance:.3e}"));
     }
-    report.note(kind, if error.is_nan() { f64::INFINITY } else { error / tolerance }, format!("{label}{path}"));
+    report.note(
+        kind,
+        if error.is_nan() { f64::INFINITY } else { error / tolerance },
+        format!("{label}{path}"),
+    );
 }
 
 /// `.results[3].frames.FL_foot.J_world` -> `frames.J_world`; `.results[0].M` -> `M`.
 fn kind_of(path: &str) -> String {
-    let parts: Vec<&str> = path.split('.').filter(|p| !p.is_empty() && !p.starts_with("results")).collect();
+    let parts: Vec<&str> =
+        path.split('.').filter(|p| !p.is_empty() && !p.starts_with("results")).collect();
     match parts.as_slice() {
         ["frames", _, quantity] => format!("frames.{quantity}"),
         _ => parts.join("."),

@@ -12,7 +12,7 @@ pub mod protocol;
 
 use std::collections::BTreeMap;
 
-use spatial::{urdf, Data, Model, ReferenceFrame};
+use spatial::{Data, Model, ReferenceFrame, urdf};
 
 pub use protocol::{FrameResult, Request, Response, Root, State, StateResult};
 
@@ -24,13 +24,21 @@ pub fn evaluate(request: &Request, base: &std::path::Path) -> Result<Response, E
         Root::Fixed => urdf::Root::Fixed,
     };
     let model = urdf::from_path(base.join(&request.urdf), root).map_err(EvalError::Model)?;
-    let frames = request.frames.iter().map(|name| model.frame_index(name).map(|i| (name.as_str(), i))).collect::<Result<Vec<_>, _>>().map_err(EvalError::Model)?;
+    let frames = request
+        .frames
+        .iter()
+        .map(|name| model.frame_index(name).map(|i| (name.as_str(), i)))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(EvalError::Model)?;
     let mut data = Data::new(&model);
     let results = request
         .states
         .iter()
         .enumerate()
-        .map(|(k, state)| evaluate_state(&model, &mut data, &frames, state).map_err(|error| EvalError::State { index: k, error }))
+        .map(|(k, state)| {
+            evaluate_state(&model, &mut data, &frames, state)
+                .map_err(|error| EvalError::State { index: k, error })
+        })
         .collect::<Result<_, _>>()?;
     Ok(Response {
         nq: model.nq(),
@@ -66,7 +74,12 @@ impl std::fmt::Display for EvalError {
 
 impl std::error::Error for EvalError {}
 
-fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &State) -> spatial::Result<StateResult> {
+fn evaluate_state(
+    model: &Model,
+    data: &mut Data,
+    frames: &[(&str, usize)],
+    s: &State,
+) -> spatial::Result<StateResult> {
     let (q, v, a, tau) = (&s.q[..], &s.v[..], &s.a[..], &s.tau[..]);
     let mass_matrix = rows(spatial::crba(model, data, q)?);
     let nle = spatial::nonlinear_effects(model, data, q, v)?.as_slice().to_vec();
@@ -78,7 +91,8 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
     let jcom = rows(spatial::jacobian_center_of_mass(model, data, q)?);
     let ag = rows(spatial::ccrba(model, data, q, v)?);
     let hg = data.centroidal_momentum().to_vector().as_slice().to_vec();
-    let dag_v = spatial::centroidal_momentum_drift(model, data, q, v)?.to_vector().as_slice().to_vec();
+    let dag_v =
+        spatial::centroidal_momentum_drift(model, data, q, v)?.to_vector().as_slice().to_vec();
     let dag = rows(spatial::dccrba(model, data, q, v)?);
     let kinetic_energy = spatial::kinetic_energy(model, data, q, v)?;
     let potential_energy = spatial::potential_energy(model, data, q)?;
@@ -107,11 +121,16 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
             j_world: jacobian_in(ReferenceFrame::World)?,
             j_local: jacobian_in(ReferenceFrame::Local)?,
             j_local_world_aligned: jacobian_in(lwa)?,
-            velocity_local_world_aligned: spatial::frame_velocity(model, data, index, lwa)?.to_vector().as_slice().to_vec(),
-            classical_acceleration_local_world_aligned: spatial::frame_classical_acceleration(model, data, index, lwa)?
+            velocity_local_world_aligned: spatial::frame_velocity(model, data, index, lwa)?
                 .to_vector()
                 .as_slice()
                 .to_vec(),
+            classical_acceleration_local_world_aligned: spatial::frame_classical_acceleration(
+                model, data, index, lwa,
+            )?
+            .to_vector()
+            .as_slice()
+            .to_vec(),
         };
         frame_results.insert(name.to_string(), result);
     }
@@ -138,6 +157,8 @@ fn evaluate_state(model: &Model, data: &mut Data, frames: &[(&str, usize)], s: &
 }
 
 /// A matrix as a list of rows.
-fn rows<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R, C>>(m: &nalgebra::Matrix<f64, R, C, S>) -> Vec<Vec<f64>> {
+fn rows<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R, C>>(
+    m: &nalgebra::Matrix<f64, R, C, S>,
+) -> Vec<Vec<f64>> {
     m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }

@@ -19,7 +19,8 @@ fn the_committed_fuzz_seeds_parse_and_the_good_ones_evaluate() {
     for path in names {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let text = std::fs::read_to_string(&path).unwrap();
-        let request: oracle_tests::Request = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let request: oracle_tests::Request =
+            serde_json::from_str(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
         let result = oracle_tests::evaluate(&request, &root);
         if name.starts_with("bad_") || name.starts_with("empty_") {
             assert!(result.is_err(), "{name} should be refused");

@@ -5,7 +5,7 @@
 use std::io::Write;
 use std::process::{Command, Stdio};
 
-use oracle_tests::fixtures::{check_dir, repository_root, MissingUrdf};
+use oracle_tests::fixtures::{MissingUrdf, check_dir, repository_root};
 use oracle_tests::{Request, Response};
 
 /// Runs `spatial-eval` from the repository root on one request.
@@ -23,15 +23,22 @@ fn spatial_eval(request: &Request) -> Result<Response, String> {
     if !out.status.success() {
         return Err(format!("spatial-eval failed: {}", String::from_utf8_lossy(&out.stderr)));
     }
-    serde_json::from_slice(&out.stdout).map_err(|e| format!("spatial-eval's answer does not parse: {e}"))
+    serde_json::from_slice(&out.stdout)
+        .map_err(|e| format!("spatial-eval's answer does not parse: {e}"))
 }
 
 #[test]
 #[ignore = "needs a live oracle run: set ORACLE_LIVE_DIR (the test command does)"]
 fn live_states_match_pinocchio() {
-    let dir = std::env::var_os("ORACLE_LIVE_DIR").expect("ORACLE_LIVE_DIR must name the folder of `oracle.py live --out`");
+    let dir = std::env::var_os("ORACLE_LIVE_DIR")
+        .expect("ORACLE_LIVE_DIR must name the folder of `oracle.py live --out`");
     // A relative folder is taken from the repository root, where the test command runs.
     let report = check_dir(&repository_root().join(dir), MissingUrdf::Fail, spatial_eval);
     assert!(report.quantities > 0, "nothing was compared");
-    assert!(report.passed(), "{} mismatches:\n{}", report.failures.len(), report.failures.join("\n"));
+    assert!(
+        report.passed(),
+        "{} mismatches:\n{}",
+        report.failures.len(),
+        report.failures.join("\n")
+    );
 }

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 /// Runs `spatial-eval` from the repository root with `input` on stdin.
 fn run(input: &str) -> Output {
@@ -14,7 +14,9 @@ fn run(input: &str) -> Output {
 
 /// Runs `spatial-eval` from the repository root with raw bytes on stdin.
 fn run_bytes(input: &[u8]) -> Output {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("oracle-tests sits in the repository");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("oracle-tests sits in the repository");
     let mut child = Command::new(env!("CARGO_BIN_EXE_spatial-eval"))
         .current_dir(root)
         .stdin(Stdio::piped())
@@ -107,14 +109,20 @@ fn an_unknown_field_or_missing_field_is_named() {
 fn an_unknown_root_value_is_named() {
     let mut request = ur5_request();
     request["root"] = json!("floating");
-    assert_fails_naming(&request.to_string(), &["invalid request", "floating", "free_flyer", "fixed"]);
+    assert_fails_naming(
+        &request.to_string(),
+        &["invalid request", "floating", "free_flyer", "fixed"],
+    );
 }
 
 #[test]
 fn a_missing_urdf_path_is_named() {
     let mut request = ur5_request();
     request["urdf"] = json!("oracle-tests/urdf/no_such_robot.urdf");
-    assert_fails_naming(&request.to_string(), &["cannot read", "oracle-tests/urdf/no_such_robot.urdf"]);
+    assert_fails_naming(
+        &request.to_string(),
+        &["cannot read", "oracle-tests/urdf/no_such_robot.urdf"],
+    );
 }
 
 #[test]
@@ -170,7 +178,11 @@ fn values_of_the_wrong_type_are_named() {
         assert!(line.contains("invalid type") || line.contains("expected"), "{key}: {line}");
     }
     // Inside a state: a string, a null (JSON's only stand-in for NaN), a nested list.
-    for (field, value) in [("q", json!(vec!["0"; 6])), ("v", json!([0.0, null, 0.0, 0.0, 0.0, 0.0])), ("tau", json!(vec![[0.0]; 6]))] {
+    for (field, value) in [
+        ("q", json!(vec!["0"; 6])),
+        ("v", json!([0.0, null, 0.0, 0.0, 0.0, 0.0])),
+        ("tau", json!(vec![[0.0]; 6])),
+    ] {
         let mut request = ur5_request();
         request["states"][0][field] = value;
         assert_fails_naming(&request.to_string(), &["invalid request", "invalid type"]);
@@ -182,14 +194,22 @@ fn values_of_the_wrong_type_are_named() {
 
 #[test]
 fn a_duplicate_key_is_refused() {
-    let input = ur5_request().to_string().replacen("\"root\":\"fixed\"", "\"root\":\"fixed\",\"root\":\"free_flyer\"", 1);
+    let input = ur5_request().to_string().replacen(
+        "\"root\":\"fixed\"",
+        "\"root\":\"fixed\",\"root\":\"free_flyer\"",
+        1,
+    );
     assert!(input.matches("\"root\"").count() == 2, "{input}");
     assert_fails_naming(&input, &["invalid request", "duplicate field `root`"]);
 }
 
 #[test]
 fn deeply_nested_json_is_refused_without_overflowing_the_stack() {
-    let deep = format!("{{\"urdf\": \"x\", \"root\": \"fixed\", \"states\": {}{}}}", "[".repeat(100_000), "]".repeat(100_000));
+    let deep = format!(
+        "{{\"urdf\": \"x\", \"root\": \"fixed\", \"states\": {}{}}}",
+        "[".repeat(100_000),
+        "]".repeat(100_000)
+    );
     // serde_json stops at the first bracket that cannot be a state, or at its recursion limit.
     assert_fails_naming(&deep, &["invalid request"]);
     assert_fails_naming(&"[".repeat(1_000_000), &["invalid request"]);

@@ -140,7 +140,8 @@ impl ContactLaw {
     /// of which a box of 30 kg or more reached in drops from 10 and 50 cm onto the standing
     /// vehicle (sim/tests/faults.rs drops 10 g to 80 kg).
     pub fn for_body(params: ContactParams, rate: f64, dt: f64) -> Self {
-        let sum = (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt) * rate;
+        let sum =
+            (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt) * rate;
         let scale = (STICK_BOUND / sum).min(1.0);
         let max_normal_stiffness = NORMAL_STIFFNESS_BOUND / (rate * dt * dt);
         let (k, p) = (params.stiffness, params.exponent);
@@ -271,7 +272,12 @@ impl GroundContacts {
     pub fn new(points: Vec<ContactPoint>, law: ContactLaw) -> Self {
         let reports = points
             .iter()
-            .map(|p| ContactReport { name: p.name.clone(), kind: p.kind, force: Vector3::zeros(), in_contact: false })
+            .map(|p| ContactReport {
+                name: p.name.clone(),
+                kind: p.kind,
+                force: Vector3::zeros(),
+                in_contact: false,
+            })
             .collect();
         GroundContacts { anchors: vec![[None; MAX_PLANES]; points.len()], points, law, reports }
     }
@@ -293,9 +299,17 @@ impl GroundContacts {
 
     /// Computes the ground's force on every point of `body` (whose kinematics must be
     /// current), applies it, and adds `weight` times it to the period's average.
-    pub fn apply(&mut self, body: &mut Articulation, terrain: &Terrain, weight: f64, time: f64) -> Result<()> {
+    pub fn apply(
+        &mut self,
+        body: &mut Articulation,
+        terrain: &Terrain,
+        weight: f64,
+        time: f64,
+    ) -> Result<()> {
         let planes = terrain.planes();
-        for ((point, anchors), report) in self.points.iter().zip(&mut self.anchors).zip(&mut self.reports) {
+        for ((point, anchors), report) in
+            self.points.iter().zip(&mut self.anchors).zip(&mut self.reports)
+        {
             let center = body.placement(point.joint).act_point(&point.local);
             let depths = terrain.penetrations(&planes, &center, point.radius);
             report.in_contact = false;
@@ -319,16 +333,29 @@ impl GroundContacts {
 }
 
 /// The touch of a point's sphere on a plane: the force acts at the sphere's deepest point.
-fn ground_touch(body: &Articulation, point: &ContactPoint, center: &Vector3, depth: f64, plane: &Plane) -> Touch {
+fn ground_touch(
+    body: &Articulation,
+    point: &ContactPoint,
+    center: &Vector3,
+    depth: f64,
+    plane: &Plane,
+) -> Touch {
     let at = center - plane.normal * point.radius;
-    Touch { depth, normal: plane.normal, point: at, velocity: body.point_velocity(point.joint, &at) }
+    Touch {
+        depth,
+        normal: plane.normal,
+        point: at,
+        velocity: body.point_velocity(point.joint, &at),
+    }
 }
 
 /// The divergence error of a contact pressed deeper than its geometry allows.
 pub(crate) fn too_deep(name: &str, depth: f64, max: f64, time: f64) -> SimError {
     SimError::Divergence {
         time,
-        reason: format!("contact '{name}' penetrates {depth:.4} m, deeper than the {max:.4} m its geometry allows"),
+        reason: format!(
+            "contact '{name}' penetrates {depth:.4} m, deeper than the {max:.4} m its geometry allows"
+        ),
     }
 }
 
@@ -345,7 +372,8 @@ mod tests {
         let p = ContactParams::default();
         let law = ContactLaw::new(p);
         let mut anchor = None;
-        let f = law.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
+        let f =
+            law.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
         assert_eq!(f.z, 0.0);
         let f = law.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor);
         assert!((f.z - p.stiffness * 1e-3f64.powf(1.5)).abs() < 1e-9);
@@ -363,7 +391,10 @@ mod tests {
         let f = law.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor);
         assert!((f.x + p.friction * normal).abs() < 1e-9, "{f:?}");
         let moved = anchor.unwrap();
-        assert!((small.x * 100.0 - moved.x - p.friction * normal / p.tangential_stiffness).abs() < 1e-12);
+        assert!(
+            (small.x * 100.0 - moved.x - p.friction * normal / p.tangential_stiffness).abs()
+                < 1e-12
+        );
     }
 
     #[test]
@@ -375,10 +406,16 @@ mod tests {
             let law = ContactLaw::for_body(params, rate, dt);
             let stick = (law.stick_stiffness * dt * dt + 2.0 * law.stick_damping * dt) * rate;
             assert!(stick <= STICK_BOUND * (1.0 + 1e-12), "{mass} kg: a + 2 b = {stick}");
-            assert!((law.max_normal_damping * rate * dt - NORMAL_DAMPING_BOUND).abs() < 1e-12, "{mass} kg");
+            assert!(
+                (law.max_normal_damping * rate * dt - NORMAL_DAMPING_BOUND).abs() < 1e-12,
+                "{mass} kg"
+            );
             // Both stick gains scale together, and only they and the normal damping's cap change.
             let scale = law.stick_stiffness / params.tangential_stiffness;
-            assert!((law.stick_damping / params.tangential_damping - scale).abs() < 1e-12, "{mass} kg");
+            assert!(
+                (law.stick_damping / params.tangential_damping - scale).abs() < 1e-12,
+                "{mass} kg"
+            );
             assert_eq!(law.params, params);
             assert_eq!(scale == 1.0, mass >= 30.0, "{mass} kg: stick gains scaled by {scale}");
         }
@@ -393,16 +430,24 @@ mod tests {
         // At the bound the Hertz stiffness p k d^(p-1) equals the linear one, and the force is
         // continuous.
         let hertz = |d: f64| params.stiffness * d.powf(params.exponent);
-        assert!((params.exponent * params.stiffness * d.sqrt() - law.max_normal_stiffness).abs() < 1e-6 * law.max_normal_stiffness);
+        assert!(
+            (params.exponent * params.stiffness * d.sqrt() - law.max_normal_stiffness).abs()
+                < 1e-6 * law.max_normal_stiffness
+        );
         assert!((law.spring(d) - hertz(d)).abs() < 1e-9 * hertz(d));
         assert!((law.spring(d * (1.0 + 1e-9)) - hertz(d)).abs() < 1e-6 * hertz(d));
         // Beyond it, the force grows at that stiffness, below Hertz's.
         let deeper = 3.0 * d;
-        assert!((law.spring(deeper) - (hertz(d) + law.max_normal_stiffness * 2.0 * d)).abs() < 1e-9 * hertz(deeper));
+        assert!(
+            (law.spring(deeper) - (hertz(d) + law.max_normal_stiffness * 2.0 * d)).abs()
+                < 1e-9 * hertz(deeper)
+        );
         assert!(law.spring(deeper) < hertz(deeper));
         // Below it, and for the robot's unchanged law everywhere, Hertz.
         assert!((law.spring(0.5 * d) - hertz(0.5 * d)).abs() < 1e-12 * hertz(0.5 * d));
-        assert!((ContactLaw::new(params).spring(deeper) - hertz(deeper)).abs() < 1e-12 * hertz(deeper));
+        assert!(
+            (ContactLaw::new(params).spring(deeper) - hertz(deeper)).abs() < 1e-12 * hertz(deeper)
+        );
     }
 
     #[test]

@@ -80,7 +80,12 @@ impl Articulation {
 
     /// The kinetic energy `v^T M v / 2` (J), from the current kinematics.
     pub fn kinetic_energy(&self) -> f64 {
-        self.model.joints().iter().zip(self.data.joint_velocities()).map(|(j, v)| j.inertia.kinetic_energy(v)).sum()
+        self.model
+            .joints()
+            .iter()
+            .zip(self.data.joint_velocities())
+            .map(|(j, v)| j.inertia.kinetic_energy(v))
+            .sum()
     }
 
     /// Applies the world force `f` at the world point `p` of `joint`'s body for the coming step.
@@ -157,7 +162,15 @@ mod tests {
         body.add_external_forces();
         let mut data = Data::new(&model);
         let mut jac = nalgebra::Matrix6xX::zeros(model.nv());
-        spatial::compute_frame_jacobian(&model, &mut data, &q, foot, spatial::ReferenceFrame::LocalWorldAligned, &mut jac).unwrap();
+        spatial::compute_frame_jacobian(
+            &model,
+            &mut data,
+            &q,
+            foot,
+            spatial::ReferenceFrame::LocalWorldAligned,
+            &mut jac,
+        )
+        .unwrap();
         let expected = jac.fixed_rows::<3>(0).transpose() * f;
         for (k, (a, b)) in body.total_force.iter().zip(expected.iter()).enumerate() {
             assert!((a - b).abs() < 1e-9, "dof {k}: {a} vs {b}");

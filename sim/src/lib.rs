@@ -80,8 +80,9 @@ pub use error::{Result, SimError};
 pub use payload::LoadState;
 pub use plant::{Plant, Report};
 pub use scenario::{
-    ContactSpec, Event, ExtraSphere, Gravity, InitialState, Integration, JointDynamics, LoadDrop, LoadRemoval, ModelSpec, Push, Scenario,
-    UrdfSource, VEHICLE_HEIGHT, VEHICLE_HIP_HALF_BASE, VEHICLE_KNEE_RADIUS, VEHICLE_STANDING, VEHICLE_URDF,
+    ContactSpec, Event, ExtraSphere, Gravity, InitialState, Integration, JointDynamics, LoadDrop,
+    LoadRemoval, ModelSpec, Push, Scenario, UrdfSource, VEHICLE_HEIGHT, VEHICLE_HIP_HALF_BASE,
+    VEHICLE_KNEE_RADIUS, VEHICLE_STANDING, VEHICLE_URDF,
 };
 pub use sensor::{Noise, Observation, SensorModel};
 pub use terrain::Terrain;

@@ -40,7 +40,11 @@ pub struct LoadBox {
 pub fn resting_load() -> LoadBox {
     // The torso box is 0.25 m tall (models/README.md): its top face is 0.125 m above its centre.
     let size = Vector3::new(0.6, 0.3, 0.2);
-    LoadBox { mass: 60.0, size, position: Vector3::new(0.0, 0.0, crate::VEHICLE_HEIGHT + 0.125 + size.z / 2.0) }
+    LoadBox {
+        mass: 60.0,
+        size,
+        position: Vector3::new(0.0, 0.0, crate::VEHICLE_HEIGHT + 0.125 + size.z / 2.0),
+    }
 }
 
 /// The MJCF text of `model` under `scenario` (gravity, sub-step, flat terrain or none,
@@ -58,7 +62,12 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
     let dt = scenario.integration.substep();
     writeln!(xml, "<mujoco model=\"{}\">", model.name()).unwrap();
     writeln!(xml, "  <compiler angle=\"radian\" autolimits=\"true\"/>").unwrap();
-    writeln!(xml, "  <option timestep=\"{dt}\" integrator=\"Euler\" gravity=\"{} {} {}\"/>", g[0], g[1], g[2]).unwrap();
+    writeln!(
+        xml,
+        "  <option timestep=\"{dt}\" integrator=\"Euler\" gravity=\"{} {} {}\"/>",
+        g[0], g[1], g[2]
+    )
+    .unwrap();
     writeln!(xml, "  <worldbody>").unwrap();
     if let Some(h) = floor {
         let f = friction(mu_ground);
@@ -79,7 +88,9 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
         .collect::<Result<_>>()?;
     let geoms = Geoms { model, spheres: &spheres, mu_ground, mu_torso: mu_ground.min(mu_load) };
     geoms.write(&mut xml, None, 2);
-    for root in model.joints().iter().enumerate().filter(|(_, j)| j.parent.is_none()).map(|(i, _)| i) {
+    for root in
+        model.joints().iter().enumerate().filter(|(_, j)| j.parent.is_none()).map(|(i, _)| i)
+    {
         write_body(&mut xml, &geoms, root, 2);
     }
     if let Some(l) = load {
@@ -106,21 +117,34 @@ impl Geoms<'_> {
     fn write(&self, xml: &mut String, joint: Option<usize>, depth: usize) {
         let pad = "  ".repeat(depth);
         let model = self.model;
-        for (index, g) in model.geometries().iter().enumerate().filter(|(_, g)| g.role == GeometryRole::Collision) {
+        for (index, g) in
+            model.geometries().iter().enumerate().filter(|(_, g)| g.role == GeometryRole::Collision)
+        {
             let frame = &model.frames()[g.frame];
             if frame.parent_joint != joint {
                 continue;
             }
             let at = pose(&(frame.placement * g.placement));
             let (kind, size, collides, mu) = match &g.shape {
-                Shape::Sphere { radius } => ("sphere", format!("{radius}"), joint.is_some(), self.mu_ground),
-                Shape::Box { size } => {
-                    ("box", format!("{} {} {}", size.x / 2.0, size.y / 2.0, size.z / 2.0), joint.is_some(), self.mu_torso)
+                Shape::Sphere { radius } => {
+                    ("sphere", format!("{radius}"), joint.is_some(), self.mu_ground)
                 }
-                Shape::Cylinder { radius, length } => ("cylinder", format!("{radius} {}", length / 2.0), false, self.mu_ground),
+                Shape::Box { size } => (
+                    "box",
+                    format!("{} {} {}", size.x / 2.0, size.y / 2.0, size.z / 2.0),
+                    joint.is_some(),
+                    self.mu_torso,
+                ),
+                Shape::Cylinder { radius, length } => {
+                    ("cylinder", format!("{radius} {}", length / 2.0), false, self.mu_ground)
+                }
                 Shape::Mesh { .. } => continue,
             };
-            let contype = if collides { "contype=\"1\" conaffinity=\"0\"" } else { "contype=\"0\" conaffinity=\"0\" group=\"1\"" };
+            let contype = if collides {
+                "contype=\"1\" conaffinity=\"0\""
+            } else {
+                "contype=\"0\" conaffinity=\"0\" group=\"1\""
+            };
             writeln!(
                 xml,
                 "{pad}<geom name=\"{}_{index}\" type=\"{kind}\" size=\"{size}\" {at} {contype} friction=\"{}\"/>",
@@ -147,17 +171,32 @@ fn write_body(xml: &mut String, geoms: &Geoms, joint: usize, depth: usize) {
     let j = &model.joints()[joint];
     let pad = "  ".repeat(depth);
     // Named after the link the joint moves (its first body frame), as in the URDF.
-    let link = model.frames().iter().find(|f| f.parent_joint == Some(joint) && f.kind == spatial::FrameKind::Body);
-    writeln!(xml, "{pad}<body name=\"{}\" {}>", link.map_or(&j.name, |f| &f.name), pose(&j.placement)).unwrap();
+    let link = model
+        .frames()
+        .iter()
+        .find(|f| f.parent_joint == Some(joint) && f.kind == spatial::FrameKind::Body);
+    writeln!(
+        xml,
+        "{pad}<body name=\"{}\" {}>",
+        link.map_or(&j.name, |f| &f.name),
+        pose(&j.placement)
+    )
+    .unwrap();
     let inner = format!("{pad}  ");
     match j.kind {
         JointKind::FreeFlyer => writeln!(xml, "{inner}<freejoint name=\"{}\"/>", j.name).unwrap(),
-        JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
-            writeln!(xml, "{inner}<joint name=\"{}\" type=\"hinge\" axis=\"{} {} {}\"/>", j.name, axis.x, axis.y, axis.z).unwrap()
-        }
-        JointKind::Prismatic { axis } => {
-            writeln!(xml, "{inner}<joint name=\"{}\" type=\"slide\" axis=\"{} {} {}\"/>", j.name, axis.x, axis.y, axis.z).unwrap()
-        }
+        JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => writeln!(
+            xml,
+            "{inner}<joint name=\"{}\" type=\"hinge\" axis=\"{} {} {}\"/>",
+            j.name, axis.x, axis.y, axis.z
+        )
+        .unwrap(),
+        JointKind::Prismatic { axis } => writeln!(
+            xml,
+            "{inner}<joint name=\"{}\" type=\"slide\" axis=\"{} {} {}\"/>",
+            j.name, axis.x, axis.y, axis.z
+        )
+        .unwrap(),
     }
     let (c, i) = (j.inertia.com(), j.inertia.rotational_at_com());
     writeln!(
@@ -176,7 +215,9 @@ fn write_body(xml: &mut String, geoms: &Geoms, joint: usize, depth: usize) {
     )
     .unwrap();
     geoms.write(xml, Some(joint), depth + 1);
-    for child in model.joints().iter().enumerate().filter(|(_, c)| c.parent == Some(joint)).map(|(k, _)| k) {
+    for child in
+        model.joints().iter().enumerate().filter(|(_, c)| c.parent == Some(joint)).map(|(k, _)| k)
+    {
         write_body(xml, geoms, child, depth + 1);
     }
     writeln!(xml, "{pad}</body>").unwrap();
@@ -214,21 +255,36 @@ fn write_actuators(xml: &mut String, model: &Model) {
     writeln!(xml, "  <actuator>").unwrap();
     for j in model.joints().iter().filter(|j| j.kind != JointKind::FreeFlyer) {
         let limit = j.limits.effort;
-        let range = if limit.is_finite() { format!(" forcerange=\"{} {limit}\"", -limit) } else { String::new() };
-        writeln!(xml, "    <motor name=\"{}\" joint=\"{}\" gear=\"1\"{range}/>", j.name, j.name).unwrap();
+        let range = if limit.is_finite() {
+            format!(" forcerange=\"{} {limit}\"", -limit)
+        } else {
+            String::new()
+        };
+        writeln!(xml, "    <motor name=\"{}\" joint=\"{}\" gear=\"1\"{range}/>", j.name, j.name)
+            .unwrap();
     }
     writeln!(xml, "  </actuator>").unwrap();
 }
 
 /// The scenario's initial state, and the load at rest where it is placed.
-fn write_keyframe(xml: &mut String, model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Result<()> {
+fn write_keyframe(
+    xml: &mut String,
+    model: &Model,
+    scenario: &Scenario,
+    load: Option<&LoadBox>,
+) -> Result<()> {
     let q = crate::plant::initial_configuration(model, scenario)?;
     let mut qpos = qpos_from_q(model, &q)?;
     if let Some(l) = load {
         qpos.extend_from_slice(&[l.position.x, l.position.y, l.position.z, 1.0, 0.0, 0.0, 0.0]);
     }
     let list = |x: &[f64]| x.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ");
-    writeln!(xml, "  <keyframe>\n    <key name=\"initial\" qpos=\"{}\"/>\n  </keyframe>", list(&qpos)).unwrap();
+    writeln!(
+        xml,
+        "  <keyframe>\n    <key name=\"initial\" qpos=\"{}\"/>\n  </keyframe>",
+        list(&qpos)
+    )
+    .unwrap();
     Ok(())
 }
 
@@ -251,7 +307,9 @@ pub fn qpos_from_q(model: &Model, q: &[f64]) -> Result<Vec<f64>> {
     for j in model.joints() {
         let qj = &q[j.idx_q..j.idx_q + j.nq()];
         match j.kind {
-            JointKind::FreeFlyer => out.extend_from_slice(&[qj[0], qj[1], qj[2], qj[6], qj[3], qj[4], qj[5]]),
+            JointKind::FreeFlyer => {
+                out.extend_from_slice(&[qj[0], qj[1], qj[2], qj[6], qj[3], qj[4], qj[5]])
+            }
             JointKind::RevoluteUnbounded { .. } => out.push(qj[1].atan2(qj[0])),
             _ => out.push(qj[0]),
         }
@@ -261,7 +319,11 @@ pub fn qpos_from_q(model: &Model, q: &[f64]) -> Result<Vec<f64>> {
 
 /// Pinocchio's `q` of MuJoCo's `qpos`.
 pub fn q_from_qpos(model: &Model, qpos: &[f64]) -> Result<Vec<f64>> {
-    let continuous = model.joints().iter().filter(|j| matches!(j.kind, JointKind::RevoluteUnbounded { .. })).count();
+    let continuous = model
+        .joints()
+        .iter()
+        .filter(|j| matches!(j.kind, JointKind::RevoluteUnbounded { .. }))
+        .count();
     check_length("qpos", model.nq() - continuous, qpos.len())?;
     let mut out = Vec::with_capacity(model.nq());
     let mut k = 0;
@@ -296,7 +358,12 @@ pub fn v_from_qvel(model: &Model, q: &[f64], qvel: &[f64]) -> Result<Vec<f64>> {
 }
 
 /// Velocities agree but for the free-flyers' linear part, which `map` re-expresses.
-fn map_free_velocity(model: &Model, q: &[f64], v: &[f64], map: impl Fn(UnitQuaternion<f64>, Vector3) -> Vector3) -> Result<Vec<f64>> {
+fn map_free_velocity(
+    model: &Model,
+    q: &[f64],
+    v: &[f64],
+    map: impl Fn(UnitQuaternion<f64>, Vector3) -> Vector3,
+) -> Result<Vec<f64>> {
     check_length("q", model.nq(), q.len())?;
     check_length("v", model.nv(), v.len())?;
     let mut out = v.to_vec();
@@ -330,8 +397,14 @@ mod tests {
         assert_eq!(qpos[3], q[6]);
         assert_eq!(q_from_qpos(&model, &qpos).unwrap(), q);
         let back = v_from_qvel(&model, &q, &qvel_from_v(&model, &q, &v).unwrap()).unwrap();
-        assert!(matches!(qpos_from_q(&model, &q[1..]), Err(crate::SimError::Dimension { what: "q", .. })));
-        assert!(matches!(v_from_qvel(&model, &q, &v[1..]), Err(crate::SimError::Dimension { what: "v", .. })));
+        assert!(matches!(
+            qpos_from_q(&model, &q[1..]),
+            Err(crate::SimError::Dimension { what: "q", .. })
+        ));
+        assert!(matches!(
+            v_from_qvel(&model, &q, &v[1..]),
+            Err(crate::SimError::Dimension { what: "v", .. })
+        ));
         assert!(back.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-14));
     }
 }

@@ -12,9 +12,14 @@
 //! torso's height, is ignored rather than popped up through the top.
 
 use nalgebra::UnitQuaternion;
-use spatial::{Geometry, GeometryRole, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, SE3, Shape, Vector3};
+use spatial::{
+    Geometry, GeometryRole, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, SE3,
+    Shape, Vector3,
+};
 
-use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep};
+use crate::contact::{
+    ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep,
+};
 use crate::error::{Result, SimError};
 use crate::integrator::Articulation;
 use crate::scenario::{ContactSpec, LoadDrop};
@@ -41,12 +46,16 @@ impl TopFace {
         model.geometries().iter().find_map(|g| {
             let frame = &model.frames()[g.frame];
             match (&g.shape, g.role, frame.parent_joint) {
-                (Shape::Box { size }, GeometryRole::Collision, Some(j)) if j == base => Some(TopFace {
-                    joint: j,
-                    placement: frame.placement * g.placement * SE3::from_translation(Vector3::new(0.0, 0.0, size.z / 2.0)),
-                    half: [size.x / 2.0, size.y / 2.0],
-                    max_depth: size.z / 2.0,
-                }),
+                (Shape::Box { size }, GeometryRole::Collision, Some(j)) if j == base => {
+                    Some(TopFace {
+                        joint: j,
+                        placement: frame.placement
+                            * g.placement
+                            * SE3::from_translation(Vector3::new(0.0, 0.0, size.z / 2.0)),
+                        half: [size.x / 2.0, size.y / 2.0],
+                        max_depth: size.z / 2.0,
+                    })
+                }
                 _ => None,
             }
         })
@@ -92,7 +101,14 @@ pub(crate) struct Payload {
 impl Payload {
     /// A load above the torso's top face, as `drop` says, at the robot's current kinematics,
     /// to be stepped at `dt`.
-    pub fn drop_onto(drop: &LoadDrop, face: &TopFace, robot: &Articulation, contact: &ContactSpec, dt: f64, gravity: Vector3) -> Result<Payload> {
+    pub fn drop_onto(
+        drop: &LoadDrop,
+        face: &TopFace,
+        robot: &Articulation,
+        contact: &ContactSpec,
+        dt: f64,
+        gravity: Vector3,
+    ) -> Result<Payload> {
         let top = face.in_world(robot);
         let heading = top.rotation * Vector3::x();
         let yaw = heading.y.atan2(heading.x) + drop.yaw;
@@ -100,11 +116,13 @@ impl Payload {
         let along = level * Vector3::new(drop.offset[0], drop.offset[1], 0.0);
         let size = Vector3::from(drop.size);
         let center = top.translation + along + Vector3::z() * (drop.drop_height + size.z / 2.0);
-        let velocity = drop.velocity.map_or_else(|| robot.point_velocity(face.joint, &center), Vector3::from);
+        let velocity =
+            drop.velocity.map_or_else(|| robot.point_velocity(face.joint, &center), Vector3::from);
         let mut q = center.as_slice().to_vec();
         q.extend_from_slice(&[level.i, level.j, level.k, level.w]);
         let inertia = box_inertia(drop.mass, &size);
-        let mut body = Articulation::new(box_model(drop.mass, &size, &inertia, gravity)?, q, "load v")?;
+        let mut body =
+            Articulation::new(box_model(drop.mass, &size, &inertia, gravity)?, q, "load v")?;
         let in_body = level.inverse() * velocity;
         body.v[..3].copy_from_slice(in_body.as_slice());
         let grid = contact.load_grid;
@@ -150,14 +168,27 @@ impl Payload {
 
     /// Computes the load's kinematics and its contacts with the torso and the ground, and
     /// applies the forces to both bodies. `weight` scales forces into the period's average.
-    pub fn apply_contacts(&mut self, robot: &mut Articulation, face: &TopFace, terrain: &Terrain, weight: f64, time: f64) -> Result<()> {
+    pub fn apply_contacts(
+        &mut self,
+        robot: &mut Articulation,
+        face: &TopFace,
+        terrain: &Terrain,
+        weight: f64,
+        time: f64,
+    ) -> Result<()> {
         self.body.forward_kinematics()?;
         self.ground.apply(&mut self.body, terrain, weight, time)?;
         self.press_on_torso(robot, face, weight, time)
     }
 
     /// The face points against the plane of the torso's top face, inside its rectangle.
-    fn press_on_torso(&mut self, robot: &mut Articulation, face: &TopFace, weight: f64, time: f64) -> Result<()> {
+    fn press_on_torso(
+        &mut self,
+        robot: &mut Articulation,
+        face: &TopFace,
+        weight: f64,
+        time: f64,
+    ) -> Result<()> {
         let top = face.in_world(robot);
         let normal = top.rotation * Vector3::z();
         let box_pose = *self.body.placement(0);
@@ -180,7 +211,8 @@ impl Payload {
             }
             let velocity = self.body.point_velocity(0, &p) - robot.point_velocity(face.joint, &p);
             let mut in_world = anchor.map(|a| top.act_point(&a));
-            let force = self.on_torso.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
+            let force =
+                self.on_torso.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
             *anchor = in_world.map(|a| top.act_inv_point(&a));
             self.body.apply_force(0, &p, &force);
             robot.apply_force(face.joint, &p, &-force);
@@ -278,7 +310,9 @@ fn stick_rate(points: &[Vector3], mass: f64, inertia: &Matrix3) -> f64 {
         g += j.transpose() * j;
     }
     // M^-1/2 G M^-1/2 is symmetric with the eigenvalues of M^-1 G (M is diagonal).
-    let root = nalgebra::Vector6::new(mass, mass, mass, inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)]).map(|m| 1.0 / m.sqrt());
+    let root =
+        nalgebra::Vector6::new(mass, mass, mass, inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)])
+            .map(|m| 1.0 / m.sqrt());
     let scaled = nalgebra::Matrix6::from_fn(|i, k| root[i] * g[(i, k)] * root[k]);
     scaled.symmetric_eigenvalues().max()
 }
@@ -286,17 +320,39 @@ fn stick_rate(points: &[Vector3], mass: f64, inertia: &Matrix3) -> f64 {
 /// A homogeneous box on a free-flyer: its one body's frame is the box's centre.
 fn box_model(mass: f64, size: &Vector3, inertia: &Matrix3, gravity: Vector3) -> Result<Model> {
     let mut builder = ModelBuilder::new("load");
-    let root = builder.add_joint(None, "load_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?;
-    let frame = builder.add_body(Some(root), "load", SE3::identity(), Inertia::new(mass, Vector3::zeros(), *inertia))?;
+    let root = builder.add_joint(
+        None,
+        "load_joint",
+        JointKind::FreeFlyer,
+        SE3::identity(),
+        JointLimits::default(),
+    )?;
+    let frame = builder.add_body(
+        Some(root),
+        "load",
+        SE3::identity(),
+        Inertia::new(mass, Vector3::zeros(), *inertia),
+    )?;
     let shape = Shape::Box { size: *size };
-    builder.add_geometry(Geometry { link: "load".into(), frame, placement: SE3::identity(), shape, role: GeometryRole::Collision })?;
+    builder.add_geometry(Geometry {
+        link: "load".into(),
+        frame,
+        placement: SE3::identity(),
+        shape,
+        role: GeometryRole::Collision,
+    })?;
     builder.gravity(gravity);
     builder.build().map_err(SimError::from)
 }
 
 /// The ground contact points of a box of `size` on `link` (joint `joint`), placed at `pose` in
 /// the joint's frame: its eight corners, each as deep as half the box's smallest side.
-pub(crate) fn corner_points<'a>(link: &'a str, joint: usize, pose: &'a SE3, size: &'a Vector3) -> impl Iterator<Item = ContactPoint> + 'a {
+pub(crate) fn corner_points<'a>(
+    link: &'a str,
+    joint: usize,
+    pose: &'a SE3,
+    size: &'a Vector3,
+) -> impl Iterator<Item = ContactPoint> + 'a {
     box_corners(size).enumerate().map(move |(k, corner)| ContactPoint {
         name: format!("{link} corner {k}"),
         kind: PointKind::BoxCorner,
@@ -344,7 +400,9 @@ mod tests {
         // so its inverse effective mass is 1/m + d^2 / min(I_yy, I_zz).
         let d = 0.3;
         let expected = 1.0 / mass + d * d / inertia[(1, 1)].min(inertia[(2, 2)]);
-        assert!((stick_rate(&[Vector3::new(d, 0.0, 0.0)], mass, &inertia) - expected).abs() < 1e-12);
+        assert!(
+            (stick_rate(&[Vector3::new(d, 0.0, 0.0)], mass, &inertia) - expected).abs() < 1e-12
+        );
         // It scales with 1/m at a fixed shape.
         let grid = face_grid(&size, 3);
         let light = stick_rate(&grid[..9], 1.0, &box_inertia(1.0, &size));

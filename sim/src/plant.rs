@@ -8,7 +8,9 @@ use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, Po
 use crate::error::{Result, SimError, check_finite, invalid};
 use crate::integrator::Articulation;
 use crate::payload::{LoadState, Payload, TopFace, corner_points};
-use crate::scenario::{ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached};
+use crate::scenario::{
+    ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached,
+};
 use crate::sensor::{Observation, Sensor};
 use crate::terrain::Terrain;
 
@@ -101,16 +103,27 @@ impl Plant {
         let model = model.with_gravity(Vector3::from(scenario.gravity.0));
         let floating = model.has_floating_base();
         if let Some(j) = model.joints().iter().skip(1).find(|j| j.kind == JointKind::FreeFlyer) {
-            return Err(invalid("model", format!("joint '{}' is a free-flyer below the root, which the plant does not support", j.name)));
+            return Err(invalid(
+                "model",
+                format!(
+                    "joint '{}' is a free-flyer below the root, which the plant does not support",
+                    j.name
+                ),
+            ));
         }
         let actuated = if floating { 6 } else { 0 };
         let q = initial_configuration(&model, scenario)?;
         let mut robot = Articulation::new(model, q, "v")?;
         set_initial_velocity(&mut robot, scenario, actuated)?;
         robot.forward_kinematics()?;
-        let ground = GroundContacts::new(robot_points(robot.model(), &scenario.extra_spheres())?, ContactLaw::new(scenario.contact.ground));
+        let ground = GroundContacts::new(
+            robot_points(robot.model(), &scenario.extra_spheres())?,
+            ContactLaw::new(scenario.contact.ground),
+        );
         let loads = load_schedule(scenario, TopFace::of(robot.model()))?;
-        if let Some(k) = scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating) {
+        if let Some(k) =
+            scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating)
+        {
             return Err(invalid(format!("events[{k}]"), "a push needs a floating base"));
         }
         let (effort, damping, friction) = joint_parameters(robot.model(), scenario, actuated);
@@ -161,7 +174,8 @@ impl Plant {
             self.substep(weight)?;
         }
         self.report.time = self.time();
-        (self.report.load_force, self.report.load_on) = self.payload.as_ref().map_or((Vector3::zeros(), false), |p| p.torso_contact());
+        (self.report.load_force, self.report.load_on) =
+            self.payload.as_ref().map_or((Vector3::zeros(), false), |p| p.torso_contact());
         self.measure();
         Ok(&self.report)
     }
@@ -174,7 +188,10 @@ impl Plant {
         let now = self.time();
         event.validate_values(&|name| format!("event.{name}"))?;
         if event.time() < now - 0.5 * self.dt {
-            return Err(invalid("event.time", format!("{} s is in the past (now {now} s)", event.time())));
+            return Err(invalid(
+                "event.time",
+                format!("{} s is in the past (now {now} s)", event.time()),
+            ));
         }
         let load_event = match event {
             Event::Push(push) => {
@@ -188,22 +205,33 @@ impl Plant {
             Event::LoadRemoval(removal) => LoadEvent::Removal(removal),
         };
         if self.loads.is_none() {
-            let face = TopFace::of(self.robot.model())
-                .ok_or_else(|| invalid("event", "the load needs a floating base whose body has a collision box (its top face)"))?;
+            let face = TopFace::of(self.robot.model()).ok_or_else(|| {
+                invalid(
+                    "event",
+                    "the load needs a floating base whose body has a collision box (its top face)",
+                )
+            })?;
             self.loads = Some(LoadSchedule { face, events: Vec::new(), next: 0 });
         }
         let loads = self.loads.as_mut().expect("just set");
         let pending = &loads.events[loads.next..];
         if let Some(last) = pending.last().filter(|last| last.time() > event.time()) {
-            return Err(invalid("event.time", format!("comes before a load event already scheduled at {} s", last.time())));
+            return Err(invalid(
+                "event.time",
+                format!("comes before a load event already scheduled at {} s", last.time()),
+            ));
         }
         let mut load_on = self.payload.as_ref().is_some_and(|p| !p.state().lifting);
         for e in pending {
             load_on = matches!(e, LoadEvent::Drop(_));
         }
         match load_event {
-            LoadEvent::Drop(_) if load_on => return Err(invalid("event", "a load is already on the robot: remove it first")),
-            LoadEvent::Removal(_) if !load_on => return Err(invalid("event", "there is no load on the robot to remove")),
+            LoadEvent::Drop(_) if load_on => {
+                return Err(invalid("event", "a load is already on the robot: remove it first"));
+            }
+            LoadEvent::Removal(_) if !load_on => {
+                return Err(invalid("event", "there is no load on the robot to remove"));
+            }
             _ => {}
         }
         loads.events.push(load_event);
@@ -218,7 +246,9 @@ impl Plant {
         }
         check_finite("torque", torque, self.time())?;
         let report = &mut self.report;
-        for (((applied, saturated), asked), limit) in report.torque.iter_mut().zip(&mut report.saturated).zip(torque).zip(&self.effort) {
+        for (((applied, saturated), asked), limit) in
+            report.torque.iter_mut().zip(&mut report.saturated).zip(torque).zip(&self.effort)
+        {
             *applied = asked.clamp(-limit, *limit);
             *saturated = asked.abs() > *limit;
         }
@@ -252,11 +282,20 @@ impl Plant {
             self.payload = None;
         }
         let Some(loads) = &mut self.loads else { return Ok(()) };
-        while let Some(&event) = loads.events.get(loads.next).filter(|e| reached(t, e.time(), self.dt)) {
+        while let Some(&event) =
+            loads.events.get(loads.next).filter(|e| reached(t, e.time(), self.dt))
+        {
             match event {
                 LoadEvent::Drop(drop) => {
                     let gravity = self.robot.model().gravity();
-                    self.payload = Some(Payload::drop_onto(&drop, &loads.face, &self.robot, &self.contact, self.dt, gravity)?);
+                    self.payload = Some(Payload::drop_onto(
+                        &drop,
+                        &loads.face,
+                        &self.robot,
+                        &self.contact,
+                        self.dt,
+                        gravity,
+                    )?);
                 }
                 LoadEvent::Removal(r) => {
                     if let Some(p) = &mut self.payload {
@@ -275,7 +314,11 @@ impl Plant {
         let a = self.actuated;
         for k in 0..self.report.torque.len() {
             let rate = self.robot.v[a + k];
-            let friction = if self.friction[k] > 0.0 { self.friction[k] * (rate / self.friction_velocity).tanh() } else { 0.0 };
+            let friction = if self.friction[k] > 0.0 {
+                self.friction[k] * (rate / self.friction_velocity).tanh()
+            } else {
+                0.0
+            };
             self.robot.tau[a + k] = self.report.torque[k] - self.damping[k] * rate - friction;
         }
     }
@@ -283,15 +326,20 @@ impl Plant {
     /// Stops the run when the kinetic energy exceeds that of everything moving at the
     /// divergence speed.
     fn check_energy(&self, t: f64) -> Result<()> {
-        let (load_energy, load_mass) = self.payload.as_ref().map_or((0.0, 0.0), |p| (p.kinetic_energy(), p.mass()));
+        let (load_energy, load_mass) =
+            self.payload.as_ref().map_or((0.0, 0.0), |p| (p.kinetic_energy(), p.mass()));
         let energy = self.robot.kinetic_energy() + load_energy;
-        let bound = 0.5 * (self.robot.model().total_mass() + load_mass) * self.divergence_speed.powi(2);
+        let bound =
+            0.5 * (self.robot.model().total_mass() + load_mass) * self.divergence_speed.powi(2);
         if energy.is_finite() && energy <= bound {
             return Ok(());
         }
         Err(SimError::Divergence {
             time: t,
-            reason: format!("kinetic energy {energy:.4e} J exceeds {bound:.4e} J, everything moving at {} m/s", self.divergence_speed),
+            reason: format!(
+                "kinetic energy {energy:.4e} J exceeds {bound:.4e} J, everything moving at {} m/s",
+                self.divergence_speed
+            ),
         })
     }
 
@@ -304,7 +352,12 @@ impl Plant {
 
     /// Feeds the sensor with the true state.
     fn measure(&mut self) {
-        let feet = self.ground.reports().iter().filter(|r| r.kind == PointKind::Sphere).map(|r| r.in_contact);
+        let feet = self
+            .ground
+            .reports()
+            .iter()
+            .filter(|r| r.kind == PointKind::Sphere)
+            .map(|r| r.in_contact);
         let time = self.time();
         self.sensor.measure(time, &self.robot.q, &self.robot.v, feet);
     }
@@ -401,10 +454,16 @@ pub(crate) fn initial_configuration(model: &Model, scenario: &Scenario) -> Resul
         let r = UnitQuaternion::from_euler_angles(s.base_rpy[0], s.base_rpy[1], s.base_rpy[2]);
         q[..7].copy_from_slice(&[x, y, z, r.i, r.j, r.k, r.w]);
     }
-    let posture = s.joint_positions.as_deref().or_else(|| scenario.model.default_posture().filter(|p| p.len() == q.len() - start));
+    let posture = s
+        .joint_positions
+        .as_deref()
+        .or_else(|| scenario.model.default_posture().filter(|p| p.len() == q.len() - start));
     if let Some(posture) = posture {
         if posture.len() != q.len() - start {
-            return Err(invalid("initial.joint_positions", format!("has {} values, the model needs {}", posture.len(), q.len() - start)));
+            return Err(invalid(
+                "initial.joint_positions",
+                format!("has {} values, the model needs {}", posture.len(), q.len() - start),
+            ));
         }
         q[start..].copy_from_slice(posture);
     }
@@ -412,7 +471,11 @@ pub(crate) fn initial_configuration(model: &Model, scenario: &Scenario) -> Resul
 }
 
 /// The base twist (floating base) and joint rates at t = 0.
-fn set_initial_velocity(robot: &mut Articulation, scenario: &Scenario, actuated: usize) -> Result<()> {
+fn set_initial_velocity(
+    robot: &mut Articulation,
+    scenario: &Scenario,
+    actuated: usize,
+) -> Result<()> {
     let s = &scenario.initial;
     if actuated == 6 {
         robot.v[..6].copy_from_slice(&s.base_velocity);
@@ -420,7 +483,10 @@ fn set_initial_velocity(robot: &mut Articulation, scenario: &Scenario, actuated:
     if let Some(rates) = &s.joint_velocities {
         let n = robot.v.len() - actuated;
         if rates.len() != n {
-            return Err(invalid("initial.joint_velocities", format!("has {} values, the model needs {n}", rates.len())));
+            return Err(invalid(
+                "initial.joint_velocities",
+                format!("has {} values, the model needs {n}", rates.len()),
+            ));
         }
         robot.v[actuated..].copy_from_slice(rates);
     }
@@ -473,7 +539,10 @@ fn load_schedule(scenario: &Scenario, face: Option<TopFace>) -> Result<Option<Lo
             Event::Push(_) => continue,
         };
         if face.is_none() {
-            return Err(invalid(format!("events[{k}]"), "the load needs a floating base whose body has a collision box (its top face)"));
+            return Err(invalid(
+                format!("events[{k}]"),
+                "the load needs a floating base whose body has a collision box (its top face)",
+            ));
         }
         events.push(load_event);
     }
@@ -481,7 +550,11 @@ fn load_schedule(scenario: &Scenario, face: Option<TopFace>) -> Result<Option<Lo
 }
 
 /// Effort limits, damping and friction of the actuated coordinates.
-fn joint_parameters(model: &Model, scenario: &Scenario, actuated: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+fn joint_parameters(
+    model: &Model,
+    scenario: &Scenario,
+    actuated: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let effort = model.effort_limit()[actuated..].to_vec();
     let per_dof = |pick: fn(&spatial::Joint) -> f64, scenario_value: Option<f64>| -> Vec<f64> {
         model
@@ -498,10 +571,19 @@ fn joint_parameters(model: &Model, scenario: &Scenario, actuated: usize) -> (Vec
 
 /// The joints the controller drives, in model order.
 fn actuated_names(model: &Model) -> Vec<String> {
-    model.joints().iter().filter(|j| j.kind != JointKind::FreeFlyer).map(|j| j.name.clone()).collect()
+    model
+        .joints()
+        .iter()
+        .filter(|j| j.kind != JointKind::FreeFlyer)
+        .map(|j| j.name.clone())
+        .collect()
 }
 
 /// The pushes of the scenario.
 fn pushes(scenario: &Scenario) -> Vec<Push> {
-    scenario.events.iter().filter_map(|e| if let Event::Push(p) = e { Some(*p) } else { None }).collect()
+    scenario
+        .events
+        .iter()
+        .filter_map(|e| if let Event::Push(p) = e { Some(*p) } else { None })
+        .collect()
 }

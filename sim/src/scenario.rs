@@ -127,7 +127,11 @@ impl ModelSpec {
         }
         ["FL", "FR", "RL", "RR"]
             .iter()
-            .map(|leg| ExtraSphere { frame: format!("{leg}_shank"), offset: [0.0; 3], radius: VEHICLE_KNEE_RADIUS })
+            .map(|leg| ExtraSphere {
+                frame: format!("{leg}_shank"),
+                offset: [0.0; 3],
+                radius: VEHICLE_KNEE_RADIUS,
+            })
             .collect()
     }
 }
@@ -177,7 +181,12 @@ pub struct ContactSpec {
 
 impl Default for ContactSpec {
     fn default() -> Self {
-        ContactSpec { ground: ContactParams::default(), load: ContactParams::load_default(), extra_spheres: None, load_grid: 3 }
+        ContactSpec {
+            ground: ContactParams::default(),
+            load: ContactParams::load_default(),
+            extra_spheres: None,
+            load_grid: 3,
+        }
     }
 }
 
@@ -202,7 +211,9 @@ impl ExtraSphere {
         let field = format!("contact.extra_spheres[{k}].frame");
         let index = model.frame_index(&self.frame).map_err(|e| invalid(&field, e.to_string()))?;
         let frame = &model.frames()[index];
-        let joint = frame.parent_joint.ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", self.frame)))?;
+        let joint = frame
+            .parent_joint
+            .ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", self.frame)))?;
         Ok((joint, frame.placement * SE3::from_translation(Vector3::from(self.offset))))
     }
 }
@@ -434,7 +445,10 @@ impl Scenario {
     fn validate_integration(&self) -> Result<()> {
         let i = &self.integration;
         if !(i.control_period.is_finite() && i.control_period > 0.0) {
-            return Err(invalid("integration.control_period", format!("{} s must be positive", i.control_period)));
+            return Err(invalid(
+                "integration.control_period",
+                format!("{} s must be positive", i.control_period),
+            ));
         }
         if i.substeps == 0 {
             return Err(invalid("integration.substeps", "must be at least 1"));
@@ -451,10 +465,16 @@ impl Scenario {
         }
         for (k, s) in self.contact.extra_spheres.iter().flatten().enumerate() {
             if !(s.radius.is_finite() && s.radius > 0.0) {
-                return Err(invalid(format!("contact.extra_spheres[{k}].radius"), "must be positive"));
+                return Err(invalid(
+                    format!("contact.extra_spheres[{k}].radius"),
+                    "must be positive",
+                ));
             }
             if !s.offset.iter().all(|x| x.is_finite()) {
-                return Err(invalid(format!("contact.extra_spheres[{k}].offset"), "must be finite"));
+                return Err(invalid(
+                    format!("contact.extra_spheres[{k}].offset"),
+                    "must be finite",
+                ));
             }
         }
         Ok(())
@@ -464,7 +484,10 @@ impl Scenario {
         let j = &self.joints;
         for (name, value) in [("damping", j.damping), ("friction", j.friction)] {
             if let Some(x) = value.filter(|x| !(x.is_finite() && *x >= 0.0)) {
-                return Err(invalid(format!("joints.{name}"), format!("{x} must be finite and non-negative")));
+                return Err(invalid(
+                    format!("joints.{name}"),
+                    format!("{x} must be finite and non-negative"),
+                ));
             }
         }
         if !(j.friction_velocity.is_finite() && j.friction_velocity > 0.0) {
@@ -495,10 +518,16 @@ impl Scenario {
             event.validate_values(&field)?;
             match event {
                 Event::LoadDrop(_) if load_on => {
-                    return Err(invalid(field("time"), "a load is already on the robot: remove it first"));
+                    return Err(invalid(
+                        field("time"),
+                        "a load is already on the robot: remove it first",
+                    ));
                 }
                 Event::LoadRemoval(_) if !load_on => {
-                    return Err(invalid(field("time"), "no load has been dropped before this removal"));
+                    return Err(invalid(
+                        field("time"),
+                        "no load has been dropped before this removal",
+                    ));
                 }
                 Event::LoadDrop(_) => load_on = true,
                 Event::LoadRemoval(_) => load_on = false,

@@ -61,7 +61,10 @@ impl SensorModel {
             ("joint_velocity", n.joint_velocity),
         ];
         match levels.iter().find(|(_, s)| !(s.is_finite() && *s >= 0.0)) {
-            Some((name, s)) => Err(invalid(format!("{field}.noise.{name}"), format!("{s} is not a standard deviation"))),
+            Some((name, s)) => Err(invalid(
+                format!("{field}.noise.{name}"),
+                format!("{s} is not a standard deviation"),
+            )),
             None => Ok(()),
         }
     }
@@ -96,12 +99,29 @@ pub(crate) struct Sensor {
 impl Sensor {
     pub fn new(model: SensorModel, floating: bool, nq: usize, nv: usize, feet: usize) -> Self {
         let feet = if model.contact_flags { feet } else { 0 };
-        let blank = Observation { time: 0.0, q: vec![0.0; nq], v: vec![0.0; nv], foot_contacts: vec![false; feet] };
-        Sensor { rng: SmallRng::seed_from_u64(model.seed), ring: vec![blank; model.delay_ticks + 1], written: 0, floating, model }
+        let blank = Observation {
+            time: 0.0,
+            q: vec![0.0; nq],
+            v: vec![0.0; nv],
+            foot_contacts: vec![false; feet],
+        };
+        Sensor {
+            rng: SmallRng::seed_from_u64(model.seed),
+            ring: vec![blank; model.delay_ticks + 1],
+            written: 0,
+            floating,
+            model,
+        }
     }
 
     /// Records a measurement of the true state.
-    pub fn measure(&mut self, time: f64, q: &[f64], v: &[f64], contacts: impl Iterator<Item = bool>) {
+    pub fn measure(
+        &mut self,
+        time: f64,
+        q: &[f64],
+        v: &[f64],
+        contacts: impl Iterator<Item = bool>,
+    ) {
         let slot = self.written % self.ring.len();
         let obs = &mut self.ring[slot];
         obs.time = time;
@@ -177,7 +197,10 @@ mod tests {
 
     #[test]
     fn noise_has_the_standard_deviation_asked_for() {
-        let model = SensorModel { noise: Noise { joint_position: 0.1, ..Noise::default() }, ..SensorModel::default() };
+        let model = SensorModel {
+            noise: Noise { joint_position: 0.1, ..Noise::default() },
+            ..SensorModel::default()
+        };
         let mut s = Sensor::new(model, false, 1, 1, 0);
         let n = 20000;
         let (mut sum, mut sq) = (0.0, 0.0);

@@ -73,15 +73,23 @@ impl Terrain {
         let angle_ok = |a: f64| a.is_finite() && a.abs() < std::f64::consts::FRAC_PI_2;
         match *self {
             Terrain::None => Ok(()),
-            Terrain::Flat { height } if !height.is_finite() => Err(invalid(format!("{field}.height"), "must be finite")),
-            Terrain::Flat { .. } => Ok(()),
-            Terrain::Incline { angle } if !angle_ok(angle) => {
-                Err(invalid(format!("{field}.angle"), format!("{angle} rad is not in (-pi/2, pi/2)")))
+            Terrain::Flat { height } if !height.is_finite() => {
+                Err(invalid(format!("{field}.height"), "must be finite"))
             }
+            Terrain::Flat { .. } => Ok(()),
+            Terrain::Incline { angle } if !angle_ok(angle) => Err(invalid(
+                format!("{field}.angle"),
+                format!("{angle} rad is not in (-pi/2, pi/2)"),
+            )),
             Terrain::Incline { .. } => Ok(()),
-            Terrain::FlatThenSlope { start, .. } if !start.is_finite() => Err(invalid(format!("{field}.start"), "must be finite")),
+            Terrain::FlatThenSlope { start, .. } if !start.is_finite() => {
+                Err(invalid(format!("{field}.start"), "must be finite"))
+            }
             Terrain::FlatThenSlope { angle, .. } if !angle_ok(angle) || angle == 0.0 => {
-                Err(invalid(format!("{field}.angle"), format!("{angle} rad must be non-zero (use `flat`) and in (-pi/2, pi/2)")))
+                Err(invalid(
+                    format!("{field}.angle"),
+                    format!("{angle} rad must be non-zero (use `flat`) and in (-pi/2, pi/2)"),
+                ))
             }
             Terrain::FlatThenSlope { .. } => Ok(()),
         }
@@ -94,7 +102,9 @@ impl Terrain {
             Terrain::None => [None, None],
             Terrain::Flat { height } => [Some(flat(height)), None],
             Terrain::Incline { angle } => [Some(Plane::rising(angle, Vector3::zeros())), None],
-            Terrain::FlatThenSlope { start, angle } => [Some(flat(0.0)), Some(Plane::rising(angle, Vector3::new(start, 0.0, 0.0)))],
+            Terrain::FlatThenSlope { start, angle } => {
+                [Some(flat(0.0)), Some(Plane::rising(angle, Vector3::new(start, 0.0, 0.0)))]
+            }
         }
     }
 
@@ -105,7 +115,12 @@ impl Terrain {
 
     /// For a sphere of `radius` centred at `center`, the penetration depth into each plane
     /// slot that pushes it (`None`: no contact through that slot).
-    pub(crate) fn penetrations(&self, planes: &[Option<Plane>; MAX_PLANES], center: &Vector3, radius: f64) -> [Option<f64>; MAX_PLANES] {
+    pub(crate) fn penetrations(
+        &self,
+        planes: &[Option<Plane>; MAX_PLANES],
+        center: &Vector3,
+        radius: f64,
+    ) -> [Option<f64>; MAX_PLANES] {
         let mut depth = [None; MAX_PLANES];
         for (d, plane) in depth.iter_mut().zip(planes) {
             *d = plane.map(|p| radius - p.height_of(center)).filter(|d| *d > 0.0);

@@ -32,6 +32,8 @@ fn a_step_allocates_nothing() {
         step(&mut plant);
     }
     let made = thread_allocations() - before;
-    println!("1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations");
+    println!(
+        "1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations"
+    );
     assert_eq!(made, 0);
 }

@@ -27,14 +27,18 @@ fn a_non_finite_torque_is_refused_with_its_index() {
 #[test]
 fn a_non_finite_initial_state_is_refused_with_its_field_and_index() {
     let mut scenario = Scenario::default();
-    scenario.initial.joint_positions = Some(vec![0.0, 0.1, f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    scenario.initial.joint_positions =
+        Some(vec![0.0, 0.1, f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     let err = Plant::new(&scenario).unwrap_err();
     println!("{err}");
     assert!(err.to_string().contains("initial.joint_positions[2]"), "{err}");
     scenario.initial.joint_positions = Some(vec![0.0; 5]);
     let err = Plant::new(&scenario).unwrap_err();
     println!("{err}");
-    assert!(err.to_string().contains("initial.joint_positions") && err.to_string().contains("12"), "{err}");
+    assert!(
+        err.to_string().contains("initial.joint_positions") && err.to_string().contains("12"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -43,7 +47,10 @@ fn a_torque_beyond_the_effort_limit_is_clamped_and_reported() {
     let mut tau = vec![0.0; 12];
     tau[2] = 900.0; // FL knee, limit 500 N m
     let report = plant.step(&tau).unwrap();
-    println!("asked 900 N m of the FL knee: applied {} N m, saturated {:?}", report.torque[2], report.saturated);
+    println!(
+        "asked 900 N m of the FL knee: applied {} N m, saturated {:?}",
+        report.torque[2], report.saturated
+    );
     assert_eq!(report.torque[2], 500.0);
     assert_eq!(report.saturated.iter().filter(|s| **s).count(), 1);
     assert!(report.saturated[2]);
@@ -52,11 +59,16 @@ fn a_torque_beyond_the_effort_limit_is_clamped_and_reported() {
 #[test]
 fn a_blow_up_stops_the_run_with_the_time() {
     // A push no robot survives: the kinetic energy passes the divergence bound.
-    let scenario = common::scenario(r#"{"events": [{"type": "push", "time": 0.1, "duration": 1.0, "force": [0, 0, 1e6]}]}"#);
+    let scenario = common::scenario(
+        r#"{"events": [{"type": "push", "time": 0.1, "duration": 1.0, "force": [0, 0, 1e6]}]}"#,
+    );
     let mut plant = Plant::new(&scenario).unwrap();
     let err = (0..2000).find_map(|_| plant.step(&[0.0; 12]).err()).expect("the run should stop");
     println!("{err}");
-    assert!(matches!(&err, SimError::Divergence { time, reason } if *time > 0.1 && reason.contains("kinetic energy")), "{err:?}");
+    assert!(
+        matches!(&err, SimError::Divergence { time, reason } if *time > 0.1 && reason.contains("kinetic energy")),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -67,7 +79,10 @@ fn a_contact_pressed_through_its_geometry_stops_the_run_with_the_time() {
     let mut plant = Plant::new(&scenario).unwrap();
     let err = (0..2000).find_map(|_| plant.step(&[0.0; 12]).err()).expect("the run should stop");
     println!("{err}");
-    assert!(matches!(&err, SimError::Divergence { time, reason } if *time > 0.0 && reason.contains("_foot")), "{err:?}");
+    assert!(
+        matches!(&err, SimError::Divergence { time, reason } if *time > 0.0 && reason.contains("_foot")),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -75,15 +90,27 @@ fn a_bad_scenario_file_names_the_field() {
     let cases = [
         (r#"{"terrain": {"type": "flat", "hieght": 1.0}}"#, "hieght"),
         (r#"{"integration": {"substeps": 0}}"#, "integration.substeps"),
-        (r#"{"events": [{"type": "load_drop", "time": 1, "mass": -60, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}]}"#, "events[0].mass"),
+        (
+            r#"{"events": [{"type": "load_drop", "time": 1, "mass": -60, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}]}"#,
+            "events[0].mass",
+        ),
         (r#"{"events": [{"type": "load_removal", "time": 1}]}"#, "events[0].time"),
         (r#"{"contact": {"ground": {"friction": -0.1}}}"#, "contact.ground.friction"),
-        (r#"{"contact": {"extra_spheres": [{"frame": "FL_knee_cap", "radius": 0.04}]}}"#, "contact.extra_spheres[0].frame"),
+        (
+            r#"{"contact": {"extra_spheres": [{"frame": "FL_knee_cap", "radius": 0.04}]}}"#,
+            "contact.extra_spheres[0].frame",
+        ),
         (r#"{"initial": {"base_height": "high"}}"#, "base_height"),
         (r#"{"terrain": {"type": "incline", "angle": 2.0}}"#, "terrain.angle"),
-        (r#"{"events": [{"type": "push", "time": 1, "duration": 1, "force": [0, 0, 9], "pont": [0, 0, 0]}]}"#, "pont"),
+        (
+            r#"{"events": [{"type": "push", "time": 1, "duration": 1, "force": [0, 0, 9], "pont": [0, 0, 0]}]}"#,
+            "pont",
+        ),
         (r#"{"events": [{"type": "lift", "time": 1}]}"#, "lift"),
-        (r#"{"sensor": {"delay_ticks": 2, "noise": {"joint_position": -1}}}"#, "sensor.noise.joint_position"),
+        (
+            r#"{"sensor": {"delay_ticks": 2, "noise": {"joint_position": -1}}}"#,
+            "sensor.noise.joint_position",
+        ),
     ];
     for (json, field) in cases {
         let err = Scenario::from_json(json).and_then(|s| Plant::new(&s)).unwrap_err();
@@ -99,9 +126,16 @@ fn an_extra_sphere_fixed_to_the_world_is_refused_by_the_plant_and_the_export() {
     let json = r#"{"model": {"fixed_base": true}, "contact": {"extra_spheres": [{"frame": "torso", "radius": 0.1}]}}"#;
     let scenario = Scenario::from_json(json).unwrap();
     let model = scenario.model.load().unwrap();
-    let errors = [Plant::new(&scenario).unwrap_err(), sim::mjcf::to_mjcf(&model, &scenario, None).unwrap_err()];
+    let errors = [
+        Plant::new(&scenario).unwrap_err(),
+        sim::mjcf::to_mjcf(&model, &scenario, None).unwrap_err(),
+    ];
     for err in errors {
         let message = err.to_string();
-        assert!(message.contains("contact.extra_spheres[0].frame") && message.contains("'torso' is fixed to the world"), "{message}");
+        assert!(
+            message.contains("contact.extra_spheres[0].frame")
+                && message.contains("'torso' is fixed to the world"),
+            "{message}"
+        );
     }
 }

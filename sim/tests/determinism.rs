@@ -24,7 +24,16 @@ fn run() -> Vec<u64> {
         plant.step(&tau).unwrap();
         let obs = plant.observe();
         let load = plant.load().map(|l| l.v).unwrap_or_default();
-        bits.extend(plant.q().iter().chain(plant.v()).chain(&obs.q).chain(&obs.v).chain(&load).map(|x| x.to_bits()));
+        bits.extend(
+            plant
+                .q()
+                .iter()
+                .chain(plant.v())
+                .chain(&obs.q)
+                .chain(&obs.v)
+                .chain(&load)
+                .map(|x| x.to_bits()),
+        );
     }
     bits
 }

@@ -10,13 +10,21 @@ use sim::{ContactParams, Plant, PointKind, VEHICLE_STANDING};
 fn a_dropped_vehicle_settles_at_the_penetration_its_weight_and_the_stiffness_predict() {
     // Released 3 cm above the ground; joint damping in the plant (stepped every sub-step) so
     // that the PD's sway dies out.
-    let scenario = common::scenario(r#"{"initial": {"base_height": 0.717}, "joints": {"damping": 100}}"#);
+    let scenario =
+        common::scenario(r#"{"initial": {"base_height": 0.717}, "joints": {"damping": 100}}"#);
     let mut plant = Plant::new(&scenario).unwrap();
     let model = plant.model().clone();
     let mut data = spatial::Data::new(&model);
     let weight = model.total_mass() * 9.81;
-    let feet: Vec<usize> = plant.contact_points().iter().enumerate().filter(|(_, p)| p.kind == PointKind::Sphere).map(|(k, _)| k).collect();
-    let (samples, mut depth, mut force, mut com_x, mut foot_x) = (500, [0.0; 4], [0.0; 4], 0.0, [0.0; 4]);
+    let feet: Vec<usize> = plant
+        .contact_points()
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.kind == PointKind::Sphere)
+        .map(|(k, _)| k)
+        .collect();
+    let (samples, mut depth, mut force, mut com_x, mut foot_x) =
+        (500, [0.0; 4], [0.0; 4], 0.0, [0.0; 4]);
     let mut total = 0.0;
     for tick in 0..3500 {
         let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);

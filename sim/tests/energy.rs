@@ -31,7 +31,10 @@ fn assert_first_order(what: &str, json: &str, seconds: f64) {
     let (coarse, peak) = energy_drift(json, 2, seconds);
     let (fine, _) = energy_drift(json, 4, seconds);
     println!("{what}, {seconds} s, kinetic energy up to {peak:.2} J:");
-    println!("  energy drift {coarse:.3e} J at dt = 0.5 ms, {fine:.3e} J at 0.25 ms: ratio {:.3} (first order: 0.5)", fine / coarse);
+    println!(
+        "  energy drift {coarse:.3e} J at dt = 0.5 ms, {fine:.3e} J at 0.25 ms: ratio {:.3} (first order: 0.5)",
+        fine / coarse
+    );
     assert!((0.4..0.6).contains(&(fine / coarse)), "{coarse} -> {fine}");
     // A first-order scheme errs by about the fastest motion's angle per step; at 0.5 ms that
     // stays under 1 % of the energy in motion.

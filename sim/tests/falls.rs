@@ -11,9 +11,12 @@ fn a_limp_vehicle_collapses_onto_its_knees_and_torso_and_lies_still() {
     for _ in 0..3000 {
         plant.step(&[0.0; 12]).unwrap();
     }
-    let touching: Vec<&str> = plant.ground_contacts().iter().filter(|c| c.in_contact).map(|c| c.name.as_str()).collect();
+    let touching: Vec<&str> =
+        plant.ground_contacts().iter().filter(|c| c.in_contact).map(|c| c.name.as_str()).collect();
     let model = plant.model().clone();
-    let energy = spatial::kinetic_energy(&model, &mut spatial::Data::new(&model), plant.q(), plant.v()).unwrap();
+    let energy =
+        spatial::kinetic_energy(&model, &mut spatial::Data::new(&model), plant.q(), plant.v())
+            .unwrap();
     println!(
         "after 3 s limp: torso centre {:.4} m above the ground, kinetic energy {energy:.2e} J, touching: {touching:?}",
         plant.base_height().unwrap()
@@ -62,11 +65,20 @@ fn the_load_lands_rests_and_is_lifted_off_on_schedule() {
     }
     // Free fall of 0.2 m takes sqrt(2 h / g) = 0.202 s.
     let landing = first_touch.unwrap();
-    let rests = history.iter().filter(|h| (1.0..1.5).contains(&h.0)).all(|h| h.1 && (h.2 + 588.6).abs() < 5.0);
-    let lifted = history.iter().filter(|h| (1.51..2.0).contains(&h.0)).all(|h| !h.1 && h.2 == 0.0 && h.3);
+    let rests = history
+        .iter()
+        .filter(|h| (1.0..1.5).contains(&h.0))
+        .all(|h| h.1 && (h.2 + 588.6).abs() < 5.0);
+    let lifted =
+        history.iter().filter(|h| (1.51..2.0).contains(&h.0)).all(|h| !h.1 && h.2 == 0.0 && h.3);
     let gone = history.iter().filter(|h| h.0 > 2.001).all(|h| !h.3);
-    println!("dropped at 0.2 s from 0.2 m: first touch at {landing:.3} s (free fall predicts {:.3} s)", 0.2 + (0.4f64 / 9.81).sqrt());
-    println!("resting on the torso over [1.0, 1.5) s: {rests}; lifted and off over (1.51, 2.0) s: {lifted}; removed after 2.0 s: {gone}");
+    println!(
+        "dropped at 0.2 s from 0.2 m: first touch at {landing:.3} s (free fall predicts {:.3} s)",
+        0.2 + (0.4f64 / 9.81).sqrt()
+    );
+    println!(
+        "resting on the torso over [1.0, 1.5) s: {rests}; lifted and off over (1.51, 2.0) s: {lifted}; removed after 2.0 s: {gone}"
+    );
     assert!((landing - 0.402).abs() < 0.003);
     assert!(rests && lifted && gone);
 }

@@ -28,12 +28,23 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
         let obs = plant.observe().clone();
         if tick >= delay {
             let (q, v) = &truth[tick - delay];
-            assert!((obs.time - (tick - delay) as f64 * plant.control_period()).abs() < 1e-12, "tick {tick}: time {}", obs.time);
+            assert!(
+                (obs.time - (tick - delay) as f64 * plant.control_period()).abs() < 1e-12,
+                "tick {tick}: time {}",
+                obs.time
+            );
             // Base pose: no noise configured, so exact.
             assert_eq!(&obs.q[..7], &q[..7], "tick {tick}");
-            let groups = [(&obs.v[..3], &v[..3]), (&obs.v[3..6], &v[3..6]), (&obs.q[7..], &q[7..]), (&obs.v[6..], &v[6..])];
+            let groups = [
+                (&obs.v[..3], &v[..3]),
+                (&obs.v[3..6], &v[3..6]),
+                (&obs.q[7..], &q[7..]),
+                (&obs.v[6..], &v[6..]),
+            ];
             for (k, (seen, true_value)) in groups.into_iter().enumerate() {
-                sum_sq[k] += seen.iter().zip(true_value).map(|(a, b)| (a - b) * (a - b)).sum::<f64>() / seen.len() as f64;
+                sum_sq[k] +=
+                    seen.iter().zip(true_value).map(|(a, b)| (a - b) * (a - b)).sum::<f64>()
+                        / seen.len() as f64;
             }
             count += 1;
         }
@@ -41,7 +52,9 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
         plant.step(&tau).unwrap();
     }
     let std: Vec<f64> = sum_sq.iter().map(|s| (s / count as f64).sqrt()).collect();
-    println!("noise std (asked {noise}): base linear velocity, angular velocity, joint positions, joint velocities: {std:.4?}");
+    println!(
+        "noise std (asked {noise}): base linear velocity, angular velocity, joint positions, joint velocities: {std:.4?}"
+    );
     for s in std {
         assert!((s - noise).abs() < 0.1 * noise, "{s}");
     }
@@ -62,7 +75,11 @@ fn drop_load(mass: f64, height: f64) -> sim::Result<Landing> {
         r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": {height}}}]}}"#
     ));
     let mut plant = Plant::new(&s).unwrap();
-    let relative = |plant: &Plant| plant.load().map(|load| load.position - nalgebra::Vector3::from_column_slice(&plant.q()[..3]));
+    let relative = |plant: &Plant| {
+        plant
+            .load()
+            .map(|load| load.position - nalgebra::Vector3::from_column_slice(&plant.q()[..3]))
+    };
     let (mut rate, mut before_end): (f64, _) = (0.0, None);
     for k in 0..3000 {
         let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
@@ -96,9 +113,14 @@ fn loads_from_1_g_to_80_kg_land_and_settle() {
             let at = format!("{mass} kg from {height} m");
             let landing = drop_load(mass, height).unwrap_or_else(|e| panic!("{at}: {e}"));
             let Landing { rate, on_torso, creep } = landing;
-            println!("{at}: largest angular rate {rate:.2} rad/s; at the end on the torso {on_torso}, moved {creep:.1e} m on it in 0.5 s");
+            println!(
+                "{at}: largest angular rate {rate:.2} rad/s; at the end on the torso {on_torso}, moved {creep:.1e} m on it in 0.5 s"
+            );
             assert!(rate < 5.0, "{at}: the load rocks at {rate} rad/s");
-            assert!(on_torso && creep < 1e-3, "{at}: on the torso {on_torso}, moved {creep} m on it in the last 0.5 s");
+            assert!(
+                on_torso && creep < 1e-3,
+                "{at}: on the torso {on_torso}, moved {creep} m on it in the last 0.5 s"
+            );
         }
     }
 }
@@ -128,9 +150,14 @@ fn a_load_tipping_over_the_torso_edge_is_not_launched() {
                 rate = rate.max(load.v[3..6].iter().fold(0.0, |m, x| m.max(x.abs())));
             }
         }
-        println!("load dropped {offset} m off centre at {vy} m/s sideways: largest angular rate {rate:.1} rad/s, vertical speed {vertical:.2} m/s");
+        println!(
+            "load dropped {offset} m off centre at {vy} m/s sideways: largest angular rate {rate:.1} rad/s, vertical speed {vertical:.2} m/s"
+        );
         // Falling 0.9 m to the ground gives 4.2 m/s; a 0.6 m box tumbling off at that speed turns
         // at about 14 rad/s.
-        assert!(rate < 25.0 && vertical < 5.0, "offset {offset}, vy {vy}: thrown at {rate} rad/s, {vertical} m/s");
+        assert!(
+            rate < 25.0 && vertical < 5.0,
+            "offset {offset}, vy {vy}: thrown at {rate} rad/s, {vertical} m/s"
+        );
     }
 }

@@ -26,6 +26,10 @@ fn the_committed_mjcf_files_are_current() {
     let model = scenario.model.load().unwrap();
     for (file, load) in [("vehicle.xml", None), ("vehicle_load.xml", Some(mjcf::resting_load()))] {
         let committed = std::fs::read_to_string(format!("{DIR}/mujoco/{file}")).unwrap();
-        assert_eq!(committed, mjcf::to_mjcf(&model, &scenario, load.as_ref()).unwrap(), "sim/mujoco/{file} is stale");
+        assert_eq!(
+            committed,
+            mjcf::to_mjcf(&model, &scenario, load.as_ref()).unwrap(),
+            "sim/mujoco/{file} is stale"
+        );
     }
 }

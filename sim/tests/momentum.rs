@@ -48,8 +48,14 @@ fn centroidal_momentum_is_conserved_to_first_order_in_the_step() {
         "1 s of random joint torques (|tau| < 15 N m, joints up to {:.1} rad/s) in zero gravity; |h0| = {:.2} kg m/s, {:.2} kg m^2/s",
         coarse.4, coarse.2, coarse.3
     );
-    println!("  dt = 0.5 ms:  linear drift {:.3e} kg m/s, angular drift {:.3e} kg m^2/s", coarse.0, coarse.1);
-    println!("  dt = 0.25 ms: linear drift {:.3e} kg m/s, angular drift {:.3e} kg m^2/s", fine.0, fine.1);
+    println!(
+        "  dt = 0.5 ms:  linear drift {:.3e} kg m/s, angular drift {:.3e} kg m^2/s",
+        coarse.0, coarse.1
+    );
+    println!(
+        "  dt = 0.25 ms: linear drift {:.3e} kg m/s, angular drift {:.3e} kg m^2/s",
+        fine.0, fine.1
+    );
     println!("  ratios {:.3}, {:.3} (first order: 0.5)", fine.0 / coarse.0, fine.1 / coarse.1);
     for (c, f) in [(coarse.0, fine.0), (coarse.1, fine.1)] {
         assert!((0.4..0.6).contains(&(f / c)), "{c} -> {f}");

@@ -25,17 +25,33 @@ fn mujoco(model: &spatial::Model, request: serde_json::Value) -> Trajectory {
     let python = std::env::var("SIM_MUJOCO_PYTHON")
         .expect("set SIM_MUJOCO_PYTHON to a Python with the mujoco package (an absolute path: tests run in sim/; scripts/test passes oracle-tests/.venv/bin/python)");
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/mujoco/crosscheck.py");
-    let mut child = Command::new(python).arg(script).stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().expect("cannot start Python");
+    let mut child = Command::new(python)
+        .arg(script)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("cannot start Python");
     child.stdin.take().unwrap().write_all(request.to_string().as_bytes()).unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "crosscheck.py failed");
     let reply: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = |key: &str| -> Vec<Vec<f64>> { serde_json::from_value(reply[key].clone()).unwrap() };
-    Trajectory { q: rows("qpos").iter().map(|qpos| mjcf::q_from_qpos(model, qpos).expect("MuJoCo's qpos fits the model")).collect() }
+    Trajectory {
+        q: rows("qpos")
+            .iter()
+            .map(|qpos| mjcf::q_from_qpos(model, qpos).expect("MuJoCo's qpos fits the model"))
+            .collect(),
+    }
 }
 
 /// The request that replays `plant`'s scenario in MuJoCo for `controls` control periods.
-fn request(plant: &Plant, scenario: &Scenario, controls: usize, record_every: usize, pd: Option<(f64, f64)>) -> serde_json::Value {
+fn request(
+    plant: &Plant,
+    scenario: &Scenario,
+    controls: usize,
+    record_every: usize,
+    pd: Option<(f64, f64)>,
+) -> serde_json::Value {
     let model = plant.model();
     let xml = mjcf::to_mjcf(model, scenario, None).unwrap();
     let pd = pd.map(|(kp, kd)| json!({"kp": kp, "kd": kd, "target": VEHICLE_STANDING}));
@@ -51,7 +67,12 @@ fn request(plant: &Plant, scenario: &Scenario, controls: usize, record_every: us
 }
 
 /// Runs the plant with zero torques (or the standing PD), sampled like the request.
-fn run_plant(plant: &mut Plant, controls: usize, record_every: usize, pd: Option<(f64, f64)>) -> Vec<Vec<f64>> {
+fn run_plant(
+    plant: &mut Plant,
+    controls: usize,
+    record_every: usize,
+    pd: Option<(f64, f64)>,
+) -> Vec<Vec<f64>> {
     let mut samples = vec![plant.q().to_vec()];
     let n = plant.actuated_joints().len();
     for tick in 0..controls {
@@ -69,7 +90,10 @@ fn run_plant(plant: &mut Plant, controls: usize, record_every: usize, pd: Option
 
 /// Largest joint-angle difference over the samples (rad), joints from q index `start`.
 fn joint_gap(a: &[Vec<f64>], b: &[Vec<f64>], start: usize) -> f64 {
-    a.iter().zip(b).flat_map(|(x, y)| x[start..].iter().zip(&y[start..]).map(|(u, w)| (u - w).abs())).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .flat_map(|(x, y)| x[start..].iter().zip(&y[start..]).map(|(u, w)| (u - w).abs()))
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -87,7 +111,9 @@ fn a_hanging_leg_swings_as_in_mujoco() {
     let ours = run_plant(&mut plant, controls, every, None);
     let gap = joint_gap(&ours, &theirs.q, 0);
     let swing = joint_gap(&ours, &vec![ours[0].clone(); ours.len()], 0);
-    println!("hanging legs, 1 s at dt = 0.5 ms: joints swing up to {swing:.3} rad; largest gap to MuJoCo {gap:.3e} rad");
+    println!(
+        "hanging legs, 1 s at dt = 0.5 ms: joints swing up to {swing:.3} rad; largest gap to MuJoCo {gap:.3e} rad"
+    );
     // The same scheme on the same equations: the gap is round-off, amplified by the
     // chaotic triple pendulums, far below the O(dt) difference between schemes (1e-3 rad).
     assert!(swing > 1.0 && gap < 1e-6, "gap {gap}");
@@ -129,10 +155,18 @@ fn a_spinning_free_fall_matches_mujoco_to_first_order_in_the_step() {
         "spinning free fall, 1 s: dt = 0.5 ms: position {:.3e} m, orientation {:.3e} rad, joints {:.3e} rad",
         coarse.0, coarse.1, coarse.2
     );
-    println!("                         dt = 0.25 ms: position {:.3e} m, orientation {:.3e} rad, joints {:.3e} rad", fine.0, fine.1, fine.2);
+    println!(
+        "                         dt = 0.25 ms: position {:.3e} m, orientation {:.3e} rad, joints {:.3e} rad",
+        fine.0, fine.1, fine.2
+    );
     let ratio = fine.0 / coarse.0;
     println!("position gap ratio {ratio:.4} (first order: 0.5)");
-    assert!((0.45..0.55).contains(&ratio) && coarse.0 < 1e-2, "position gap {} -> {}", coarse.0, fine.0);
+    assert!(
+        (0.45..0.55).contains(&ratio) && coarse.0 < 1e-2,
+        "position gap {} -> {}",
+        coarse.0,
+        fine.0
+    );
     assert!(coarse.1.max(fine.1) < 1e-9 && coarse.2.max(fine.2) < 1e-9, "{coarse:?} {fine:?}");
 }
 
@@ -151,6 +185,9 @@ fn standing_on_the_ground_settles_at_the_height_mujoco_finds() {
     // Mean over the last half second (the PD leaves a slow sway).
     let tail = |q: &[Vec<f64>]| q[q.len() - 50..].iter().map(|x| x[2]).sum::<f64>() / 50.0;
     let (h_ours, h_theirs) = (tail(&ours), tail(&theirs.q));
-    println!("standing, settled base height: plant {h_ours:.5} m, MuJoCo {h_theirs:.5} m, difference {:.2} mm", (h_ours - h_theirs) * 1e3);
+    println!(
+        "standing, settled base height: plant {h_ours:.5} m, MuJoCo {h_theirs:.5} m, difference {:.2} mm",
+        (h_ours - h_theirs) * 1e3
+    );
     assert!((h_ours - h_theirs).abs() < 5e-3);
 }

@@ -5,7 +5,15 @@ mod common;
 
 use sim::{Event, LoadDrop, LoadRemoval, Plant, Push, Scenario, VEHICLE_STANDING};
 
-const DROP: LoadDrop = LoadDrop { time: 0.3, mass: 60.0, size: [0.6, 0.3, 0.2], drop_height: 0.15, offset: [0.0; 2], yaw: 0.0, velocity: None };
+const DROP: LoadDrop = LoadDrop {
+    time: 0.3,
+    mass: 60.0,
+    size: [0.6, 0.3, 0.2],
+    drop_height: 0.15,
+    offset: [0.0; 2],
+    yaw: 0.0,
+    velocity: None,
+};
 const REMOVAL: LoadRemoval = LoadRemoval { time: 0.7, lift_speed: 1.0, lift_duration: 0.2 };
 const PUSH: Push = Push { time: 0.5, duration: 0.2, force: [100.0, 0.0, 0.0], point: [0.0; 3] };
 
@@ -55,10 +63,12 @@ fn a_schedule_that_breaks_the_load_s_life_is_refused_with_the_reason() {
     for _ in 0..10 {
         plant.step(&hold).unwrap();
     }
-    let err = plant.schedule(Event::LoadRemoval(LoadRemoval { time: 0.001, ..REMOVAL })).unwrap_err();
+    let err =
+        plant.schedule(Event::LoadRemoval(LoadRemoval { time: 0.001, ..REMOVAL })).unwrap_err();
     assert!(err.to_string().contains("in the past"), "{err}");
     plant.schedule(Event::LoadRemoval(LoadRemoval { time: 0.01, ..REMOVAL })).unwrap();
-    let err = plant.schedule(Event::LoadRemoval(LoadRemoval { time: 0.02, ..REMOVAL })).unwrap_err();
+    let err =
+        plant.schedule(Event::LoadRemoval(LoadRemoval { time: 0.02, ..REMOVAL })).unwrap_err();
     assert!(err.to_string().contains("no load"), "{err}");
     // A new drop while the old load is still being lifted off is fine.
     plant.schedule(Event::LoadDrop(LoadDrop { time: 0.02, ..DROP })).unwrap();
@@ -68,6 +78,8 @@ fn a_schedule_that_breaks_the_load_s_life_is_refused_with_the_reason() {
 fn a_fixed_base_robot_takes_no_load_and_no_push() {
     let scenario = Scenario::from_json(r#"{"model": {"fixed_base": true}}"#).unwrap();
     let mut plant = Plant::new(&scenario).unwrap();
-    assert!(plant.schedule(Event::LoadDrop(DROP)).unwrap_err().to_string().contains("floating base"));
+    assert!(
+        plant.schedule(Event::LoadDrop(DROP)).unwrap_err().to_string().contains("floating base")
+    );
     assert!(plant.schedule(Event::Push(PUSH)).unwrap_err().to_string().contains("floating base"));
 }

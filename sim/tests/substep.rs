@@ -24,7 +24,11 @@ fn stomp(substeps: usize) -> (f64, Vec<f64>) {
         }
         let tau = common::pd(&plant, &target, 3000.0, 60.0);
         plant.step(&tau).unwrap();
-        peak = plant.ground_contacts().iter().filter(|c| c.kind == PointKind::Sphere).fold(peak, |p, c| p.max(c.force.z));
+        peak = plant
+            .ground_contacts()
+            .iter()
+            .filter(|c| c.kind == PointKind::Sphere)
+            .fold(peak, |p, c| p.max(c.force.z));
         if tick % 10 == 0 {
             heights.push(plant.base_height().unwrap());
         }
@@ -37,7 +41,9 @@ fn the_default_substep_is_converged_on_stomping_feet() {
     let (peak, heights) = stomp(2);
     let (fine_peak, fine_heights) = stomp(8);
     let gap = heights.iter().zip(&fine_heights).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    println!("stomping with the load, 1 s: peak foot force {peak:.0} N at 0.5 ms, {fine_peak:.0} N at 0.125 ms");
+    println!(
+        "stomping with the load, 1 s: peak foot force {peak:.0} N at 0.5 ms, {fine_peak:.0} N at 0.125 ms"
+    );
     println!("  largest base height gap {:.3} mm", gap * 1e3);
     assert!((peak / fine_peak - 1.0).abs() < 0.01 && gap < 2e-4);
 }

@@ -10,7 +10,7 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use spatial::{Data, Model};
 
 mod states;
@@ -38,7 +38,11 @@ const ALGORITHMS: [(&str, Algorithm); 7] = [
 fn algorithms(c: &mut Criterion) {
     for (robot, _) in states::ROBOTS {
         let (urdf, states) = states::read(robot).unwrap_or_else(|e| panic!("{e}"));
-        let model = spatial::urdf::from_path(states::repo_root().join(&urdf), spatial::urdf::Root::FreeFlyer).unwrap();
+        let model = spatial::urdf::from_path(
+            states::repo_root().join(&urdf),
+            spatial::urdf::Root::FreeFlyer,
+        )
+        .unwrap();
         let mut data = Data::new(&model);
         let mut group = c.benchmark_group(robot);
         for (name, algorithm) in ALGORITHMS {
@@ -58,7 +62,10 @@ fn algorithms(c: &mut Criterion) {
 fn config() -> Criterion {
     let quick = std::env::var_os("BENCH_QUICK").is_some_and(|v| !v.is_empty() && v != "0");
     if quick {
-        Criterion::default().sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(1))
+        Criterion::default()
+            .sample_size(20)
+            .warm_up_time(Duration::from_millis(300))
+            .measurement_time(Duration::from_secs(1))
     } else {
         Criterion::default()
     }

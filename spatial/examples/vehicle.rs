@@ -7,7 +7,7 @@
 //! ```
 
 use nalgebra::{DMatrix, DVector, Matrix6xX};
-use spatial::{urdf, Data, Model, ReferenceFrame, Vector3};
+use spatial::{Data, Model, ReferenceFrame, Vector3, urdf};
 
 /// Table 1: thigh and shank lengths, and the height of the leg base below the torso centre.
 const THIGH: f64 = 0.31;
@@ -36,20 +36,37 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let q = standing_configuration(&model)?;
     let com = *spatial::center_of_mass(&model, &mut data, &q)?;
-    println!("standing with the torso centre {HEIGHT} m above the ground: centre of mass at ({:.4}, {:.4}, {:.4}) m", com.x, com.y, com.z);
+    println!(
+        "standing with the torso centre {HEIGHT} m above the ground: centre of mass at ({:.4}, {:.4}, {:.4}) m",
+        com.x, com.y, com.z
+    );
     spatial::ccrba(&model, &mut data, &q, &vec![0.0; model.nv()])?;
     let ig = data.centroidal_inertia().rotational_at_origin();
-    println!("centroidal inertia diagonal: ({:.3}, {:.3}, {:.3}) kg m^2", ig[(0, 0)], ig[(1, 1)], ig[(2, 2)]);
+    println!(
+        "centroidal inertia diagonal: ({:.3}, {:.3}, {:.3}) kg m^2",
+        ig[(0, 0)],
+        ig[(1, 1)],
+        ig[(2, 2)]
+    );
 
-    let feet: Vec<usize> = LEGS.iter().map(|leg| model.frame_index(&format!("{leg}_foot"))).collect::<Result<_, _>>()?;
+    let feet: Vec<usize> = LEGS
+        .iter()
+        .map(|leg| model.frame_index(&format!("{leg}_foot")))
+        .collect::<Result<_, _>>()?;
     println!("\nfour feet, no load:");
     stance(&model, &mut data, &q, &feet, 0.0)?;
-    println!("\ntrot stance on FL and RR with {LOAD_KG} kg on the torso (two point feet cannot hold a moment about the line through them):");
+    println!(
+        "\ntrot stance on FL and RR with {LOAD_KG} kg on the torso (two point feet cannot hold a moment about the line through them):"
+    );
     stance(&model, &mut data, &q, &[feet[0], feet[3]], LOAD_KG)?;
 
     let zero = vec![0.0; model.nv()];
     let ddq = spatial::aba(&model, &mut data, &q, &zero, &zero)?;
-    println!("\nwith no torque and no ground the base falls at {:.4} m/s^2 (gravity {:.2})", -ddq[2], -model.gravity().z);
+    println!(
+        "\nwith no torque and no ground the base falls at {:.4} m/s^2 (gravity {:.2})",
+        -ddq[2],
+        -model.gravity().z
+    );
     Ok(())
 }
 
@@ -57,8 +74,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// the torso centre is `HEIGHT` above it (two-link inverse kinematics).
 fn standing_configuration(model: &Model) -> spatial::Result<Vec<f64>> {
     let reach = HEIGHT - FOOT_RADIUS - LEG_BASE_DEPTH;
-    let knee = -(std::f64::consts::PI - ((THIGH * THIGH + SHANK * SHANK - reach * reach) / (2.0 * THIGH * SHANK)).acos());
-    let hip_pitch = ((THIGH * THIGH + reach * reach - SHANK * SHANK) / (2.0 * THIGH * reach)).acos();
+    let knee = -(std::f64::consts::PI
+        - ((THIGH * THIGH + SHANK * SHANK - reach * reach) / (2.0 * THIGH * SHANK)).acos());
+    let hip_pitch =
+        ((THIGH * THIGH + reach * reach - SHANK * SHANK) / (2.0 * THIGH * reach)).acos();
     let mut q = vec![0.0; model.nq()];
     spatial::neutral(model, &mut q)?;
     q[2] = HEIGHT;
@@ -71,7 +90,13 @@ fn standing_configuration(model: &Model) -> spatial::Result<Vec<f64>> {
 
 /// The least-norm foot forces that balance gravity (and the load's weight on the torso centre)
 /// on the base, and the joint torques that then hold the legs: `g = J^T f + S^T tau`.
-fn stance(model: &Model, data: &mut Data, q: &[f64], feet: &[usize], load: f64) -> Result<(), Box<dyn std::error::Error>> {
+fn stance(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    feet: &[usize],
+    load: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
     let nv = model.nv();
     let mut gravity = spatial::generalized_gravity(model, data, q)?.clone();
     // The load presses on the torso: its weight, in the base frame, enters the base rows as
@@ -84,21 +109,40 @@ fn stance(model: &Model, data: &mut Data, q: &[f64], feet: &[usize], load: f64) 
     let mut contact = DMatrix::zeros(3 * feet.len(), nv);
     let mut jacobian = Matrix6xX::zeros(nv);
     for (k, &foot) in feet.iter().enumerate() {
-        spatial::compute_frame_jacobian(model, data, q, foot, ReferenceFrame::LocalWorldAligned, &mut jacobian)?;
+        spatial::compute_frame_jacobian(
+            model,
+            data,
+            q,
+            foot,
+            ReferenceFrame::LocalWorldAligned,
+            &mut jacobian,
+        )?;
         contact.rows_mut(3 * k, 3).copy_from(&jacobian.rows(0, 3));
     }
     let base = contact.columns(0, 6).transpose();
     let forces = base.clone().pseudo_inverse(1e-12)? * gravity.rows(0, 6);
-    let torques: DVector<f64> = gravity.rows(6, nv - 6) - contact.columns(6, nv - 6).transpose() * &forces;
+    let torques: DVector<f64> =
+        gravity.rows(6, nv - 6) - contact.columns(6, nv - 6).transpose() * &forces;
     let unbalanced = (base * &forces - gravity.rows(0, 6)).amax();
     for (k, &foot) in feet.iter().enumerate() {
         let f = forces.rows(3 * k, 3);
-        println!("  {:<8} force ({:7.1}, {:7.1}, {:7.1}) N", model.frames()[foot].name, f[0], f[1], f[2]);
+        println!(
+            "  {:<8} force ({:7.1}, {:7.1}, {:7.1}) N",
+            model.frames()[foot].name,
+            f[0],
+            f[1],
+            f[2]
+        );
     }
     let limits = model.effort_limit();
     for joint in model.joints().iter().skip(1) {
         let (tau, limit) = (torques[joint.idx_v - 6], limits[joint.idx_v]);
-        println!("  {:<14} {:8.1} N m   ({:4.0} % of its {limit:.0} N m limit)", joint.name, tau, 100.0 * tau.abs() / limit);
+        println!(
+            "  {:<14} {:8.1} N m   ({:4.0} % of its {limit:.0} N m limit)",
+            joint.name,
+            tau,
+            100.0 * tau.abs() / limit
+        );
     }
     println!("  largest unbalanced base wrench component: {unbalanced:.1e}");
     Ok(())

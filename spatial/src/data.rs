@@ -2,8 +2,8 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX};
 
-use crate::algebra::{Force, Inertia, InertiaRate, Matrix6, Motion, Vector3, Vector6, SE3};
 use crate::Model;
+use crate::algebra::{Force, Inertia, InertiaRate, Matrix6, Motion, SE3, Vector3, Vector6};
 
 /// Workspace and results for one [`Model`].
 ///

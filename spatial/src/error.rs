@@ -40,7 +40,9 @@ pub enum Error {
     },
     /// The articulated inertia seen by a joint is not positive definite, so accelerations are
     /// not defined (a massless subtree, or a bad inertia).
-    #[error("joint '{joint}': the inertia it moves is not positive definite (a massless or invalid subtree)")]
+    #[error(
+        "joint '{joint}': the inertia it moves is not positive definite (a massless or invalid subtree)"
+    )]
     SingularInertia {
         /// The joint.
         joint: String,

@@ -34,8 +34,11 @@ mod error;
 pub mod model;
 pub mod urdf;
 
-pub use algebra::{Force, Inertia, Matrix3, Matrix6, Motion, Vector3, Vector6, SE3};
+pub use algebra::{Force, Inertia, Matrix3, Matrix6, Motion, SE3, Vector3, Vector6};
 pub use algorithms::*;
 pub use data::Data;
 pub use error::{Error, Result};
-pub use model::{Frame, FrameKind, Geometry, GeometryRole, Joint, JointKind, JointLimits, Model, ModelBuilder, Shape};
+pub use model::{
+    Frame, FrameKind, Geometry, GeometryRole, Joint, JointKind, JointLimits, Model, ModelBuilder,
+    Shape,
+};

@@ -23,7 +23,8 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     let mut data = Data::new(model);
     let mut q = vec![0.0; nq];
     spatial::random_configuration(model, &mut rng, &mut q).unwrap();
-    let mut uniform = |n: usize| -> Vec<f64> { (0..n).map(|_| rng.random_range(-1.0..1.0)).collect() };
+    let mut uniform =
+        |n: usize| -> Vec<f64> { (0..n).map(|_| rng.random_range(-1.0..1.0)).collect() };
     let (v, a, tau, mut b) = (uniform(nv), uniform(nv), uniform(nv), uniform(nv));
     let mut rng = SmallRng::seed_from_u64(seed + 1);
     let mut q_out = vec![0.0; nq];
@@ -48,13 +49,24 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     }
 
     check!("forward_kinematics", spatial::forward_kinematics(model, &mut data, &q));
-    check!("forward_kinematics_velocity", spatial::forward_kinematics_velocity(model, &mut data, &q, &v));
-    check!("forward_kinematics_acceleration", spatial::forward_kinematics_acceleration(model, &mut data, &q, &v, &a));
+    check!(
+        "forward_kinematics_velocity",
+        spatial::forward_kinematics_velocity(model, &mut data, &q, &v)
+    );
+    check!(
+        "forward_kinematics_acceleration",
+        spatial::forward_kinematics_acceleration(model, &mut data, &q, &v, &a)
+    );
     check!("update_frame_placements", spatial::update_frame_placements(model, &mut data));
     check!("frame_placement", spatial::frame_placement(model, &data, frame));
-    for reference in [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
+    for reference in
+        [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+    {
         check!("frame_velocity", spatial::frame_velocity(model, &data, frame, reference));
-        check!("frame_classical_acceleration", spatial::frame_classical_acceleration(model, &data, frame, reference));
+        check!(
+            "frame_classical_acceleration",
+            spatial::frame_classical_acceleration(model, &data, frame, reference)
+        );
     }
     check!("rnea", spatial::rnea(model, &mut data, &q, &v, &a));
     check!("nonlinear_effects", spatial::nonlinear_effects(model, &mut data, &q, &v));
@@ -66,17 +78,31 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     check!("cholesky_solve", spatial::cholesky_solve(model, &data, &mut b));
     check!("mass_matrix_inverse", spatial::mass_matrix_inverse(model, &mut data));
     check!("compute_joint_jacobians", spatial::compute_joint_jacobians(model, &mut data, &q));
-    for reference in [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
-        check!("joint_jacobian", spatial::joint_jacobian(model, &data, joint, reference, &mut jacobian));
-        check!("frame_jacobian", spatial::frame_jacobian(model, &data, frame, reference, &mut jacobian));
-        check!("compute_frame_jacobian", spatial::compute_frame_jacobian(model, &mut data, &q, frame, reference, &mut jacobian));
+    for reference in
+        [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+    {
+        check!(
+            "joint_jacobian",
+            spatial::joint_jacobian(model, &data, joint, reference, &mut jacobian)
+        );
+        check!(
+            "frame_jacobian",
+            spatial::frame_jacobian(model, &data, frame, reference, &mut jacobian)
+        );
+        check!(
+            "compute_frame_jacobian",
+            spatial::compute_frame_jacobian(model, &mut data, &q, frame, reference, &mut jacobian)
+        );
     }
     check!("center_of_mass", spatial::center_of_mass(model, &mut data, &q));
     check!("center_of_mass_velocity", spatial::center_of_mass_velocity(model, &mut data, &q, &v));
     check!("jacobian_center_of_mass", spatial::jacobian_center_of_mass(model, &mut data, &q));
     check!("ccrba", spatial::ccrba(model, &mut data, &q, &v));
     check!("dccrba", spatial::dccrba(model, &mut data, &q, &v));
-    check!("centroidal_momentum_drift", spatial::centroidal_momentum_drift(model, &mut data, &q, &v));
+    check!(
+        "centroidal_momentum_drift",
+        spatial::centroidal_momentum_drift(model, &mut data, &q, &v)
+    );
     check!("kinetic_energy", spatial::kinetic_energy(model, &mut data, &q, &v));
     check!("potential_energy", spatial::potential_energy(model, &mut data, &q));
     check!("neutral", spatial::neutral(model, &mut q_out));
@@ -102,8 +128,10 @@ fn deepest_frame(model: &Model) -> usize {
 
 #[test]
 fn algorithms_do_not_allocate() {
-    let vehicle = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
-    let zoo = urdf::from_str(include_str!("../../oracle-tests/urdf/zoo.urdf"), Root::FreeFlyer).unwrap();
+    let vehicle =
+        urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
+    let zoo =
+        urdf::from_str(include_str!("../../oracle-tests/urdf/zoo.urdf"), Root::FreeFlyer).unwrap();
     assert!(
         zoo.joints().iter().any(|j| matches!(j.kind, spatial::JointKind::RevoluteUnbounded { .. })),
         "the zoo should exercise continuous joints"
@@ -117,5 +145,9 @@ fn algorithms_do_not_allocate() {
             }
         }
     }
-    assert!(failures.is_empty(), "allocations during a call (name: count):\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "allocations during a call (name: count):\n{}",
+        failures.join("\n")
+    );
 }

@@ -1,13 +1,16 @@
 //! Bad input gets a typed error that names the culprit (the link, the joint, the index, the
 //! attribute): never a panic, never a hang.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use nalgebra::Matrix6xX;
-use rand::rngs::SmallRng;
 use rand::SeedableRng;
+use rand::rngs::SmallRng;
 use spatial::urdf::{self, Root};
-use spatial::{Data, Error, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, ReferenceFrame, Vector3, SE3};
+use spatial::{
+    Data, Error, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, ReferenceFrame,
+    SE3, Vector3,
+};
 
 // ------------------------------------------------------------------------------------------
 // Helpers
@@ -33,17 +36,27 @@ fn link_with_inertial(name: &str, inner: &str) -> String {
 
 /// A joint of URDF type `kind` from `parent` to `child`, with `extra` inside.
 fn joint(name: &str, kind: &str, parent: &str, child: &str, extra: &str) -> String {
-    format!(r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>{extra}</joint>"#)
+    format!(
+        r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>{extra}</joint>"#
+    )
 }
 
 fn revolute(name: &str, parent: &str, child: &str) -> String {
-    joint(name, "revolute", parent, child, r#"<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#)
+    joint(
+        name,
+        "revolute",
+        parent,
+        child,
+        r#"<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#,
+    )
 }
 
 /// The error of loading `xml`, which must fail (and not panic).
 fn load_err(xml: &str, root: Root) -> Error {
     match urdf::from_str(xml, root) {
-        Ok(model) => panic!("the URDF loaded ({} joints) but should not have:\n{xml}", model.joints().len()),
+        Ok(model) => {
+            panic!("the URDF loaded ({} joints) but should not have:\n{xml}", model.joints().len())
+        }
         Err(e) => e,
     }
 }
@@ -103,11 +116,23 @@ fn neutral_q(model: &Model) -> Vec<f64> {
 
 #[test]
 fn xml_with_an_unclosed_tag_is_malformed() {
-    assert_urdf_error(r#"<robot name="r"><link name="base"/>"#, Root::Fixed, &["malformed XML", "never closed"]);
+    assert_urdf_error(
+        r#"<robot name="r"><link name="base"/>"#,
+        Root::Fixed,
+        &["malformed XML", "never closed"],
+    );
     // An inner tag left open: roxmltree names the tags and says where (line:column).
-    let m = assert_urdf_error(r#"<robot name="r"><link name="base"></robot>"#, Root::Fixed, &["malformed XML", "link", "robot"]);
+    let m = assert_urdf_error(
+        r#"<robot name="r"><link name="base"></robot>"#,
+        Root::Fixed,
+        &["malformed XML", "link", "robot"],
+    );
     assert!(m.contains("1:"), "{m}");
-    assert_urdf_error(r#"<robot name="r"><link name="base"/><joint name="j""#, Root::Fixed, &["malformed XML"]);
+    assert_urdf_error(
+        r#"<robot name="r"><link name="base"/><joint name="j""#,
+        Root::Fixed,
+        &["malformed XML"],
+    );
 }
 
 #[test]
@@ -118,7 +143,11 @@ fn text_that_is_not_xml_is_malformed() {
 
 #[test]
 fn a_root_element_other_than_robot_is_refused() {
-    assert_urdf_error(r#"<model name="r"><link name="base"/></model>"#, Root::Fixed, &["<model>", "<robot>"]);
+    assert_urdf_error(
+        r#"<model name="r"><link name="base"/></model>"#,
+        Root::Fixed,
+        &["<model>", "<robot>"],
+    );
 }
 
 #[test]
@@ -135,19 +164,36 @@ fn missing_required_attributes_and_tags_are_named() {
         link("b")
     ));
     assert_urdf_error(&no_type, Root::Fixed, &["joint 'j'", "'type'"]);
-    let no_parent = robot(&format!(r#"{}{}<joint name="j" type="fixed"><child link="b"/></joint>"#, link("base"), link("b")));
+    let no_parent = robot(&format!(
+        r#"{}{}<joint name="j" type="fixed"><child link="b"/></joint>"#,
+        link("base"),
+        link("b")
+    ));
     assert_urdf_error(&no_parent, Root::Fixed, &["joint 'j'", "<parent>"]);
-    let no_child_link = robot(&format!(r#"{}{}<joint name="j" type="fixed"><parent link="base"/><child/></joint>"#, link("base"), link("b")));
+    let no_child_link = robot(&format!(
+        r#"{}{}<joint name="j" type="fixed"><parent link="base"/><child/></joint>"#,
+        link("base"),
+        link("b")
+    ));
     assert_urdf_error(&no_child_link, Root::Fixed, &["joint 'j'", "<child>", "'link'"]);
-    let no_mass = robot(&link_with_inertial("b", r#"<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#));
+    let no_mass = robot(&link_with_inertial(
+        "b",
+        r#"<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    ));
     assert_urdf_error(&no_mass, Root::Fixed, &["link 'b'", "<mass>"]);
-    let no_izz = robot(&link_with_inertial("b", r#"<mass value="1"/><inertia ixx="1" iyy="1" ixy="0" ixz="0" iyz="0"/>"#));
+    let no_izz = robot(&link_with_inertial(
+        "b",
+        r#"<mass value="1"/><inertia ixx="1" iyy="1" ixy="0" ixz="0" iyz="0"/>"#,
+    ));
     assert_urdf_error(&no_izz, Root::Fixed, &["link 'b'", "<inertia>", "'izz'"]);
     let no_geometry = robot(r#"<link name="b"><visual><origin xyz="0 0 0"/></visual></link>"#);
     assert_urdf_error(&no_geometry, Root::Fixed, &["link 'b'", "<visual>", "<geometry>"]);
-    let odd_shape = robot(r#"<link name="b"><collision><geometry><cone radius="1"/></geometry></collision></link>"#);
+    let odd_shape = robot(
+        r#"<link name="b"><collision><geometry><cone radius="1"/></geometry></collision></link>"#,
+    );
     assert_urdf_error(&odd_shape, Root::Fixed, &["link 'b'", "<cone>"]);
-    let box_without_size = robot(r#"<link name="b"><visual><geometry><box/></geometry></visual></link>"#);
+    let box_without_size =
+        robot(r#"<link name="b"><visual><geometry><box/></geometry></visual></link>"#);
     assert_urdf_error(&box_without_size, Root::Fixed, &["link 'b'", "<box>", "'size'"]);
 }
 
@@ -157,7 +203,12 @@ fn missing_required_attributes_and_tags_are_named() {
 
 #[test]
 fn an_unknown_joint_type_names_the_joint_and_the_type() {
-    let xml = robot(&format!("{}{}{}", link("base"), link("b"), joint("hinge_1", "hinge", "base", "b", "")));
+    let xml = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("hinge_1", "hinge", "base", "b", "")
+    ));
     assert_urdf_error(&xml, Root::Fixed, &["joint 'hinge_1'", "'hinge'", "unknown type"]);
 }
 
@@ -177,13 +228,21 @@ fn two_links_with_the_same_name_are_refused() {
 
 #[test]
 fn two_joints_with_the_same_name_are_refused() {
-    let xml = robot(&format!("{}{}{}{}{}", link("base"), link("a"), link("b"), revolute("j", "base", "a"), revolute("j", "base", "b")));
+    let xml = robot(&format!(
+        "{}{}{}{}{}",
+        link("base"),
+        link("a"),
+        link("b"),
+        revolute("j", "base", "a"),
+        revolute("j", "base", "b")
+    ));
     assert_urdf_error(&xml, Root::Fixed, &["two joints", "'j'"]);
 }
 
 #[test]
 fn a_urdf_joint_called_root_joint_clashes_with_the_free_flyer() {
-    let xml = robot(&format!("{}{}{}", link("base"), link("a"), revolute("root_joint", "base", "a")));
+    let xml =
+        robot(&format!("{}{}{}", link("base"), link("a"), revolute("root_joint", "base", "a")));
     assert!(urdf::from_str(&xml, Root::Fixed).is_ok());
     assert_model_error(&xml, Root::FreeFlyer, &["two joints", "'root_joint'"]);
 }
@@ -198,7 +257,11 @@ fn a_link_with_two_parent_joints_names_the_link_and_both_joints() {
         revolute("to_b_first", "base", "b"),
         revolute("to_b_second", "a", "b"),
     ));
-    assert_urdf_error(&xml, Root::Fixed, &["link 'b'", "two parent joints", "'to_b_first'", "'to_b_second'"]);
+    assert_urdf_error(
+        &xml,
+        Root::Fixed,
+        &["link 'b'", "two parent joints", "'to_b_first'", "'to_b_second'"],
+    );
 }
 
 #[test]
@@ -254,7 +317,13 @@ fn a_cycle_beside_a_valid_tree_is_reported_as_unconnected_links() {
 
 #[test]
 fn several_root_links_are_named() {
-    let xml = robot(&format!("{}{}{}{}", link("base"), link("arm"), link("stray"), revolute("j", "base", "arm")));
+    let xml = robot(&format!(
+        "{}{}{}{}",
+        link("base"),
+        link("arm"),
+        link("stray"),
+        revolute("j", "base", "arm")
+    ));
     assert_urdf_error(&xml, Root::Fixed, &["several root links", "base", "stray"]);
 }
 
@@ -264,7 +333,10 @@ fn several_root_links_are_named() {
 
 #[test]
 fn a_negative_mass_names_the_link() {
-    let bad = link_with_inertial("heavy", r#"<mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#);
+    let bad = link_with_inertial(
+        "heavy",
+        r#"<mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    );
     let xml = robot(&format!("{}{bad}{}", link("base"), revolute("j", "base", "heavy")));
     assert_model_error(&xml, Root::Fixed, &["body 'heavy'", "mass -1"]);
     // On the root link too, welded to the world or floating.
@@ -278,10 +350,19 @@ fn non_numbers_nan_and_infinities_name_the_link_and_attribute() {
     for value in ["abc", "nan", "NaN", "inf", "-inf", "1e999", "", "1 2"] {
         let bad = link_with_inertial("b", &format!(r#"<mass value="{value}"/>"#));
         let xml = robot(&format!("{}{bad}{}", link("base"), revolute("j", "base", "b")));
-        assert_urdf_error(&xml, Root::Fixed, &["link 'b'", "<mass value=", value, "not a finite number"]);
+        assert_urdf_error(
+            &xml,
+            Root::Fixed,
+            &["link 'b'", "<mass value=", value, "not a finite number"],
+        );
     }
     for value in ["nan", "1e400", "x"] {
-        let bad = link_with_inertial("b", &format!(r#"<mass value="1"/><inertia ixx="{value}" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#));
+        let bad = link_with_inertial(
+            "b",
+            &format!(
+                r#"<mass value="1"/><inertia ixx="{value}" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#
+            ),
+        );
         assert_urdf_error(&robot(&bad), Root::Fixed, &["link 'b'", "<inertia ixx=", value]);
     }
 }
@@ -290,7 +371,11 @@ fn non_numbers_nan_and_infinities_name_the_link_and_attribute() {
 fn a_vector_attribute_needs_three_finite_numbers() {
     for value in ["1 2", "1 2 3 4", ""] {
         let bad = link_with_inertial("b", &format!(r#"<origin xyz="{value}"/><mass value="1"/>"#));
-        assert_urdf_error(&robot(&bad), Root::Fixed, &["link 'b'", &format!("<origin xyz=\"{value}\">"), "three numbers"]);
+        assert_urdf_error(
+            &robot(&bad),
+            Root::Fixed,
+            &["link 'b'", &format!("<origin xyz=\"{value}\">"), "three numbers"],
+        );
     }
     let bad_joint_origin = robot(&format!(
         "{}{}{}",
@@ -299,19 +384,35 @@ fn a_vector_attribute_needs_three_finite_numbers() {
         joint("j", "revolute", "base", "b", r#"<origin xyz="0 0 0" rpy="0 nan 0"/>"#)
     ));
     assert_urdf_error(&bad_joint_origin, Root::Fixed, &["joint 'j'", "<origin rpy=", "nan"]);
-    let bad_axis = robot(&format!("{}{}{}", link("base"), link("b"), joint("j", "prismatic", "base", "b", r#"<axis xyz="0 0 inf"/>"#)));
+    let bad_axis = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("j", "prismatic", "base", "b", r#"<axis xyz="0 0 inf"/>"#)
+    ));
     assert_urdf_error(&bad_axis, Root::Fixed, &["joint 'j'", "<axis xyz=", "inf"]);
-    let bad_limit = robot(&format!("{}{}{}", link("base"), link("b"), joint("j", "revolute", "base", "b", r#"<limit lower="low" upper="1"/>"#)));
+    let bad_limit = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("j", "revolute", "base", "b", r#"<limit lower="low" upper="1"/>"#)
+    ));
     assert_urdf_error(&bad_limit, Root::Fixed, &["joint 'j'", "<limit lower=\"low\">"]);
 }
 
 #[test]
 fn an_inertia_that_is_not_positive_semi_definite_names_the_link() {
-    let bad = link_with_inertial("wobbly", r#"<mass value="1"/><inertia ixx="-1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#);
+    let bad = link_with_inertial(
+        "wobbly",
+        r#"<mass value="1"/><inertia ixx="-1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    );
     let xml = robot(&format!("{}{bad}{}", link("base"), revolute("j", "base", "wobbly")));
     assert_model_error(&xml, Root::Fixed, &["body 'wobbly'", "not positive semi-definite"]);
     // Positive diagonal, but an off-diagonal term too large.
-    let off = link_with_inertial("wobbly", r#"<mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="2" ixz="0" iyz="0"/>"#);
+    let off = link_with_inertial(
+        "wobbly",
+        r#"<mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="2" ixz="0" iyz="0"/>"#,
+    );
     assert_model_error(&robot(&off), Root::Fixed, &["body 'wobbly'", "not positive semi-definite"]);
 }
 
@@ -323,39 +424,67 @@ fn an_indefinite_inertia_with_huge_entries_is_refused() {
     let v = "1e308";
     let bad = link_with_inertial(
         "huge",
-        &format!(r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="{v}" ixz="{v}" iyz="-{v}"/>"#),
+        &format!(
+            r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="{v}" ixz="{v}" iyz="-{v}"/>"#
+        ),
     );
     assert_model_error(&robot(&bad), Root::Fixed, &["body 'huge'", "not positive semi-definite"]);
     // And a huge but positive definite one is accepted.
-    let fine = link_with_inertial("huge", &format!(r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="0" ixz="0" iyz="0"/>"#));
+    let fine = link_with_inertial(
+        "huge",
+        &format!(
+            r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="0" ixz="0" iyz="0"/>"#
+        ),
+    );
     assert!(urdf::from_str(&robot(&fine), Root::Fixed).is_ok());
 }
 
 #[test]
 fn a_zero_joint_axis_names_the_joint() {
     for kind in ["revolute", "continuous", "prismatic"] {
-        let xml = robot(&format!("{}{}{}", link("base"), link("b"), joint("pivot", kind, "base", "b", r#"<axis xyz="0 0 0"/>"#)));
+        let xml = robot(&format!(
+            "{}{}{}",
+            link("base"),
+            link("b"),
+            joint("pivot", kind, "base", "b", r#"<axis xyz="0 0 0"/>"#)
+        ));
         assert_model_error(&xml, Root::Fixed, &["joint 'pivot'", "axis", "no direction"]);
     }
 }
 
 #[test]
 fn a_planar_joint_is_refused_by_name() {
-    let xml = robot(&format!("{}{}{}", link("base"), link("b"), joint("slider_plane", "planar", "base", "b", "")));
+    let xml = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("slider_plane", "planar", "base", "b", "")
+    ));
     assert_urdf_error(&xml, Root::Fixed, &["joint 'slider_plane'", "planar"]);
 }
 
 #[test]
 fn limits_that_are_not_an_interval_name_the_joint() {
-    let xml = robot(&format!("{}{}{}", link("base"), link("b"), joint("j", "revolute", "base", "b", r#"<limit lower="1" upper="-1"/>"#)));
+    let xml = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("j", "revolute", "base", "b", r#"<limit lower="1" upper="-1"/>"#)
+    ));
     assert_model_error(&xml, Root::Fixed, &["joint 'j'", "[1, -1]", "not an interval"]);
-    let damping = robot(&format!("{}{}{}", link("base"), link("b"), joint("j", "revolute", "base", "b", r#"<dynamics damping="-2"/>"#)));
+    let damping = robot(&format!(
+        "{}{}{}",
+        link("base"),
+        link("b"),
+        joint("j", "revolute", "base", "b", r#"<dynamics damping="-2"/>"#)
+    ));
     assert_model_error(&damping, Root::Fixed, &["joint 'j'", "damping -2"]);
 }
 
 #[test]
 fn from_path_of_a_missing_file_names_the_path() {
-    let path = std::env::temp_dir().join("spatial-bad-input-no-such-dir").join("missing_robot.urdf");
+    let path =
+        std::env::temp_dir().join("spatial-bad-input-no-such-dir").join("missing_robot.urdf");
     let e = urdf::from_path(&path, Root::Fixed).unwrap_err();
     assert!(matches!(e, Error::Urdf(_)), "{e:?}");
     assert_names(&e, &["cannot read", &path.display().to_string()]);
@@ -367,7 +496,11 @@ fn from_path_of_a_missing_file_names_the_path() {
 
 #[test]
 fn a_massless_leaf_on_a_revolute_joint_makes_aba_name_the_joint() {
-    let xml = robot(&format!(r#"{}<link name="ghost"/>{}"#, link("base"), revolute("to_ghost", "base", "ghost")));
+    let xml = robot(&format!(
+        r#"{}<link name="ghost"/>{}"#,
+        link("base"),
+        revolute("to_ghost", "base", "ghost")
+    ));
     let model = urdf::from_str(&xml, Root::Fixed).unwrap();
     let mut data = Data::new(&model);
     let e = spatial::aba(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap_err();
@@ -375,7 +508,10 @@ fn a_massless_leaf_on_a_revolute_joint_makes_aba_name_the_joint() {
     assert_names(&e, &["'to_ghost'"]);
     // Its mass matrix is singular too.
     spatial::crba(&model, &mut data, &[0.0]).unwrap();
-    assert_eq!(spatial::cholesky_decompose(&model, &mut data), Err(Error::NotPositiveDefinite { index: 0 }));
+    assert_eq!(
+        spatial::cholesky_decompose(&model, &mut data),
+        Err(Error::NotPositiveDefinite { index: 0 })
+    );
 }
 
 #[test]
@@ -480,23 +616,39 @@ fn algorithms() -> Vec<(&'static str, Vec<Slot>, Call)> {
     use Slot::*;
     vec![
         ("forward_kinematics", vec![Q], |m, d, x| spatial::forward_kinematics(m, d, &x.q)),
-        ("forward_kinematics_velocity", vec![Q, V], |m, d, x| spatial::forward_kinematics_velocity(m, d, &x.q, &x.v)),
+        ("forward_kinematics_velocity", vec![Q, V], |m, d, x| {
+            spatial::forward_kinematics_velocity(m, d, &x.q, &x.v)
+        }),
         ("forward_kinematics_acceleration", vec![Q, V, A], |m, d, x| {
             spatial::forward_kinematics_acceleration(m, d, &x.q, &x.v, &x.a)
         }),
         ("rnea", vec![Q, V, A], |m, d, x| spatial::rnea(m, d, &x.q, &x.v, &x.a).map(drop)),
-        ("nonlinear_effects", vec![Q, V], |m, d, x| spatial::nonlinear_effects(m, d, &x.q, &x.v).map(drop)),
-        ("generalized_gravity", vec![Q], |m, d, x| spatial::generalized_gravity(m, d, &x.q).map(drop)),
+        ("nonlinear_effects", vec![Q, V], |m, d, x| {
+            spatial::nonlinear_effects(m, d, &x.q, &x.v).map(drop)
+        }),
+        ("generalized_gravity", vec![Q], |m, d, x| {
+            spatial::generalized_gravity(m, d, &x.q).map(drop)
+        }),
         ("aba", vec![Q, V, Tau], |m, d, x| spatial::aba(m, d, &x.q, &x.v, &x.tau).map(drop)),
         ("crba", vec![Q], |m, d, x| spatial::crba(m, d, &x.q).map(drop)),
         ("center_of_mass", vec![Q], |m, d, x| spatial::center_of_mass(m, d, &x.q).map(drop)),
-        ("center_of_mass_velocity", vec![Q, V], |m, d, x| spatial::center_of_mass_velocity(m, d, &x.q, &x.v).map(drop)),
-        ("jacobian_center_of_mass", vec![Q], |m, d, x| spatial::jacobian_center_of_mass(m, d, &x.q).map(drop)),
+        ("center_of_mass_velocity", vec![Q, V], |m, d, x| {
+            spatial::center_of_mass_velocity(m, d, &x.q, &x.v).map(drop)
+        }),
+        ("jacobian_center_of_mass", vec![Q], |m, d, x| {
+            spatial::jacobian_center_of_mass(m, d, &x.q).map(drop)
+        }),
         ("ccrba", vec![Q, V], |m, d, x| spatial::ccrba(m, d, &x.q, &x.v).map(drop)),
-        ("centroidal_momentum_drift", vec![Q, V], |m, d, x| spatial::centroidal_momentum_drift(m, d, &x.q, &x.v).map(drop)),
-        ("kinetic_energy", vec![Q, V], |m, d, x| spatial::kinetic_energy(m, d, &x.q, &x.v).map(drop)),
+        ("centroidal_momentum_drift", vec![Q, V], |m, d, x| {
+            spatial::centroidal_momentum_drift(m, d, &x.q, &x.v).map(drop)
+        }),
+        ("kinetic_energy", vec![Q, V], |m, d, x| {
+            spatial::kinetic_energy(m, d, &x.q, &x.v).map(drop)
+        }),
         ("potential_energy", vec![Q], |m, d, x| spatial::potential_energy(m, d, &x.q).map(drop)),
-        ("compute_joint_jacobians", vec![Q], |m, d, x| spatial::compute_joint_jacobians(m, d, &x.q).map(drop)),
+        ("compute_joint_jacobians", vec![Q], |m, d, x| {
+            spatial::compute_joint_jacobians(m, d, &x.q).map(drop)
+        }),
         ("compute_frame_jacobian", vec![Q], |m, d, x| {
             let mut out = Matrix6xX::zeros(m.nv());
             spatial::compute_frame_jacobian(m, d, &x.q, 0, ReferenceFrame::Local, &mut out)
@@ -506,7 +658,9 @@ fn algorithms() -> Vec<(&'static str, Vec<Slot>, Call)> {
             spatial::random_configuration(m, &mut SmallRng::seed_from_u64(1), &mut x.q_out)
         }),
         ("integrate", vec![Q, V, QOut], |m, _, x| spatial::integrate(m, &x.q, &x.v, &mut x.q_out)),
-        ("difference", vec![Q, Q1, VOut], |m, _, x| spatial::difference(m, &x.q, &x.q1, &mut x.v_out)),
+        ("difference", vec![Q, Q1, VOut], |m, _, x| {
+            spatial::difference(m, &x.q, &x.q1, &mut x.v_out)
+        }),
         ("cholesky_solve", vec![B], |m, d, x| {
             spatial::crba(m, d, &x.q)?;
             spatial::cholesky_decompose(m, d)?;
@@ -536,8 +690,15 @@ fn wrong_lengths_are_dimension_errors_naming_the_argument() {
                 let mut args = Args::valid(&model);
                 args.slot(slot).resize(got, 0.0);
                 let e = call(&model, &mut data, &mut args).expect_err(name);
-                assert_eq!(e, Error::Dimension { what: slot.what(), expected, got }, "{name}, {slot:?} of length {got}");
-                assert_names(&e, &[&format!("{} has length {got}", slot.what()), &format!("needs {expected}")]);
+                assert_eq!(
+                    e,
+                    Error::Dimension { what: slot.what(), expected, got },
+                    "{name}, {slot:?} of length {got}"
+                );
+                assert_names(
+                    &e,
+                    &[&format!("{} has length {got}", slot.what()), &format!("needs {expected}")],
+                );
                 checked += 1;
             }
         }
@@ -565,10 +726,19 @@ fn nan_and_infinities_are_non_finite_errors_at_the_first_bad_index() {
                     let e = call(&model, &mut data, &mut args).expect_err(name);
                     match e {
                         Error::NonFinite { what, index: i, value } => {
-                            assert_eq!((what, i), (slot.what(), index), "{name}, {slot:?}[{index}] = {bad}");
-                            assert!(value.is_nan() == bad.is_nan() && (bad.is_nan() || value == bad), "{name}: {value}");
+                            assert_eq!(
+                                (what, i),
+                                (slot.what(), index),
+                                "{name}, {slot:?}[{index}] = {bad}"
+                            );
+                            assert!(
+                                value.is_nan() == bad.is_nan() && (bad.is_nan() || value == bad),
+                                "{name}: {value}"
+                            );
                         }
-                        other => panic!("{name}, {slot:?}[{index}] = {bad}: expected NonFinite, got {other:?}"),
+                        other => panic!(
+                            "{name}, {slot:?}[{index}] = {bad}: expected NonFinite, got {other:?}"
+                        ),
                     }
                     assert_names(&e, &[&format!("{}[{index}]", slot.what()), "not finite"]);
                 }
@@ -581,7 +751,12 @@ fn nan_and_infinities_are_non_finite_errors_at_the_first_bad_index() {
 fn a_quaternion_far_from_unit_norm_names_root_joint_and_index_3() {
     let model = floating_model();
     let mut data = Data::new(&model);
-    for quaternion in [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 2.0], [0.5, 0.5, 0.5, 0.4], [0.0, 0.0, 0.0, 1.0 + 1e-3]] {
+    for quaternion in [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 2.0],
+        [0.5, 0.5, 0.5, 0.4],
+        [0.0, 0.0, 0.0, 1.0 + 1e-3],
+    ] {
         let mut q = neutral_q(&model);
         q[3..7].copy_from_slice(&quaternion);
         let e = spatial::crba(&model, &mut data, &q).unwrap_err();
@@ -600,7 +775,10 @@ fn a_quaternion_far_from_unit_norm_names_root_joint_and_index_3() {
                 let mut args = Args::valid(&model);
                 args.slot(slot).copy_from_slice(&q);
                 let err = call(&model, &mut data, &mut args).expect_err(name);
-                assert!(matches!(&err, Error::NotNormalized { joint, index: 3, .. } if joint == "root_joint"), "{name}: {err:?}");
+                assert!(
+                    matches!(&err, Error::NotNormalized { joint, index: 3, .. } if joint == "root_joint"),
+                    "{name}: {err:?}"
+                );
             }
         }
     }
@@ -620,7 +798,10 @@ fn a_continuous_joint_pair_far_from_unit_norm_names_the_joint() {
         let mut q = neutral_q(&model);
         q[7..9].copy_from_slice(&pair);
         let e = spatial::rnea(&model, &mut data, &q, &[0.0; 8], &[0.0; 8]).unwrap_err();
-        assert!(matches!(&e, Error::NotNormalized { joint, index: 7, len: 2, .. } if joint == "spin"), "{pair:?}: {e:?}");
+        assert!(
+            matches!(&e, Error::NotNormalized { joint, index: 7, len: 2, .. } if joint == "spin"),
+            "{pair:?}: {e:?}"
+        );
         assert_names(&e, &["'spin'", "q[7..9]"]);
     }
 }
@@ -632,9 +813,15 @@ fn a_continuous_joint_pair_far_from_unit_norm_names_the_joint() {
 #[test]
 fn an_unknown_frame_or_joint_name_is_named() {
     let model = floating_model();
-    assert_eq!(model.frame_index("no_such_frame"), Err(Error::UnknownFrame("no_such_frame".into())));
+    assert_eq!(
+        model.frame_index("no_such_frame"),
+        Err(Error::UnknownFrame("no_such_frame".into()))
+    );
     assert_names(&model.frame_index("no_such_frame").unwrap_err(), &["'no_such_frame'"]);
-    assert_eq!(model.joint_index("no_such_joint"), Err(Error::UnknownJoint("no_such_joint".into())));
+    assert_eq!(
+        model.joint_index("no_such_joint"),
+        Err(Error::UnknownJoint("no_such_joint".into()))
+    );
     assert!(model.frame_index("elbow").is_ok() && model.frame_index("lower").is_ok());
 }
 
@@ -649,18 +836,33 @@ fn frame_and_joint_indices_out_of_range_are_named() {
     let mut out = Matrix6xX::zeros(model.nv());
     for frame in [nf, nf + 1, usize::MAX] {
         let expected = Error::UnknownFrame(format!("#{frame}"));
-        for reference in [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
-            assert_eq!(spatial::frame_velocity(&model, &data, frame, reference), Err(expected.clone()));
-            assert_eq!(spatial::frame_classical_acceleration(&model, &data, frame, reference), Err(expected.clone()));
-            assert_eq!(spatial::frame_jacobian(&model, &data, frame, reference, &mut out), Err(expected.clone()));
-            assert_eq!(spatial::compute_frame_jacobian(&model, &mut data, &q, frame, reference, &mut out), Err(expected.clone()));
+        for reference in
+            [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+        {
+            assert_eq!(
+                spatial::frame_velocity(&model, &data, frame, reference),
+                Err(expected.clone())
+            );
+            assert_eq!(
+                spatial::frame_classical_acceleration(&model, &data, frame, reference),
+                Err(expected.clone())
+            );
+            assert_eq!(
+                spatial::frame_jacobian(&model, &data, frame, reference, &mut out),
+                Err(expected.clone())
+            );
+            assert_eq!(
+                spatial::compute_frame_jacobian(&model, &mut data, &q, frame, reference, &mut out),
+                Err(expected.clone())
+            );
         }
         assert_eq!(spatial::frame_placement(&model, &data, frame), Err(expected.clone()));
         assert_names(&expected, &[&format!("#{frame}")]);
     }
     let nj = model.joints().len();
     for joint in [nj, usize::MAX] {
-        let e = spatial::joint_jacobian(&model, &data, joint, ReferenceFrame::World, &mut out).unwrap_err();
+        let e = spatial::joint_jacobian(&model, &data, joint, ReferenceFrame::World, &mut out)
+            .unwrap_err();
         assert_eq!(e, Error::UnknownJoint(format!("#{joint}")));
     }
     // The last valid indices work.
@@ -678,10 +880,21 @@ fn a_jacobian_output_with_the_wrong_number_of_columns_is_a_dimension_error() {
     for cols in [0, 7, 9, 100] {
         let mut out = Matrix6xX::zeros(cols);
         let expected = Error::Dimension { what: "Jacobian columns", expected: 8, got: cols };
-        for reference in [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
-            assert_eq!(spatial::frame_jacobian(&model, &data, frame, reference, &mut out), Err(expected.clone()));
-            assert_eq!(spatial::joint_jacobian(&model, &data, 2, reference, &mut out), Err(expected.clone()));
-            assert_eq!(spatial::compute_frame_jacobian(&model, &mut data, &q, frame, reference, &mut out), Err(expected.clone()));
+        for reference in
+            [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+        {
+            assert_eq!(
+                spatial::frame_jacobian(&model, &data, frame, reference, &mut out),
+                Err(expected.clone())
+            );
+            assert_eq!(
+                spatial::joint_jacobian(&model, &data, 2, reference, &mut out),
+                Err(expected.clone())
+            );
+            assert_eq!(
+                spatial::compute_frame_jacobian(&model, &mut data, &q, frame, reference, &mut out),
+                Err(expected.clone())
+            );
         }
         assert_names(&expected, &["Jacobian columns", &format!("length {cols}"), "needs 8"]);
     }
@@ -700,7 +913,10 @@ fn cholesky_of_a_mass_matrix_never_computed_is_not_positive_definite() {
     assert_eq!(e, Error::NotPositiveDefinite { index: 7 });
     assert_names(&e, &["velocity index 7"]);
     let mut data = Data::new(&model);
-    assert_eq!(spatial::mass_matrix_inverse(&model, &mut data).unwrap_err(), Error::NotPositiveDefinite { index: 7 });
+    assert_eq!(
+        spatial::mass_matrix_inverse(&model, &mut data).unwrap_err(),
+        Error::NotPositiveDefinite { index: 7 }
+    );
     // After crba, both succeed.
     spatial::crba(&model, &mut data, &neutral_q(&model)).unwrap();
     spatial::cholesky_decompose(&model, &mut data).unwrap();
@@ -723,8 +939,14 @@ fn cholesky_names_the_first_index_where_the_mass_matrix_is_singular() {
     let model = urdf::from_str(&xml, Root::Fixed).unwrap();
     let mut data = Data::new(&model);
     spatial::crba(&model, &mut data, &[0.0; 3]).unwrap();
-    assert_eq!(spatial::cholesky_decompose(&model, &mut data), Err(Error::NotPositiveDefinite { index: 2 }));
-    assert_eq!(spatial::aba(&model, &mut data, &[0.0; 3], &[0.0; 3], &[0.0; 3]), Err(Error::SingularInertia { joint: "j2".into() }));
+    assert_eq!(
+        spatial::cholesky_decompose(&model, &mut data),
+        Err(Error::NotPositiveDefinite { index: 2 })
+    );
+    assert_eq!(
+        spatial::aba(&model, &mut data, &[0.0; 3], &[0.0; 3], &[0.0; 3]),
+        Err(Error::SingularInertia { joint: "j2".into() })
+    );
 }
 
 // ------------------------------------------------------------------------------------------
@@ -742,13 +964,18 @@ fn unit_body() -> Inertia {
 #[test]
 fn builder_refuses_an_unknown_parent_index() {
     let mut b = ModelBuilder::new("m");
-    let first = b.add_joint(None, "first", hinge(), SE3::identity(), JointLimits::default()).unwrap();
-    let e = b.add_joint(Some(first + 1), "second", hinge(), SE3::identity(), JointLimits::default()).unwrap_err();
+    let first =
+        b.add_joint(None, "first", hinge(), SE3::identity(), JointLimits::default()).unwrap();
+    let e = b
+        .add_joint(Some(first + 1), "second", hinge(), SE3::identity(), JointLimits::default())
+        .unwrap_err();
     assert!(matches!(e, Error::Model(_)), "{e:?}");
     assert_names(&e, &["'second'", "parent joint 1", "does not exist"]);
     let e = b.add_body(Some(5), "body", SE3::identity(), unit_body()).unwrap_err();
     assert_names(&e, &["'body'", "parent joint 5"]);
-    let e = b.add_frame("tool", spatial::FrameKind::Operational, Some(usize::MAX), SE3::identity()).unwrap_err();
+    let e = b
+        .add_frame("tool", spatial::FrameKind::Operational, Some(usize::MAX), SE3::identity())
+        .unwrap_err();
     assert_names(&e, &["'tool'", &format!("parent joint {}", usize::MAX)]);
     let e = b.set_joint_dynamics(3, 0.0, 0.0).unwrap_err();
     assert_names(&e, &["joint with index 3"]);
@@ -766,8 +993,11 @@ fn builder_refuses_an_unknown_parent_index() {
 #[test]
 fn builder_refuses_a_duplicate_joint_name() {
     let mut b = ModelBuilder::new("m");
-    let first = b.add_joint(None, "knee", hinge(), SE3::identity(), JointLimits::default()).unwrap();
-    let e = b.add_joint(Some(first), "knee", hinge(), SE3::identity(), JointLimits::default()).unwrap_err();
+    let first =
+        b.add_joint(None, "knee", hinge(), SE3::identity(), JointLimits::default()).unwrap();
+    let e = b
+        .add_joint(Some(first), "knee", hinge(), SE3::identity(), JointLimits::default())
+        .unwrap_err();
     assert!(matches!(e, Error::Model(_)), "{e:?}");
     assert_names(&e, &["two joints", "'knee'"]);
 }
@@ -775,7 +1005,9 @@ fn builder_refuses_a_duplicate_joint_name() {
 #[test]
 fn builder_refuses_limits_that_are_not_an_interval() {
     let mut b = ModelBuilder::new("m");
-    for (lower, upper) in [(1.0, -1.0), (f64::NAN, 1.0), (0.0, f64::NAN), (f64::INFINITY, f64::NEG_INFINITY)] {
+    for (lower, upper) in
+        [(1.0, -1.0), (f64::NAN, 1.0), (0.0, f64::NAN), (f64::INFINITY, f64::NEG_INFINITY)]
+    {
         let limits = JointLimits { lower, upper, ..JointLimits::default() };
         let e = b.add_joint(None, "wrist", hinge(), SE3::identity(), limits).unwrap_err();
         assert!(matches!(e, Error::Model(_)), "{e:?}");
@@ -789,19 +1021,30 @@ fn builder_refuses_limits_that_are_not_an_interval() {
 #[test]
 fn builder_refuses_bad_axes_placements_inertias_and_dynamics() {
     let mut b = ModelBuilder::new("m");
-    for axis in [Vector3::zeros(), Vector3::new(f64::NAN, 0.0, 1.0), Vector3::new(0.0, f64::INFINITY, 0.0)] {
-        for kind in [JointKind::Revolute { axis }, JointKind::RevoluteUnbounded { axis }, JointKind::Prismatic { axis }] {
-            let e = b.add_joint(None, "axle", kind, SE3::identity(), JointLimits::default()).unwrap_err();
+    for axis in
+        [Vector3::zeros(), Vector3::new(f64::NAN, 0.0, 1.0), Vector3::new(0.0, f64::INFINITY, 0.0)]
+    {
+        for kind in [
+            JointKind::Revolute { axis },
+            JointKind::RevoluteUnbounded { axis },
+            JointKind::Prismatic { axis },
+        ] {
+            let e = b
+                .add_joint(None, "axle", kind, SE3::identity(), JointLimits::default())
+                .unwrap_err();
             assert_names(&e, &["joint 'axle'", "axis"]);
         }
     }
     let nan_placement = SE3::from_translation(Vector3::new(0.0, f64::NAN, 0.0));
-    let e = b.add_joint(None, "drifting", hinge(), nan_placement, JointLimits::default()).unwrap_err();
+    let e =
+        b.add_joint(None, "drifting", hinge(), nan_placement, JointLimits::default()).unwrap_err();
     assert_names(&e, &["joint 'drifting'", "not finite"]);
     let j = b.add_joint(None, "ok", hinge(), SE3::identity(), JointLimits::default()).unwrap();
     let e = b.add_body(Some(j), "lost", nan_placement, unit_body()).unwrap_err();
     assert_names(&e, &["body 'lost'", "not finite"]);
-    let e = b.add_frame("lost_frame", spatial::FrameKind::Operational, Some(j), nan_placement).unwrap_err();
+    let e = b
+        .add_frame("lost_frame", spatial::FrameKind::Operational, Some(j), nan_placement)
+        .unwrap_err();
     assert_names(&e, &["frame 'lost_frame'", "not finite"]);
     for inertia in [
         Inertia::new(-1.0, Vector3::zeros(), Matrix3::identity()),
@@ -840,7 +1083,14 @@ fn load_without_panic(xml: &str, roots: &[Root], what: &str) {
                 let _ = spatial::cholesky_decompose(&model, &mut data);
                 if let Some(frame) = model.frames().len().checked_sub(1) {
                     let mut out = Matrix6xX::zeros(model.nv());
-                    let _ = spatial::compute_frame_jacobian(&model, &mut data, &q, frame, ReferenceFrame::Local, &mut out);
+                    let _ = spatial::compute_frame_jacobian(
+                        &model,
+                        &mut data,
+                        &q,
+                        frame,
+                        ReferenceFrame::Local,
+                        &mut out,
+                    );
                 }
             }
         }
@@ -910,10 +1160,18 @@ fn mutated_urdf_never_panics() {
     assert!(values.len() > 200, "{} attributes", values.len());
     for (k, &(start, end)) in values.iter().enumerate() {
         let emptied = replace(ZOO, (start, end), "");
-        load_without_panic(&emptied, &alternate(k), &format!("the zoo with {:?} emptied at byte {start}", &ZOO[start..end]));
+        load_without_panic(
+            &emptied,
+            &alternate(k),
+            &format!("the zoo with {:?} emptied at byte {start}", &ZOO[start..end]),
+        );
         let name_start = ZOO[..start - 2].rfind(' ').unwrap();
         let removed = replace(ZOO, (name_start, end + 1), "");
-        load_without_panic(&removed, &alternate(k + 1), &format!("the zoo without {:?}", &ZOO[name_start..=end]));
+        load_without_panic(
+            &removed,
+            &alternate(k + 1),
+            &format!("the zoo without {:?}", &ZOO[name_start..=end]),
+        );
         cases += 2;
     }
 
@@ -923,8 +1181,14 @@ fn mutated_urdf_never_panics() {
     assert!(numbers.len() > 300, "{} numbers", numbers.len());
     for (k, &range) in numbers.iter().enumerate() {
         let loading = if k % 2 == 0 { ["-1", "1e300"] } else { ["0", "1e-320"] };
-        for bad in ["nan", "inf", "-inf", "1e999", "", "abc", "1 2", "0x10"].into_iter().chain(loading) {
-            let what = format!("the zoo with {:?} at byte {} replaced by {bad:?}", &ZOO[range.0..range.1], range.0);
+        for bad in
+            ["nan", "inf", "-inf", "1e999", "", "abc", "1 2", "0x10"].into_iter().chain(loading)
+        {
+            let what = format!(
+                "the zoo with {:?} at byte {} replaced by {bad:?}",
+                &ZOO[range.0..range.1],
+                range.0
+            );
             load_without_panic(&replace(ZOO, range, bad), &alternate(k / 2), &what);
             cases += 1;
         }
@@ -935,7 +1199,11 @@ fn mutated_urdf_never_panics() {
     while let Some(k) = ZOO[rest..].find('<') {
         let start = rest + k;
         let end = start + ZOO[start..].find('>').unwrap() + 1;
-        load_without_panic(&replace(ZOO, (start, end), ""), &alternate(cases), &format!("the zoo without {:?}", &ZOO[start..end]));
+        load_without_panic(
+            &replace(ZOO, (start, end), ""),
+            &alternate(cases),
+            &format!("the zoo without {:?}", &ZOO[start..end]),
+        );
         cases += 1;
         rest = end;
     }
@@ -960,9 +1228,11 @@ fn a_joint_added_under_a_subtree_already_left_is_refused() {
     let mut b = ModelBuilder::new("order");
     let axis = JointKind::Revolute { axis: Vector3::z() };
     let a = b.add_joint(None, "a", axis, SE3::identity(), JointLimits::default()).unwrap();
-    let _child = b.add_joint(Some(a), "a_child", axis, SE3::identity(), JointLimits::default()).unwrap();
+    let _child =
+        b.add_joint(Some(a), "a_child", axis, SE3::identity(), JointLimits::default()).unwrap();
     b.add_joint(None, "b", axis, SE3::identity(), JointLimits::default()).unwrap();
-    let e = b.add_joint(Some(a), "late", axis, SE3::identity(), JointLimits::default()).unwrap_err();
+    let e =
+        b.add_joint(Some(a), "late", axis, SE3::identity(), JointLimits::default()).unwrap_err();
     assert!(matches!(e, Error::Model(_)), "{e:?}");
     assert_names(&e, &["late", "'a'", "depth first"]);
 }

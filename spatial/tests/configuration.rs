@@ -1,7 +1,7 @@
 //! Random configurations stay inside the model's limits and on the configuration manifold.
 
-use rand::rngs::SmallRng;
 use rand::SeedableRng;
+use rand::rngs::SmallRng;
 use spatial::urdf::{self, Root};
 
 #[test]

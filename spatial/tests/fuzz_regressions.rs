@@ -8,8 +8,8 @@
 //! - Crashes found: none, in 2.7 million executions over 11 minutes (the README's reliability
 //!   section has the figures). Each crash found is to become a test here, with its input.
 
-use spatial::urdf::{self, Root};
 use spatial::Data;
+use spatial::urdf::{self, Root};
 
 fn seeds() -> Vec<(String, String)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/corpus/urdf");
@@ -17,7 +17,10 @@ fn seeds() -> Vec<(String, String)> {
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .map(|entry| {
             let path = entry.unwrap().path();
-            (path.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read_to_string(&path).unwrap())
+            (
+                path.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read_to_string(&path).unwrap(),
+            )
         })
         .collect();
     out.sort();
@@ -31,7 +34,8 @@ fn the_committed_fuzz_seeds_load_with_both_roots_and_run_the_algorithms() {
     for (name, xml) in &seeds {
         assert!(xml.len() <= 8192, "{name}: {} bytes; the seeds are kept small", xml.len());
         for root in [Root::Fixed, Root::FreeFlyer] {
-            let model = urdf::from_str(xml, root).unwrap_or_else(|e| panic!("{name} ({root:?}): {e}"));
+            let model =
+                urdf::from_str(xml, root).unwrap_or_else(|e| panic!("{name} ({root:?}): {e}"));
             assert!(model.nv() > 0, "{name}: no degree of freedom");
             let mut data = Data::new(&model);
             let mut q = vec![0.0; model.nq()];

@@ -53,8 +53,11 @@ fn cases() -> Vec<Case> {
     let mut out = Vec::new();
     for (k, file) in URDFS.iter().enumerate() {
         for (base, label) in [(Root::Fixed, "fixed"), (Root::FreeFlyer, "free-flyer")] {
-            let model = urdf::from_path(root.join(file), base).unwrap_or_else(|e| panic!("{file}: {e}"));
-            let states = (0..STATES).map(|i| State::random(&model, 1000 * k as u64 + 10 * base as u64 + i)).collect();
+            let model =
+                urdf::from_path(root.join(file), base).unwrap_or_else(|e| panic!("{file}: {e}"));
+            let states = (0..STATES)
+                .map(|i| State::random(&model, 1000 * k as u64 + 10 * base as u64 + i))
+                .collect();
             let name = format!("{} ({label})", file.rsplit('/').next().unwrap());
             out.push(Case { name, model, states });
         }
@@ -100,7 +103,10 @@ impl Worst {
     }
 
     fn finish(self) {
-        println!("{}: worst {:.2e} at {} (tolerance {:.0e})", self.identity, self.worst, self.at, self.tolerance);
+        println!(
+            "{}: worst {:.2e} at {} (tolerance {:.0e})",
+            self.identity, self.worst, self.at, self.tolerance
+        );
         assert!(
             self.failures.is_empty(),
             "{} over the tolerance {:e} in {} case(s):\n{}",
@@ -118,7 +124,11 @@ fn central(worst: &mut Worst, at: &str, mut error_at: impl FnMut(f64) -> f64) {
     let (e, e_coarse) = (error_at(H), error_at(10.0 * H));
     worst.record(at.to_string(), e);
     if e_coarse > 1e-3 * FD {
-        assert!(e < e_coarse, "{at}: {}: the error does not shrink with h ({e:.2e} at h, {e_coarse:.2e} at 10 h)", worst.identity);
+        assert!(
+            e < e_coarse,
+            "{at}: {}: the error does not shrink with h ({e:.2e} at h, {e_coarse:.2e} at 10 h)",
+            worst.identity
+        );
     }
 }
 
@@ -128,7 +138,10 @@ fn mass_matrix(case: &Case, data: &mut Data, q: &[f64]) -> DMatrix<f64> {
 
 #[test]
 fn aba_inverts_rnea() {
-    let mut forward = Worst::new("ABA(q, v, RNEA(q, v, a)) = a, |error| / (cond(M) (|a| + (|tau| + |nle|) / ||M||))", TIGHT);
+    let mut forward = Worst::new(
+        "ABA(q, v, RNEA(q, v, a)) = a, |error| / (cond(M) (|a| + (|tau| + |nle|) / ||M||))",
+        TIGHT,
+    );
     let mut backward = Worst::new("RNEA(q, v, ABA(q, v, tau)) = tau, relative to the terms", TIGHT);
     let mut worst_cond: (f64, String) = (0.0, String::new());
     for_each_state(|case, data, s, at| {
@@ -178,7 +191,11 @@ fn mass_matrix_is_symmetric_positive_definite() {
         let eigen = m.clone().symmetric_eigenvalues();
         assert!(eigen.min() > 0.0, "{at}: M has eigenvalue {}", eigen.min());
         // The eigenvalues are exact to about U ||M||; the smallest must clear that.
-        assert!(eigen.min() > 1e3 * f64::EPSILON * eigen.max(), "{at}: M is numerically singular ({:e})", eigen.min());
+        assert!(
+            eigen.min() > 1e3 * f64::EPSILON * eigen.max(),
+            "{at}: M is numerically singular ({:e})",
+            eigen.min()
+        );
         smallest = smallest.min(eigen.min() / eigen.max());
         assert!(m.clone().cholesky().is_some(), "{at}: nalgebra's Cholesky fails");
         spatial::cholesky_decompose(&case.model, data).unwrap_or_else(|e| panic!("{at}: {e}"));
@@ -192,7 +209,8 @@ fn cholesky_solves_and_inverts() {
     let mut residual = Worst::new("cholesky_solve(M x): |M y - M x| / (||M|| |y|)", TIGHT);
     let mut forward = Worst::new("cholesky_solve(M x) = x, |y - x| / (cond(M) |x|)", TIGHT);
     let mut inverse = Worst::new("M * mass_matrix_inverse = I, ||M X - I|| / (||M|| ||X||)", TIGHT);
-    let mut symmetric = Worst::new("mass_matrix_inverse symmetric, relative to cond(M) max |X|", TIGHT);
+    let mut symmetric =
+        Worst::new("mass_matrix_inverse symmetric, relative to cond(M) max |X|", TIGHT);
     for_each_state(|case, data, s, at| {
         let model = &case.model;
         let m = mass_matrix(case, data, &s.q);
@@ -232,7 +250,8 @@ fn generalized_gravity_is_rnea_at_rest() {
 
 #[test]
 fn kinetic_energy_is_the_mass_matrix_quadratic_form() {
-    let mut worst = Worst::new("kinetic_energy = v^T M v / 2, relative to |v|^T |M| |v| / 2", TIGHT);
+    let mut worst =
+        Worst::new("kinetic_energy = v^T M v / 2, relative to |v|^T |M| |v| / 2", TIGHT);
     for_each_state(|case, data, s, at| {
         let m = mass_matrix(case, data, &s.q);
         let v = dv(&s.v);
@@ -252,7 +271,8 @@ fn momentum_of_bodies(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> (
     spatial::forward_kinematics_velocity(model, data, q, v).unwrap();
     let (mut total, mut scale) = (Force::zero(), 0.0);
     for (i, joint) in model.joints().iter().enumerate() {
-        let world = data.joint_placements()[i].act_force(&joint.inertia.mul_motion(&data.joint_velocities()[i]));
+        let world = data.joint_placements()[i]
+            .act_force(&joint.inertia.mul_motion(&data.joint_velocities()[i]));
         scale += world.linear.amax() + world.angular.amax();
         total += world;
     }
@@ -304,7 +324,10 @@ fn local_world_aligned_jacobian_gives_frame_velocity() {
         let scale = data.joint_jacobians().abs().column_sum().amax().max(1.0) * amax(&s.v);
         spatial::forward_kinematics_velocity(model, data, &s.q, &s.v).unwrap();
         for (f, frame) in model.frames().iter().enumerate() {
-            for (reference, tracker) in [(ReferenceFrame::LocalWorldAligned, &mut worst), (ReferenceFrame::World, &mut world)] {
+            for (reference, tracker) in [
+                (ReferenceFrame::LocalWorldAligned, &mut worst),
+                (ReferenceFrame::World, &mut world),
+            ] {
                 spatial::frame_jacobian(model, data, f, reference, &mut jacobian).unwrap();
                 let twist = spatial::frame_velocity(model, data, f, reference).unwrap();
                 let error = (&jacobian * dv(&s.v) - twist.to_vector()).amax() / scale;
@@ -322,11 +345,13 @@ fn configuration_distance(model: &Model, q0: &[f64], q1: &[f64]) -> f64 {
     for joint in model.joints() {
         let r = joint.idx_q..joint.idx_q + joint.nq();
         let (a, b) = (&q0[r.clone()], &q1[r]);
-        let plain = |sign: f64| a.iter().zip(b).map(|(x, y)| (x - sign * y).abs()).fold(0.0, f64::max);
+        let plain =
+            |sign: f64| a.iter().zip(b).map(|(x, y)| (x - sign * y).abs()).fold(0.0, f64::max);
         worst = worst.max(match joint.kind {
             JointKind::FreeFlyer => {
                 let translation = (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
-                let rotation = |sign: f64| (3..7).map(|k| (a[k] - sign * b[k]).abs()).fold(0.0, f64::max);
+                let rotation =
+                    |sign: f64| (3..7).map(|k| (a[k] - sign * b[k]).abs()).fold(0.0, f64::max);
                 translation.max(rotation(1.0).min(rotation(-1.0)))
             }
             _ => plain(1.0),
@@ -338,7 +363,8 @@ fn configuration_distance(model: &Model, q0: &[f64], q1: &[f64]) -> f64 {
 #[test]
 fn integrate_and_difference_are_inverse() {
     let mut there_and_back = Worst::new("difference(q0, integrate(q0, v)) = v", TIGHT);
-    let mut back_and_there = Worst::new("integrate(q0, difference(q0, q1)) = q1 (quaternions up to sign)", TIGHT);
+    let mut back_and_there =
+        Worst::new("integrate(q0, difference(q0, q1)) = q1 (quaternions up to sign)", TIGHT);
     let mut rng = SmallRng::seed_from_u64(7);
     for_each_state(|case, _, s, at| {
         let model = &case.model;
@@ -354,7 +380,8 @@ fn integrate_and_difference_are_inverse() {
         spatial::random_configuration(model, &mut rng, &mut q1).unwrap();
         spatial::difference(model, &s.q, &q1, &mut v).unwrap();
         let back = step(model, &s.q, &v, 1.0);
-        back_and_there.record(at, configuration_distance(model, &back, &q1) / (amax(&q1) + amax(&v)));
+        back_and_there
+            .record(at, configuration_distance(model, &back, &q1) / (amax(&q1) + amax(&v)));
     });
     there_and_back.finish();
     back_and_there.finish();
@@ -371,7 +398,8 @@ fn centroidal_drift_matches_finite_differences() {
         }
         let ag = spatial::ccrba(model, data, &s.q, &s.v).unwrap().clone();
         let hg = data.centroidal_momentum().to_vector();
-        let drift = spatial::centroidal_momentum_drift(model, data, &s.q, &s.v).unwrap().to_vector();
+        let drift =
+            spatial::centroidal_momentum_drift(model, data, &s.q, &s.v).unwrap().to_vector();
         let analytic = &ag * dv(&s.a) + drift;
         let scale = hg.amax() + analytic.amax() + ag.abs().column_sum().amax();
         let mut data_fd = Data::new(model);
@@ -407,12 +435,24 @@ fn frame_jacobian_matches_finite_differences() {
         let (coarse_plus, coarse_minus) = (placements(10.0 * H), placements(-10.0 * H));
         let (plus, minus) = (placements(H), placements(-H));
         for (f, frame) in model.frames().iter().enumerate() {
-            spatial::frame_jacobian(model, data, f, ReferenceFrame::LocalWorldAligned, &mut jacobian).unwrap();
+            spatial::frame_jacobian(
+                model,
+                data,
+                f,
+                ReferenceFrame::LocalWorldAligned,
+                &mut jacobian,
+            )
+            .unwrap();
             let analytic = &jacobian * dv(&s.v);
             central(&mut worst, &format!("{at} {}", frame.name), |h| {
-                let (p, m) = if h == H { (&plus[f], &minus[f]) } else { (&coarse_plus[f], &coarse_minus[f]) };
+                let (p, m) = if h == H {
+                    (&plus[f], &minus[f])
+                } else {
+                    (&coarse_plus[f], &coarse_minus[f])
+                };
                 let linear = (p.translation - m.translation) / (2.0 * h);
-                let angular = spatial::algebra::log3(&(p.rotation * m.rotation.transpose())) / (2.0 * h);
+                let angular =
+                    spatial::algebra::log3(&(p.rotation * m.rotation.transpose())) / (2.0 * h);
                 let error_lin = (linear - analytic.fixed_rows::<3>(0)).amax();
                 let error_ang = (angular - analytic.fixed_rows::<3>(3)).amax();
                 error_lin.max(error_ang) / scale
@@ -454,7 +494,8 @@ fn power_balance_along_aba() {
         central(&mut power, at, |h| {
             let mut energy = |t: f64| {
                 let (q, vt) = (step(model, &s.q, &s.v, t), axpy(&s.v, a.as_slice(), t));
-                spatial::kinetic_energy(model, &mut d, &q, &vt).unwrap() + spatial::potential_energy(model, &mut d, &q).unwrap()
+                spatial::kinetic_energy(model, &mut d, &q, &vt).unwrap()
+                    + spatial::potential_energy(model, &mut d, &q).unwrap()
             };
             let rate = (energy(h) - energy(-h)) / (2.0 * h);
             (rate - v.dot(&tau)).abs() / energy_scale
@@ -462,7 +503,8 @@ fn power_balance_along_aba() {
         let coriolis = v.dot(&(&nle - &g));
         let quadratic_scale = vabs.dot(&(m.abs() * &vabs)) + vabs.dot(&(nle.abs() + g.abs()));
         central(&mut skew, at, |h| {
-            let mut m_at = |t: f64| spatial::crba(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap().clone();
+            let mut m_at =
+                |t: f64| spatial::crba(model, &mut d, &step(model, &s.q, &s.v, t)).unwrap().clone();
             let dm = (m_at(h) - m_at(-h)) / (2.0 * h);
             (coriolis - 0.5 * v.dot(&(&dm * &v))).abs() / quadratic_scale
         });

@@ -29,7 +29,10 @@ use common::{FD, H, State, TIGHT, amax, axpy, dv, forward_error_scale, norm_inf,
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence, TestRunner};
 use spatial::algebra::exp3;
-use spatial::{Data, Force, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, Motion, Vector3, SE3};
+use spatial::{
+    Data, Force, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, Motion, SE3,
+    Vector3,
+};
 
 const CASES: u32 = 256;
 
@@ -85,31 +88,29 @@ fn turn() -> impl Strategy<Value = [f64; 3]> {
 }
 
 fn body() -> impl Strategy<Value = BodySpec> {
-    (0.1..10.0, vec3(0.3), [0.05..0.5, 0.05..0.5, 0.05..0.5], turn()).prop_map(|(mass, com, sides, turn)| BodySpec {
-        mass,
-        com,
-        sides,
-        turn,
-    })
+    (0.1..10.0, vec3(0.3), [0.05..0.5, 0.05..0.5, 0.05..0.5], turn())
+        .prop_map(|(mass, com, sides, turn)| BodySpec { mass, com, sides, turn })
 }
 
 fn joint() -> impl Strategy<Value = JointSpec> {
-    (0usize..4, 0u8..3, proptest::option::of((0usize..3, any::<bool>())), vec3(1.0), turn(), vec3(0.4), body()).prop_map(
-        |(up, kind, coordinate_axis, random_axis, turn, translation, body)| JointSpec {
-            up,
-            kind,
-            coordinate_axis,
-            random_axis,
-            turn,
-            translation,
-            body,
-        },
+    (
+        0usize..4,
+        0u8..3,
+        proptest::option::of((0usize..3, any::<bool>())),
+        vec3(1.0),
+        turn(),
+        vec3(0.4),
+        body(),
     )
+        .prop_map(|(up, kind, coordinate_axis, random_axis, turn, translation, body)| {
+            JointSpec { up, kind, coordinate_axis, random_axis, turn, translation, body }
+        })
 }
 
 fn tree() -> impl Strategy<Value = TreeSpec> {
-    (any::<bool>(), body(), proptest::collection::vec(joint(), 1..=8), any::<u64>())
-        .prop_map(|(floating, root_body, joints, seed)| TreeSpec { floating, root_body, joints, seed })
+    (any::<bool>(), body(), proptest::collection::vec(joint(), 1..=8), any::<u64>()).prop_map(
+        |(floating, root_body, joints, seed)| TreeSpec { floating, root_body, joints, seed },
+    )
 }
 
 fn inertia(b: &BodySpec) -> Inertia {
@@ -129,7 +130,15 @@ fn build(spec: &TreeSpec) -> Model {
     let mut parent_of: Vec<Option<usize>> = Vec::new();
     let mut root = None;
     if spec.floating {
-        let j = b.add_joint(None, "root_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default()).unwrap();
+        let j = b
+            .add_joint(
+                None,
+                "root_joint",
+                JointKind::FreeFlyer,
+                SE3::identity(),
+                JointLimits::default(),
+            )
+            .unwrap();
         b.add_body(Some(j), "root_body", SE3::identity(), inertia(&spec.root_body)).unwrap();
         parent_of.push(None);
         root = Some(j);
@@ -157,7 +166,15 @@ fn build(spec: &TreeSpec) -> Model {
             1 => JointKind::RevoluteUnbounded { axis },
             _ => JointKind::Prismatic { axis },
         };
-        let j = b.add_joint(parent, &format!("j{k}"), kind, placement(&js.turn, &js.translation), JointLimits::default()).unwrap();
+        let j = b
+            .add_joint(
+                parent,
+                &format!("j{k}"),
+                kind,
+                placement(&js.turn, &js.translation),
+                JointLimits::default(),
+            )
+            .unwrap();
         b.add_body(Some(j), &format!("b{k}"), SE3::identity(), inertia(&js.body)).unwrap();
         parent_of.push(parent);
         last = Some(j);
@@ -181,7 +198,10 @@ fn case(spec: &TreeSpec) -> (Model, State) {
 fn central(mut error_at: impl FnMut(f64) -> f64) -> Result<f64, TestCaseError> {
     let (e, coarse) = (error_at(H), error_at(10.0 * H));
     if coarse > 1e-3 * FD {
-        prop_assert!(e < coarse, "the error does not shrink with h: {e:.2e} at h, {coarse:.2e} at 10 h");
+        prop_assert!(
+            e < coarse,
+            "the error does not shrink with h: {e:.2e} at h, {coarse:.2e} at 10 h"
+        );
     }
     Ok(e)
 }
@@ -215,11 +235,18 @@ struct Residuals {
 }
 
 impl Residuals {
-    fn check(&mut self, what: &'static str, error: f64, tolerance: f64) -> Result<(), TestCaseError> {
+    fn check(
+        &mut self,
+        what: &'static str,
+        error: f64,
+        tolerance: f64,
+    ) -> Result<(), TestCaseError> {
         let ratio = error / tolerance;
         // NaN fails too.
         if ratio.is_nan() || ratio > 1.0 {
-            return Err(TestCaseError::fail(format!("{what}: {error:.3e} over the tolerance {tolerance:.0e}")));
+            return Err(TestCaseError::fail(format!(
+                "{what}: {error:.3e} over the tolerance {tolerance:.0e}"
+            )));
         }
         if ratio > self.worst {
             (self.worst, self.what) = (ratio, what);
@@ -230,13 +257,19 @@ impl Residuals {
 
 /// Runs `property` on `cases` values of `strategy`, and prints the worst residual seen as a
 /// fraction of its tolerance (the margin the tolerance leaves).
-fn check<S: Strategy>(name: &str, cases: u32, strategy: S, property: impl Fn(S::Value, &mut Residuals) -> Result<(), TestCaseError>)
-where
+fn check<S: Strategy>(
+    name: &str,
+    cases: u32,
+    strategy: S,
+    property: impl Fn(S::Value, &mut Residuals) -> Result<(), TestCaseError>,
+) where
     S::Value: std::fmt::Debug,
 {
     let config = Config {
         cases,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("tests/properties.proptest-regressions"))),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "tests/properties.proptest-regressions",
+        ))),
         ..Config::default()
     };
     let worst = std::cell::RefCell::new((0.0f64, ""));
@@ -271,23 +304,79 @@ fn transforms_compose_and_invert() {
     check("transforms compose and invert", 256, strategy, |(a, b, c, m, f), r| {
         let (m, f) = (motion(m), force(f));
         let tol = 10.0 * TIGHT;
-        r.check("(AB)C = A(BC)", (((a * b) * c).to_homogeneous() - (a * (b * c)).to_homogeneous()).amax(), tol)?;
-        r.check("A A^-1 = 1", ((a * a.inverse()).to_homogeneous() - nalgebra::Matrix4::identity()).amax(), tol)?;
-        r.check("A^-1 A = 1", ((a.inverse() * a).to_homogeneous() - nalgebra::Matrix4::identity()).amax(), tol)?;
+        r.check(
+            "(AB)C = A(BC)",
+            (((a * b) * c).to_homogeneous() - (a * (b * c)).to_homogeneous()).amax(),
+            tol,
+        )?;
+        r.check(
+            "A A^-1 = 1",
+            ((a * a.inverse()).to_homogeneous() - nalgebra::Matrix4::identity()).amax(),
+            tol,
+        )?;
+        r.check(
+            "A^-1 A = 1",
+            ((a.inverse() * a).to_homogeneous() - nalgebra::Matrix4::identity()).amax(),
+            tol,
+        )?;
         let ab = a * b;
-        r.check("(AB) m = A (B m)", (ab.act_motion(&m).to_vector() - a.act_motion(&b.act_motion(&m)).to_vector()).amax(), tol)?;
-        r.check("(AB)* f = A* (B* f)", (ab.act_force(&f).to_vector() - a.act_force(&b.act_force(&f)).to_vector()).amax(), tol)?;
-        r.check("(AB)^-1 m = B^-1 (A^-1 m)", (ab.act_inv_motion(&m).to_vector() - b.act_inv_motion(&a.act_inv_motion(&m)).to_vector()).amax(), tol)?;
-        r.check("A^-1 (A m) = m", (a.act_inv_motion(&a.act_motion(&m)).to_vector() - m.to_vector()).amax(), tol)?;
-        r.check("A^-1* (A* f) = f", (a.act_inv_force(&a.act_force(&f)).to_vector() - f.to_vector()).amax(), tol)?;
-        r.check("inverse().act = act_inv", (a.inverse().act_motion(&m).to_vector() - a.act_inv_motion(&m).to_vector()).amax(), tol)?;
-        r.check("X(AB) = X(A) X(B)", (ab.action_matrix() - a.action_matrix() * b.action_matrix()).amax(), tol)?;
-        r.check("(A m) . (A* f) = m . f", (a.act_motion(&m).dot(&a.act_force(&f)) - m.dot(&f)).abs(), tol)?;
-        let body = Inertia::new(2.0, Vector3::new(0.1, -0.2, 0.3), Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4));
-        let (i_ab, i_a_b) = (ab.act_inertia(&body).to_matrix(), a.act_inertia(&b.act_inertia(&body)).to_matrix());
+        r.check(
+            "(AB) m = A (B m)",
+            (ab.act_motion(&m).to_vector() - a.act_motion(&b.act_motion(&m)).to_vector()).amax(),
+            tol,
+        )?;
+        r.check(
+            "(AB)* f = A* (B* f)",
+            (ab.act_force(&f).to_vector() - a.act_force(&b.act_force(&f)).to_vector()).amax(),
+            tol,
+        )?;
+        r.check(
+            "(AB)^-1 m = B^-1 (A^-1 m)",
+            (ab.act_inv_motion(&m).to_vector()
+                - b.act_inv_motion(&a.act_inv_motion(&m)).to_vector())
+            .amax(),
+            tol,
+        )?;
+        r.check(
+            "A^-1 (A m) = m",
+            (a.act_inv_motion(&a.act_motion(&m)).to_vector() - m.to_vector()).amax(),
+            tol,
+        )?;
+        r.check(
+            "A^-1* (A* f) = f",
+            (a.act_inv_force(&a.act_force(&f)).to_vector() - f.to_vector()).amax(),
+            tol,
+        )?;
+        r.check(
+            "inverse().act = act_inv",
+            (a.inverse().act_motion(&m).to_vector() - a.act_inv_motion(&m).to_vector()).amax(),
+            tol,
+        )?;
+        r.check(
+            "X(AB) = X(A) X(B)",
+            (ab.action_matrix() - a.action_matrix() * b.action_matrix()).amax(),
+            tol,
+        )?;
+        r.check(
+            "(A m) . (A* f) = m . f",
+            (a.act_motion(&m).dot(&a.act_force(&f)) - m.dot(&f)).abs(),
+            tol,
+        )?;
+        let body = Inertia::new(
+            2.0,
+            Vector3::new(0.1, -0.2, 0.3),
+            Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4),
+        );
+        let (i_ab, i_a_b) =
+            (ab.act_inertia(&body).to_matrix(), a.act_inertia(&b.act_inertia(&body)).to_matrix());
         r.check("(AB) I = A (B I)", (i_ab - i_a_b).amax() / i_ab.amax(), tol)?;
         let moved = a.act_inertia(&body).mul_motion(&a.act_motion(&m));
-        r.check("(A I)(A m) = A* (I m)", (moved.to_vector() - a.act_force(&body.mul_motion(&m)).to_vector()).amax() / i_ab.amax(), tol)
+        r.check(
+            "(A I)(A m) = A* (I m)",
+            (moved.to_vector() - a.act_force(&body.mul_motion(&m)).to_vector()).amax()
+                / i_ab.amax(),
+            tol,
+        )
     });
 }
 
@@ -297,19 +386,44 @@ fn transforms_compose_and_invert() {
 /// m x* (I m) does no work along m.
 #[test]
 fn cross_products_are_dual_and_equivariant() {
-    check("cross products dual and equivariant", 256, (six(), six(), six(), transform()), |(m, n, f, x), r| {
-        let (m, n, f) = (motion(m), motion(n), force(f));
-        let tol = 10.0 * TIGHT;
-        r.check("(m x* f) . n = -(m x n) . f", (m.cross_force(&f).dot(&n) + m.cross_motion(&n).dot(&f)).abs(), tol)?;
-        r.check("m x m = 0", m.cross_motion(&m).to_vector().amax(), tol)?;
-        r.check("m x n = -(n x m)", (m.cross_motion(&n).to_vector() + n.cross_motion(&m).to_vector()).amax(), tol)?;
-        let body = Inertia::new(1.5, Vector3::new(0.2, 0.1, -0.1), Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.25)));
-        r.check("(m x* I m) . m = 0", m.cross_force(&body.mul_motion(&m)).dot(&m).abs(), tol)?;
-        let lhs = x.act_motion(&m.cross_motion(&n)).to_vector();
-        r.check("X (m x n) = (X m) x (X n)", (lhs - x.act_motion(&m).cross_motion(&x.act_motion(&n)).to_vector()).amax(), 10.0 * tol)?;
-        let lhs = x.act_force(&m.cross_force(&f)).to_vector();
-        r.check("X* (m x* f) = (X m) x* (X* f)", (lhs - x.act_motion(&m).cross_force(&x.act_force(&f)).to_vector()).amax(), 10.0 * tol)
-    });
+    check(
+        "cross products dual and equivariant",
+        256,
+        (six(), six(), six(), transform()),
+        |(m, n, f, x), r| {
+            let (m, n, f) = (motion(m), motion(n), force(f));
+            let tol = 10.0 * TIGHT;
+            r.check(
+                "(m x* f) . n = -(m x n) . f",
+                (m.cross_force(&f).dot(&n) + m.cross_motion(&n).dot(&f)).abs(),
+                tol,
+            )?;
+            r.check("m x m = 0", m.cross_motion(&m).to_vector().amax(), tol)?;
+            r.check(
+                "m x n = -(n x m)",
+                (m.cross_motion(&n).to_vector() + n.cross_motion(&m).to_vector()).amax(),
+                tol,
+            )?;
+            let body = Inertia::new(
+                1.5,
+                Vector3::new(0.2, 0.1, -0.1),
+                Matrix3::from_diagonal(&Vector3::new(0.1, 0.2, 0.25)),
+            );
+            r.check("(m x* I m) . m = 0", m.cross_force(&body.mul_motion(&m)).dot(&m).abs(), tol)?;
+            let lhs = x.act_motion(&m.cross_motion(&n)).to_vector();
+            r.check(
+                "X (m x n) = (X m) x (X n)",
+                (lhs - x.act_motion(&m).cross_motion(&x.act_motion(&n)).to_vector()).amax(),
+                10.0 * tol,
+            )?;
+            let lhs = x.act_force(&m.cross_force(&f)).to_vector();
+            r.check(
+                "X* (m x* f) = (X m) x* (X* f)",
+                (lhs - x.act_motion(&m).cross_force(&x.act_force(&f)).to_vector()).amax(),
+                10.0 * tol,
+            )
+        },
+    );
 }
 
 // ------------------------------------------------------------------------------------------
@@ -328,7 +442,12 @@ fn placements_compose_down_the_tree() {
             let local = data.joint_placements_in_parent()[i];
             let expected = joint.parent.map_or(local, |p| data.joint_placements()[p] * local);
             let scale = 1.0 + expected.translation.amax();
-            r.check("oMi = oMp liMi", (data.joint_placements()[i].to_homogeneous() - expected.to_homogeneous()).amax() / scale, TIGHT)?;
+            r.check(
+                "oMi = oMp liMi",
+                (data.joint_placements()[i].to_homogeneous() - expected.to_homogeneous()).amax()
+                    / scale,
+                TIGHT,
+            )?;
             let rot = data.joint_placements()[i].rotation;
             r.check("R^T R = 1", (rot.transpose() * rot - Matrix3::identity()).amax(), TIGHT)?;
         }
@@ -348,7 +467,11 @@ fn mass_matrix_is_symmetric_positive_definite() {
         r.check("M - M^T", (&m - m.transpose()).amax() / m.amax(), TIGHT)?;
         let eigen = m.clone().symmetric_eigenvalues();
         // As a residual: 1e3 U lambda_max / lambda_min must be below 1.
-        r.check("lambda_min > 1e3 U lambda_max", 1e3 * f64::EPSILON * eigen.max() / eigen.min().max(0.0), 1.0)?;
+        r.check(
+            "lambda_min > 1e3 U lambda_max",
+            1e3 * f64::EPSILON * eigen.max() / eigen.min().max(0.0),
+            1.0,
+        )?;
         prop_assert!(m.clone().cholesky().is_some());
         prop_assert!(spatial::cholesky_decompose(&model, &mut data).is_ok());
         Ok(())
@@ -367,10 +490,18 @@ fn aba_inverts_rnea_and_m_aba_plus_nle_is_tau() {
         let tau = spatial::rnea(&model, &mut data, &s.q, &s.v, &s.a).unwrap().clone();
         let a = spatial::aba(&model, &mut data, &s.q, &s.v, tau.as_slice()).unwrap().clone();
         let scale = forward_error_scale(&m, &s.a, tau.as_slice(), nle.as_slice());
-        r.check("ABA(RNEA(a)) - a, of cond(M) (|a| + (|tau| + |nle|) / ||M||)", (&a - dv(&s.a)).amax() / scale, TIGHT)?;
+        r.check(
+            "ABA(RNEA(a)) - a, of cond(M) (|a| + (|tau| + |nle|) / ||M||)",
+            (&a - dv(&s.a)).amax() / scale,
+            TIGHT,
+        )?;
         let a = spatial::aba(&model, &mut data, &s.q, &s.v, &s.tau).unwrap().clone();
         let scale = norm_inf(&m) * a.amax() + nle.amax() + amax(&s.tau);
-        r.check("M ABA(tau) + nle - tau, of the terms", (&m * &a + &nle - dv(&s.tau)).amax() / scale, TIGHT)
+        r.check(
+            "M ABA(tau) + nle - tau, of the terms",
+            (&m * &a + &nle - dv(&s.tau)).amax() / scale,
+            TIGHT,
+        )
     });
 }
 
@@ -396,7 +527,8 @@ fn energy_rate_is_the_power_of_the_torques() {
         let error = central(|h| {
             let mut energy = |t: f64| {
                 let (q, vt) = (step(&model, &s.q, &s.v, t), axpy(&s.v, a.as_slice(), t));
-                spatial::kinetic_energy(&model, &mut data, &q, &vt).unwrap() + spatial::potential_energy(&model, &mut data, &q).unwrap()
+                spatial::kinetic_energy(&model, &mut data, &q, &vt).unwrap()
+                    + spatial::potential_energy(&model, &mut data, &q).unwrap()
             };
             ((energy(h) - energy(-h)) / (2.0 * h) - power).abs() / scale
         })?;
@@ -418,16 +550,25 @@ fn centroidal_map_gives_the_momentum() {
         spatial::forward_kinematics_velocity(&model, &mut data, &s.q, &s.v).unwrap();
         let (mut total, mut terms) = (Force::zero(), 0.0);
         for (i, joint) in model.joints().iter().enumerate() {
-            let world = data.joint_placements()[i].act_force(&joint.inertia.mul_motion(&data.joint_velocities()[i]));
+            let world = data.joint_placements()[i]
+                .act_force(&joint.inertia.mul_motion(&data.joint_velocities()[i]));
             terms += world.linear.amax() + world.angular.amax();
             total += world;
         }
         let com = *spatial::center_of_mass(&model, &mut data, &s.q).unwrap();
         // The moment about the CoM subtracts c x h_lin from the one about the origin.
         let terms = terms * (1.0 + com.amax());
-        r.check("sum of body momenta about the CoM - hg", (total.moment_about(&com).to_vector() - hg).amax() / terms, TIGHT)?;
+        r.check(
+            "sum of body momenta about the CoM - hg",
+            (total.moment_about(&com).to_vector() - hg).amax() / terms,
+            TIGHT,
+        )?;
         let vcom = *spatial::center_of_mass_velocity(&model, &mut data, &s.q, &s.v).unwrap();
-        r.check("hg linear - m vcom", (hg.fixed_rows::<3>(0) - vcom * model.total_mass()).amax() / scale, TIGHT)
+        r.check(
+            "hg linear - m vcom",
+            (hg.fixed_rows::<3>(0) - vcom * model.total_mass()).amax() / scale,
+            TIGHT,
+        )
     });
 }
 
@@ -458,10 +599,19 @@ fn centroidal_momentum_changes_by_the_weight_alone() {
             + (dag.abs() * dv(&s.v).abs()).amax()
             + weight.amax()
             + lever * (norm_inf(&m) * a.amax() + nle.amax() + amax(&tau));
-        r.check("linear: Ag a + dAg v - m g", (rate.fixed_rows::<3>(0) - weight).amax() / scale, TIGHT)?;
+        r.check(
+            "linear: Ag a + dAg v - m g",
+            (rate.fixed_rows::<3>(0) - weight).amax() / scale,
+            TIGHT,
+        )?;
         r.check("angular: Ag a + dAg v", rate.fixed_rows::<3>(3).amax() / scale, TIGHT)?;
-        let drift = spatial::centroidal_momentum_drift(&model, &mut data, &s.q, &s.v).unwrap().to_vector();
-        r.check("centroidal_momentum_drift - dAg v", (drift - &dag * dv(&s.v)).amax() / scale, TIGHT)
+        let drift =
+            spatial::centroidal_momentum_drift(&model, &mut data, &s.q, &s.v).unwrap().to_vector();
+        r.check(
+            "centroidal_momentum_drift - dAg v",
+            (drift - &dag * dv(&s.v)).amax() / scale,
+            TIGHT,
+        )
     });
 }
 

@@ -58,13 +58,22 @@ fn joint_tree_order_and_axes() {
         let knee = joint(&model, &format!("{leg}_knee"));
         // The README's index table: v index 6 + 3k, q index one more (the quaternion).
         for (dof, joint) in [roll, pitch, knee].into_iter().enumerate() {
-            assert_eq!((joint.idx_v, joint.idx_q), (6 + 3 * k + dof, 7 + 3 * k + dof), "{}", joint.name);
+            assert_eq!(
+                (joint.idx_v, joint.idx_q),
+                (6 + 3 * k + dof, 7 + 3 * k + dof),
+                "{}",
+                joint.name
+            );
         }
         assert_eq!(roll.parent, Some(0), "{leg}_hip_roll hangs from the torso");
         assert_eq!(pitch.parent, model.joint_index(&roll.name).ok());
         assert_eq!(knee.parent, model.joint_index(&pitch.name).ok());
         assert_eq!(roll.kind, JointKind::Revolute { axis: Vector3::x() }, "{leg} hip roll about x");
-        assert_eq!(pitch.kind, JointKind::Revolute { axis: Vector3::y() }, "{leg} hip pitch about y");
+        assert_eq!(
+            pitch.kind,
+            JointKind::Revolute { axis: Vector3::y() },
+            "{leg} hip pitch about y"
+        );
         assert_eq!(knee.kind, JointKind::Revolute { axis: Vector3::y() }, "{leg} knee about y");
     }
 }
@@ -72,11 +81,21 @@ fn joint_tree_order_and_axes() {
 #[test]
 fn table_1_masses() {
     let model = vehicle();
-    assert_close("torso mass m_b (root_joint body)", joint(&model, "root_joint").inertia.mass(), 150.0, EXACT);
+    assert_close(
+        "torso mass m_b (root_joint body)",
+        joint(&model, "root_joint").inertia.mass(),
+        150.0,
+        EXACT,
+    );
     for leg in LEGS {
         for (segment, mass) in [("hip_roll", 6.0), ("hip_pitch", 4.5), ("knee", 4.5)] {
             let name = format!("{leg}_{segment}");
-            assert_close(&format!("mass of {name}'s body"), joint(&model, &name).inertia.mass(), mass, EXACT);
+            assert_close(
+                &format!("mass of {name}'s body"),
+                joint(&model, &name).inertia.mass(),
+                mass,
+                EXACT,
+            );
         }
     }
     assert_close("total mass", model.total_mass(), 210.0, EXACT);
@@ -91,9 +110,15 @@ fn table_1_lengths() {
     spatial::forward_kinematics(&model, &mut data, &q).unwrap();
     spatial::update_frame_placements(&model, &mut data).unwrap();
     let origin = |name: &str| data.joint_placements()[model.joint_index(name).unwrap()].translation;
-    let torso_com = data.joint_placements()[0].act_point(&joint(&model, "root_joint").inertia.com());
+    let torso_com =
+        data.joint_placements()[0].act_point(&joint(&model, "root_joint").inertia.com());
 
-    let (fl, fr, rl, rr) = (origin("FL_hip_roll"), origin("FR_hip_roll"), origin("RL_hip_roll"), origin("RR_hip_roll"));
+    let (fl, fr, rl, rr) = (
+        origin("FL_hip_roll"),
+        origin("FR_hip_roll"),
+        origin("RL_hip_roll"),
+        origin("RR_hip_roll"),
+    );
     for (front, rear) in [(fl, rl), (fr, rr)] {
         assert_close("2n, front-to-rear hip-roll distance along x", front.x - rear.x, 0.95, EXACT);
         assert_close("front and rear hip-roll joints share y", front.y - rear.y, 0.0, EXACT);
@@ -103,26 +128,46 @@ fn table_1_lengths() {
         assert_close("left and right hip-roll joints share x", left.x - right.x, 0.0, EXACT);
     }
     for (leg, base) in LEGS.iter().zip([fl, fr, rl, rr]) {
-        assert_close(&format!("h, torso CoM above the {leg} leg base"), torso_com.z - base.z, 0.09, EXACT);
+        assert_close(
+            &format!("h, torso CoM above the {leg} leg base"),
+            torso_com.z - base.z,
+            0.09,
+            EXACT,
+        );
     }
     // The leg bases are placed symmetrically about the torso's centre of mass.
     let centre = (fl + fr + rl + rr) / 4.0;
-    assert!((centre.xy() - torso_com.xy()).norm() <= EXACT, "leg bases centred on the torso CoM: {centre:?} vs {torso_com:?}");
+    assert!(
+        (centre.xy() - torso_com.xy()).norm() <= EXACT,
+        "leg bases centred on the torso CoM: {centre:?} vs {torso_com:?}"
+    );
 
     for leg in LEGS {
         let roll = origin(&format!("{leg}_hip_roll"));
         let pitch = origin(&format!("{leg}_hip_pitch"));
         let knee = origin(&format!("{leg}_knee"));
-        let foot = data.frame_placements()[model.frame_index(&format!("{leg}_foot")).unwrap()].translation;
+        let foot =
+            data.frame_placements()[model.frame_index(&format!("{leg}_foot")).unwrap()].translation;
         assert_close(&format!("l_1 of {leg}"), (pitch - roll).norm(), 0.085, EXACT);
         assert_close(&format!("l_2 of {leg}"), (knee - pitch).norm(), 0.31, EXACT);
         assert_close(&format!("l_3 of {leg}"), (foot - knee).norm(), 0.30, EXACT);
         // README decision 3: the lateral segment points outwards, thigh and shank straight down.
         let outwards = if leg.ends_with('L') { 1.0 } else { -1.0 };
-        assert!(((pitch - roll) - Vector3::new(0.0, 0.085 * outwards, 0.0)).norm() <= EXACT, "{leg} lateral segment");
-        assert!(((foot - pitch) - Vector3::new(0.0, 0.0, -0.61)).norm() <= EXACT, "{leg} straight leg");
+        assert!(
+            ((pitch - roll) - Vector3::new(0.0, 0.085 * outwards, 0.0)).norm() <= EXACT,
+            "{leg} lateral segment"
+        );
+        assert!(
+            ((foot - pitch) - Vector3::new(0.0, 0.0, -0.61)).norm() <= EXACT,
+            "{leg} straight leg"
+        );
         // Zero configuration: foot centres 0.70 m below the torso centre.
-        assert_close(&format!("{leg} foot height, legs straight"), foot.z - torso_com.z, -0.70, EXACT);
+        assert_close(
+            &format!("{leg} foot height, legs straight"),
+            foot.z - torso_com.z,
+            -0.70,
+            EXACT,
+        );
     }
 }
 
@@ -142,7 +187,10 @@ fn foot_frames_carry_collision_spheres() {
         assert_eq!(spheres.len(), 1, "{name}: one collision geometry");
         let sphere = spheres[0];
         assert_eq!(sphere.shape, Shape::Sphere { radius: 0.03 }, "{name}: a 0.03 m sphere");
-        assert!(sphere.placement.translation.norm() <= EXACT, "{name}: the frame is at the sphere's centre");
+        assert!(
+            sphere.placement.translation.norm() <= EXACT,
+            "{name}: the frame is at the sphere's centre"
+        );
     }
 }
 
@@ -153,10 +201,15 @@ fn nominal_stance_is_0_687_m() {
     let q = posture(&model, [0.0, STANCE_HIP_PITCH, STANCE_KNEE]);
     spatial::forward_kinematics(&model, &mut data, &q).unwrap();
     spatial::update_frame_placements(&model, &mut data).unwrap();
-    let torso_com = data.joint_placements()[0].act_point(&joint(&model, "root_joint").inertia.com());
+    let torso_com =
+        data.joint_placements()[0].act_point(&joint(&model, "root_joint").inertia.com());
     for leg in LEGS {
-        let foot = data.frame_placements()[model.frame_index(&format!("{leg}_foot")).unwrap()].translation - torso_com;
-        let hip = data.joint_placements()[model.joint_index(&format!("{leg}_hip_pitch")).unwrap()].translation - torso_com;
+        let foot = data.frame_placements()[model.frame_index(&format!("{leg}_foot")).unwrap()]
+            .translation
+            - torso_com;
+        let hip = data.joint_placements()[model.joint_index(&format!("{leg}_hip_pitch")).unwrap()]
+            .translation
+            - torso_com;
         assert_close(&format!("{leg} foot depth below the torso centre"), foot.z, -0.687, 1e-6);
         // The posture puts each foot centre directly below its hip-pitch axis.
         assert_close(&format!("{leg} foot under the hip, x"), foot.x, hip.x, 1e-6);
@@ -165,7 +218,9 @@ fn nominal_stance_is_0_687_m() {
         assert_close(&format!("{leg} foot y"), foot.y.abs(), 0.26, EXACT);
         // README: "the knees are at x = hip x - 0.0626 m, z = -0.3936 m" (knee behind the
         // hip-foot line; figures rounded to 0.1 mm).
-        let knee = data.joint_placements()[model.joint_index(&format!("{leg}_knee")).unwrap()].translation - torso_com;
+        let knee = data.joint_placements()[model.joint_index(&format!("{leg}_knee")).unwrap()]
+            .translation
+            - torso_com;
         assert_close(&format!("{leg} knee behind the hip"), knee.x - hip.x, -0.0626, 1e-4);
         assert_close(&format!("{leg} knee height"), knee.z, -0.3936, 1e-4);
     }
@@ -180,7 +235,8 @@ fn nominal_stance_is_0_687_m() {
 /// (centre at z = +0.225), fixed to the torso so that its inertia merges into the torso's.
 fn loaded_vehicle() -> Model {
     let (m, a, b, c) = (60.0, 0.6, 0.3, 0.2);
-    let (ixx, iyy, izz) = (m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0);
+    let (ixx, iyy, izz) =
+        (m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0);
     let load = format!(
         r#"<link name="load"><inertial><origin xyz="0 0 0"/><mass value="{m}"/>
              <inertia ixx="{ixx}" iyy="{iyy}" izz="{izz}" ixy="0" ixz="0" iyz="0"/></inertial></link>
@@ -211,7 +267,15 @@ fn effort_limits_hold_a_loaded_two_foot_stance() {
     let mut jacobian = Matrix6xX::zeros(nv);
     for (k, foot) in stance.iter().enumerate() {
         let frame = model.frame_index(foot).unwrap();
-        spatial::compute_frame_jacobian(&model, &mut data, &q, frame, ReferenceFrame::LocalWorldAligned, &mut jacobian).unwrap();
+        spatial::compute_frame_jacobian(
+            &model,
+            &mut data,
+            &q,
+            frame,
+            ReferenceFrame::LocalWorldAligned,
+            &mut jacobian,
+        )
+        .unwrap();
         jc.rows_mut(3 * k, 3).copy_from(&jacobian.fixed_rows::<3>(0));
     }
     // Base rows: g_base = J_base^T f, six equations in six unknowns but of rank 5: two point
@@ -219,7 +283,11 @@ fn effort_limits_hold_a_loaded_two_foot_stance() {
     // exactly and the moment about the two axes normal to that line, and take the
     // minimum-norm f (no internal squeeze along the line); what is left over is a pure moment
     // about the diagonal, which only the CoM's offset from the diagonal causes.
-    let at = |foot: &str| spatial::frame_placement(&model, &data, model.frame_index(foot).unwrap()).unwrap().translation;
+    let at = |foot: &str| {
+        spatial::frame_placement(&model, &data, model.frame_index(foot).unwrap())
+            .unwrap()
+            .translation
+    };
     let (fl, rr) = (at("FL_foot"), at("RR_foot"));
     let diagonal = (rr - fl).normalize();
     let across = diagonal.cross(&Vector3::z()).normalize();
@@ -234,13 +302,22 @@ fn effort_limits_hold_a_loaded_two_foot_stance() {
     let f = svd.solve(&(&balanced * &g_base), 1e-12).unwrap();
     let residual = &jt_base * &f - &g_base;
     let weight = 270.0 * 9.81;
-    let (force, moment) = (residual.fixed_rows::<3>(0).into_owned(), residual.fixed_rows::<3>(3).into_owned());
+    let (force, moment) =
+        (residual.fixed_rows::<3>(0).into_owned(), residual.fixed_rows::<3>(3).into_owned());
     assert!(force.norm() <= 1e-9 * weight, "unbalanced base force {force:?}");
-    assert!(moment.cross(&diagonal).norm() <= 1e-9 * weight, "unbalanced base moment {moment:?} is not about the diagonal");
+    assert!(
+        moment.cross(&diagonal).norm() <= 1e-9 * weight,
+        "unbalanced base moment {moment:?} is not about the diagonal"
+    );
     // That moment is the weight times the CoM's horizontal distance from the diagonal.
     let com = *spatial::center_of_mass(&model, &mut data, &q).unwrap();
     let off = (com - fl).cross(&diagonal).z;
-    assert_close("unbalanced moment about the diagonal (N m)", moment.norm(), weight * off.abs(), 1e-9 * weight);
+    assert_close(
+        "unbalanced moment about the diagonal (N m)",
+        moment.norm(),
+        weight * off.abs(),
+        1e-9 * weight,
+    );
     assert!(moment.norm() < 10.0, "unbalanced moment about the diagonal {} N m", moment.norm());
     assert_close("vertical contact forces carry the weight", f[2] + f[5], weight, 1e-9 * weight);
 
@@ -250,8 +327,21 @@ fn effort_limits_hold_a_loaded_two_foot_stance() {
     for j in &model.joints()[1..] {
         let (t, limit) = (tau[j.idx_v], effort[j.idx_v]);
         report.push(format!("{}: {t:.1} N m (limit {limit})", j.name));
-        assert!(t.abs() < limit, "{}: static torque {t} N m exceeds the effort limit {limit} N m", j.name);
-        assert!(t.abs() < limit / 2.0, "{}: static torque {t} N m is above half the limit {limit} N m (README)", j.name);
+        assert!(
+            t.abs() < limit,
+            "{}: static torque {t} N m exceeds the effort limit {limit} N m",
+            j.name
+        );
+        assert!(
+            t.abs() < limit / 2.0,
+            "{}: static torque {t} N m is above half the limit {limit} N m (README)",
+            j.name
+        );
     }
-    println!("contact forces {:?}, unbalanced moment {:?}\n{}", f.as_slice(), moment.as_slice(), report.join("\n"));
+    println!(
+        "contact forces {:?}, unbalanced moment {:?}\n{}",
+        f.as_slice(),
+        moment.as_slice(),
+        report.join("\n")
+    );
 }

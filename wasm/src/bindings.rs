@@ -167,7 +167,13 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
     }
     set(&o, "controller", JsValue::from_str(s.controller.name()));
     set(&o, "pendingController", s.pending.map_or(JsValue::NULL, |k| JsValue::from_str(k.name())));
-    for (key, value) in [("fallen", s.fallen), ("loadPresent", s.load_present), ("loadCarried", s.load_carried), ("loadOn", s.load_on), ("trotting", s.trotting)] {
+    for (key, value) in [
+        ("fallen", s.fallen),
+        ("loadPresent", s.load_present),
+        ("loadCarried", s.load_carried),
+        ("loadOn", s.load_on),
+        ("trotting", s.trotting),
+    ] {
         set(&o, key, JsValue::from_bool(value));
     }
     let contacts: Array = s.contacts.iter().map(|&c| JsValue::from_bool(c)).collect();
@@ -206,7 +212,13 @@ impl Simulation {
 
     /// The sliding-mode parameters lambda, eta, D and gamma_1.
     #[wasm_bindgen(js_name = setSmcParams)]
-    pub fn set_smc_params(&mut self, lambda: f64, eta: f64, disturbance_bound: f64, gamma: f64) -> Result<(), JsError> {
+    pub fn set_smc_params(
+        &mut self,
+        lambda: f64,
+        eta: f64,
+        disturbance_bound: f64,
+        gamma: f64,
+    ) -> Result<(), JsError> {
         self.demo.set_smc(lambda, eta, disturbance_bound, gamma).map_err(error)
     }
 
@@ -221,7 +233,9 @@ impl Simulation {
     /// 0.05).
     #[wasm_bindgen(js_name = dropLoad)]
     pub fn drop_load(&mut self, mass: f64, drop_height: Option<f64>) -> Result<(), JsError> {
-        self.demo.drop_load_from(mass, drop_height.unwrap_or(crate::demo::LOAD_DROP_HEIGHT)).map_err(error)
+        self.demo
+            .drop_load_from(mass, drop_height.unwrap_or(crate::demo::LOAD_DROP_HEIGHT))
+            .map_err(error)
     }
 
     /// Lifts the load off now.
@@ -274,7 +288,8 @@ impl Simulation {
     /// The scene to draw: `{links, shapes: [{link, name, shape, placement}], load: {size},
     /// terrain, samplePeriod, sampleWidth, controlPeriod}`.
     pub fn scene(&self) -> Result<JsValue, JsError> {
-        js_sys::JSON::parse(&self.demo.scene_json()).map_err(|_| error("the scene is not valid JSON".into()))
+        js_sys::JSON::parse(&self.demo.scene_json())
+            .map_err(|_| error("the scene is not valid JSON".into()))
     }
 }
 

@@ -53,7 +53,8 @@ pub const SAMPLE_WIDTH: usize = 7;
 /// Ranges the demo accepts for the sliding-mode parameters: `(name, min, max)`, the minimum
 /// excluded except for gamma_1. The controller itself takes any positive value; these keep the
 /// page's sliders and scripts within what the simulation survives.
-pub const SMC_RANGES: [(&str, f64, f64); 4] = [("lambda", 0.0, 1000.0), ("eta", 0.0, 1e5), ("D", 0.0, 1e4), ("gamma_1", 0.0, 1e4)];
+pub const SMC_RANGES: [(&str, f64, f64); 4] =
+    [("lambda", 0.0, 1000.0), ("eta", 0.0, 1e5), ("D", 0.0, 1e4), ("gamma_1", 0.0, 1e4)];
 
 /// The ground.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,7 +93,8 @@ impl TerrainChoice {
 
 /// From `"cd-smc"` or `"vmc"` ([`ControllerKind::name`]).
 pub fn parse_kind(name: &str) -> Result<ControllerKind, String> {
-    ControllerKind::from_name(name).ok_or_else(|| format!("unknown controller '{name}': use \"cd-smc\" or \"vmc\""))
+    ControllerKind::from_name(name)
+        .ok_or_else(|| format!("unknown controller '{name}': use \"cd-smc\" or \"vmc\""))
 }
 
 /// What the page shows of the simulation now.
@@ -170,7 +172,10 @@ pub struct Demo {
 
 impl std::fmt::Debug for Demo {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Demo").field("state", &self.state()).field("fault", &self.fault).finish_non_exhaustive()
+        f.debug_struct("Demo")
+            .field("state", &self.state())
+            .field("fault", &self.fault)
+            .finish_non_exhaustive()
     }
 }
 
@@ -179,9 +184,18 @@ impl Demo {
     pub fn new(terrain: TerrainChoice) -> Result<Self, String> {
         let plant = new_plant(terrain)?;
         let params = Params::default();
-        let controller = Controller::new(plant.model().clone(), params.clone(), ControllerKind::CentroidalSmc).map_err(|e| e.to_string())?;
+        let controller =
+            Controller::new(plant.model().clone(), params.clone(), ControllerKind::CentroidalSmc)
+                .map_err(|e| e.to_string())?;
         let data = Data::new(plant.model());
-        let links = plant.model().frames().iter().enumerate().filter(|(_, f)| f.kind == FrameKind::Body).map(|(k, _)| k).collect();
+        let links = plant
+            .model()
+            .frames()
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.kind == FrameKind::Body)
+            .map(|(k, _)| k)
+            .collect();
         let mut demo = Self {
             terrain,
             plant,
@@ -211,7 +225,8 @@ impl Demo {
             self.params.smc = p.smc;
         }
         self.params.smc.initial_mass = SmcParams::default().initial_mass;
-        self.controller = Controller::new(plant.model().clone(), self.params.clone(), kind).map_err(|e| e.to_string())?;
+        self.controller = Controller::new(plant.model().clone(), self.params.clone(), kind)
+            .map_err(|e| e.to_string())?;
         self.plant = plant;
         self.terrain = terrain;
         self.fault = None;
@@ -247,10 +262,14 @@ impl Demo {
     /// Sets the operator's target speeds (m/s, heading frame; lateral positive to the left).
     pub fn set_command(&mut self, forward: f64, lateral: f64) -> Result<(), String> {
         if !(forward.is_finite() && forward.abs() <= MAX_FORWARD) {
-            return Err(format!("forward speed {forward} m/s is outside [-{MAX_FORWARD}, {MAX_FORWARD}]"));
+            return Err(format!(
+                "forward speed {forward} m/s is outside [-{MAX_FORWARD}, {MAX_FORWARD}]"
+            ));
         }
         if !(lateral.is_finite() && lateral.abs() <= MAX_LATERAL) {
-            return Err(format!("lateral speed {lateral} m/s is outside [-{MAX_LATERAL}, {MAX_LATERAL}]"));
+            return Err(format!(
+                "lateral speed {lateral} m/s is outside [-{MAX_LATERAL}, {MAX_LATERAL}]"
+            ));
         }
         self.target = (forward, lateral);
         Ok(())
@@ -273,12 +292,22 @@ impl Demo {
 
     /// Changes the sliding-mode parameters lambda (1/s), eta (N s/m), D (N) and gamma_1; they
     /// take over at the next trot cycle with the current mass estimate.
-    pub fn set_smc(&mut self, lambda: f64, eta: f64, disturbance_bound: f64, gamma: f64) -> Result<(), String> {
-        for ((name, low, high), value) in SMC_RANGES.iter().zip([lambda, eta, disturbance_bound, gamma]) {
+    pub fn set_smc(
+        &mut self,
+        lambda: f64,
+        eta: f64,
+        disturbance_bound: f64,
+        gamma: f64,
+    ) -> Result<(), String> {
+        for ((name, low, high), value) in
+            SMC_RANGES.iter().zip([lambda, eta, disturbance_bound, gamma])
+        {
             let above_low = if *name == "gamma_1" { value >= *low } else { value > *low };
             if !(value.is_finite() && above_low && value <= *high) {
                 let open = if *name == "gamma_1" { "[" } else { "(" };
-                return Err(format!("sliding-mode parameter {name} = {value} is outside {open}{low}, {high}]"));
+                return Err(format!(
+                    "sliding-mode parameter {name} = {value} is outside {open}{low}, {high}]"
+                ));
             }
         }
         let smc = SmcParams { lambda, eta, disturbance_bound, gamma, ..self.params.smc.clone() };
@@ -294,7 +323,9 @@ impl Demo {
     }
 
     fn pending_is_noop(&self) -> bool {
-        self.pending.as_ref().is_some_and(|p| p.kind == self.controller.kind() && p.smc == self.params.smc)
+        self.pending
+            .as_ref()
+            .is_some_and(|p| p.kind == self.controller.kind() && p.smc == self.params.smc)
     }
 
     /// Drops a load of `mass` kg onto the torso now, from [`LOAD_DROP_HEIGHT`] above it.
@@ -333,7 +364,9 @@ impl Demo {
     /// a fault it does nothing.
     pub fn advance(&mut self, seconds: f64) -> Result<(), String> {
         if !(seconds.is_finite() && (0.0..=MAX_ADVANCE).contains(&seconds)) {
-            return Err(format!("cannot advance by {seconds} s: give a time in [0, {MAX_ADVANCE}] s"));
+            return Err(format!(
+                "cannot advance by {seconds} s: give a time in [0, {MAX_ADVANCE}] s"
+            ));
         }
         let end = self.plant.time() + seconds;
         let half = 0.5 * self.plant.control_period();
@@ -349,7 +382,8 @@ impl Demo {
     /// One control period.
     fn tick(&mut self) -> Result<(), String> {
         let obs = self.plant.observe();
-        let mut state = RobotState::from_generalized(obs.time, &obs.q, &obs.v).map_err(|e| format!("controller: {e}"))?;
+        let mut state = RobotState::from_generalized(obs.time, &obs.q, &obs.v)
+            .map_err(|e| format!("controller: {e}"))?;
         state.terrain = self.terrain_below(&obs.q);
         if obs.foot_contacts.len() == 4 {
             state.contacts = Some(std::array::from_fn(|i| obs.foot_contacts[i]));
@@ -357,10 +391,18 @@ impl Demo {
         let dt = self.plant.control_period();
         self.command = self.next_command(dt);
         let previous = self.controller.output().diagnostics.phases;
-        let mut torques = self.controller.tick(&state, &self.command).map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?.torques;
+        let mut torques = self
+            .controller
+            .tick(&state, &self.command)
+            .map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?
+            .torques;
         if self.pending.is_some() && self.at_cycle_start(&previous) {
             self.switch()?;
-            torques = self.controller.tick(&state, &self.command).map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?.torques;
+            torques = self
+                .controller
+                .tick(&state, &self.command)
+                .map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?
+                .torques;
         }
         self.plant.step(&torques).map_err(|e| format!("plant: {e}"))?;
         self.ticks += 1;
@@ -386,10 +428,13 @@ impl Demo {
         params.smc = pending.smc;
         let [low, high] = params.smc.mass_range;
         params.smc.initial_mass = match (self.controller.kind(), pending.kind) {
-            (ControllerKind::CentroidalSmc, ControllerKind::CentroidalSmc) => estimate.clamp(low, high),
+            (ControllerKind::CentroidalSmc, ControllerKind::CentroidalSmc) => {
+                estimate.clamp(low, high)
+            }
             _ => SmcParams::default().initial_mass.clamp(low, high),
         };
-        self.controller = Controller::new(self.plant.model().clone(), params.clone(), pending.kind).map_err(|e| e.to_string())?;
+        self.controller = Controller::new(self.plant.model().clone(), params.clone(), pending.kind)
+            .map_err(|e| e.to_string())?;
         self.params = params;
         Ok(())
     }
@@ -400,7 +445,10 @@ impl Demo {
         let toward = |from: f64, to: f64| from + (to - from).clamp(-step, step);
         let trot = self.plant.time() >= TROT_START - 1e-9;
         let (forward, lateral) = if trot {
-            (toward(self.command.forward_speed, self.target.0), toward(self.command.lateral_speed, self.target.1))
+            (
+                toward(self.command.forward_speed, self.target.0),
+                toward(self.command.lateral_speed, self.target.1),
+            )
         } else {
             (0.0, 0.0)
         };
@@ -412,7 +460,8 @@ impl Demo {
     fn terrain_below(&self, q: &[f64]) -> controller::Terrain {
         let heading = spatial::SE3::unit_quaternion_xyzw(&q[3..7]) * Vector3::x();
         let yaw = heading.y.atan2(heading.x);
-        let (height, slope) = self.plant.terrain().plane_between(q[0], q[1], yaw, sim::VEHICLE_HIP_HALF_BASE);
+        let (height, slope) =
+            self.plant.terrain().plane_between(q[0], q[1], yaw, sim::VEHICLE_HIP_HALF_BASE);
         controller::Terrain { height, slope }
     }
 
@@ -428,7 +477,15 @@ impl Demo {
 
     fn record(&mut self) {
         let s = self.state();
-        self.samples.extend_from_slice(&[s.t, s.z, s.z_des, s.mass_estimate, s.mass_true, s.vx_command - s.vx, s.vy_command - s.vy]);
+        self.samples.extend_from_slice(&[
+            s.t,
+            s.z,
+            s.z_des,
+            s.mass_estimate,
+            s.mass_true,
+            s.vx_command - s.vx,
+            s.vy_command - s.vy,
+        ]);
     }
 
     /// The plot samples recorded since the last call ([`SAMPLE_WIDTH`] values each), emptied.
@@ -450,7 +507,8 @@ impl Demo {
         let load = self.plant.load();
         let carried = load.as_ref().is_some_and(|l| !l.lifting);
         let obs = self.plant.observe();
-        let height = if self.ticks == 0 { self.plant.base_height().unwrap_or(0.0) } else { d.height };
+        let height =
+            if self.ticks == 0 { self.plant.base_height().unwrap_or(0.0) } else { d.height };
         DemoState {
             t: self.plant.time(),
             z: height,
@@ -462,7 +520,8 @@ impl Demo {
             vx_target: self.target.0,
             vy_target: self.target.1,
             mass_estimate: d.mass_estimate,
-            mass_true: self.plant.model().total_mass() + if carried { load.as_ref().map_or(0.0, |l| l.mass) } else { 0.0 },
+            mass_true: self.plant.model().total_mass()
+                + if carried { load.as_ref().map_or(0.0, |l| l.mass) } else { 0.0 },
             controller: self.controller.kind(),
             pending: self.pending.as_ref().map(|p| p.kind),
             fallen: self.fallen,
@@ -489,14 +548,20 @@ impl Demo {
         out.clear();
         let model = self.plant.model();
         // The plant's q is always a valid configuration, so kinematics cannot fail.
-        let placed = spatial::forward_kinematics(model, &mut self.data, self.plant.q()).and_then(|()| spatial::update_frame_placements(model, &mut self.data));
+        let placed = spatial::forward_kinematics(model, &mut self.data, self.plant.q())
+            .and_then(|()| spatial::update_frame_placements(model, &mut self.data));
         for &k in &self.links {
-            let h = if placed.is_ok() { self.data.frame_placements()[k].to_homogeneous() } else { nalgebra::Matrix4::identity() };
+            let h = if placed.is_ok() {
+                self.data.frame_placements()[k].to_homogeneous()
+            } else {
+                nalgebra::Matrix4::identity()
+            };
             out.extend(h.as_slice().iter().map(|&x| x as f32));
         }
         match self.plant.load() {
             Some(load) => {
-                let h = nalgebra::Isometry3::from_parts(load.position.into(), load.orientation).to_homogeneous();
+                let h = nalgebra::Isometry3::from_parts(load.position.into(), load.orientation)
+                    .to_homogeneous();
                 out.extend(h.as_slice().iter().map(|&x| x as f32));
             }
             None => out.extend([0.0f32; 16]),
@@ -511,8 +576,12 @@ impl Demo {
         for g in model.geometries().iter().filter(|g| g.role == spatial::GeometryRole::Visual) {
             let Some(link) = self.links.iter().position(|&k| k == g.frame) else { continue };
             let shape = match &g.shape {
-                Shape::Box { size } => serde_json::json!({"type": "box", "size": [size.x, size.y, size.z]}),
-                Shape::Cylinder { radius, length } => serde_json::json!({"type": "cylinder", "radius": radius, "length": length}),
+                Shape::Box { size } => {
+                    serde_json::json!({"type": "box", "size": [size.x, size.y, size.z]})
+                }
+                Shape::Cylinder { radius, length } => {
+                    serde_json::json!({"type": "cylinder", "radius": radius, "length": length})
+                }
                 Shape::Sphere { radius } => serde_json::json!({"type": "sphere", "radius": radius}),
                 Shape::Mesh { .. } => continue,
             };
@@ -521,7 +590,9 @@ impl Demo {
         }
         let terrain = match self.terrain {
             TerrainChoice::Flat => serde_json::json!({"type": "flat"}),
-            TerrainChoice::Slope => serde_json::json!({"type": "slope", "start": SLOPE.0, "angle": SLOPE.1}),
+            TerrainChoice::Slope => {
+                serde_json::json!({"type": "slope", "start": SLOPE.0, "angle": SLOPE.1})
+            }
         };
         serde_json::json!({
             "links": self.link_names(),

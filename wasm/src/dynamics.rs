@@ -71,7 +71,12 @@ impl Dynamics {
 
     /// Link (body) frame names.
     pub fn link_names(&self) -> Vec<String> {
-        self.model.frames().iter().filter(|f| f.kind == FrameKind::Body).map(|f| f.name.clone()).collect()
+        self.model
+            .frames()
+            .iter()
+            .filter(|f| f.kind == FrameKind::Body)
+            .map(|f| f.name.clone())
+            .collect()
     }
 
     /// The mass matrix `M(q)`, nv x nv, row-major.
@@ -82,17 +87,26 @@ impl Dynamics {
 
     /// Inverse dynamics `tau = M(q) a + C(q, v) v + g(q)` (RNEA).
     pub fn rnea(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> Result<Vec<f64>> {
-        Ok(spatial::rnea(&self.model, &mut self.data, q, v, a).map_err(message)?.as_slice().to_vec())
+        Ok(spatial::rnea(&self.model, &mut self.data, q, v, a)
+            .map_err(message)?
+            .as_slice()
+            .to_vec())
     }
 
     /// The nonlinear effects `C(q, v) v + g(q)`.
     pub fn nonlinear_effects(&mut self, q: &[f64], v: &[f64]) -> Result<Vec<f64>> {
-        Ok(spatial::nonlinear_effects(&self.model, &mut self.data, q, v).map_err(message)?.as_slice().to_vec())
+        Ok(spatial::nonlinear_effects(&self.model, &mut self.data, q, v)
+            .map_err(message)?
+            .as_slice()
+            .to_vec())
     }
 
     /// Forward dynamics: the accelerations under torques `tau` (ABA).
     pub fn aba(&mut self, q: &[f64], v: &[f64], tau: &[f64]) -> Result<Vec<f64>> {
-        Ok(spatial::aba(&self.model, &mut self.data, q, v, tau).map_err(message)?.as_slice().to_vec())
+        Ok(spatial::aba(&self.model, &mut self.data, q, v, tau)
+            .map_err(message)?
+            .as_slice()
+            .to_vec())
     }
 
     /// The centroidal momentum matrix `Ag(q)`, 6 x nv row-major, linear rows first, at the
@@ -111,7 +125,10 @@ impl Dynamics {
 
     /// The centre of mass at `q` (world).
     pub fn center_of_mass(&mut self, q: &[f64]) -> Result<Vec<f64>> {
-        Ok(spatial::center_of_mass(&self.model, &mut self.data, q).map_err(message)?.as_slice().to_vec())
+        Ok(spatial::center_of_mass(&self.model, &mut self.data, q)
+            .map_err(message)?
+            .as_slice()
+            .to_vec())
     }
 
     /// The world placement of every frame at `q`: 16 values a frame, each a row-major 4 x 4

@@ -52,12 +52,18 @@ impl KernelBench {
     pub fn new(xml: &str, seed: u64) -> Result<Self, String> {
         let model = urdf::from_str(xml, Root::FreeFlyer).map_err(|e| e.to_string())?;
         let mut rng = SplitMix64(seed);
-        let uniform = |rng: &mut SplitMix64, n: usize| -> Vec<f64> { (0..n).map(|_| 2.0 * unit(rng.next_u64()) - 1.0).collect() };
+        let uniform = |rng: &mut SplitMix64, n: usize| -> Vec<f64> {
+            (0..n).map(|_| 2.0 * unit(rng.next_u64()) - 1.0).collect()
+        };
         let mut states = Vec::with_capacity(STATES);
         for _ in 0..STATES {
             let mut q = vec![0.0; model.nq()];
             spatial::random_configuration(&model, &mut rng, &mut q).map_err(|e| e.to_string())?;
-            let (v, a, tau) = (uniform(&mut rng, model.nv()), uniform(&mut rng, model.nv()), uniform(&mut rng, model.nv()));
+            let (v, a, tau) = (
+                uniform(&mut rng, model.nv()),
+                uniform(&mut rng, model.nv()),
+                uniform(&mut rng, model.nv()),
+            );
             states.push([q, v, a, tau]);
         }
         let data = Data::new(&model);
@@ -77,7 +83,8 @@ impl KernelBench {
         for i in 0..iterations {
             let [q, v, a, tau] = &self.states[i % STATES];
             let r = match kernel {
-                "fk" => spatial::forward_kinematics_acceleration(model, data, q, v, a).map(|()| data.joint_placements()[1].translation.x),
+                "fk" => spatial::forward_kinematics_acceleration(model, data, q, v, a)
+                    .map(|()| data.joint_placements()[1].translation.x),
                 "rnea" => spatial::rnea(model, data, q, v, a).map(|t| t[0]),
                 "crba" => spatial::crba(model, data, q).map(|m| m[(0, 0)]),
                 "aba" => spatial::aba(model, data, q, v, tau).map(|a| a[0]),

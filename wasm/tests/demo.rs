@@ -24,7 +24,11 @@ fn it_trots_and_carries_a_dropped_load_with_the_estimate_rising_toward_the_true_
     d.advance(1.0).unwrap();
     let s = d.state();
     assert!(!s.fallen && s.load_on, "{s:?}");
-    assert!(s.mass_estimate > before + 30.0, "the estimate rose from {before} to {}", s.mass_estimate);
+    assert!(
+        s.mass_estimate > before + 30.0,
+        "the estimate rose from {before} to {}",
+        s.mass_estimate
+    );
     assert!((s.mass_estimate - s.mass_true).abs() / s.mass_true < 0.1, "{s:?}");
     d.remove_load().unwrap();
     d.advance(0.001).unwrap();
@@ -56,10 +60,16 @@ fn a_controller_switch_waits_for_the_next_trot_cycle_and_keeps_the_gait_in_step(
     let t = switched_at.expect("the switch happened within a gait period");
     // A cycle starts every 0.5 s from the trot's start at 0.3 s.
     let cycle = (t - 0.001 - 0.3) / 0.5;
-    assert!((cycle - cycle.round()).abs() < 0.01, "switched at {t} s, {cycle} cycles after the trot started");
+    assert!(
+        (cycle - cycle.round()).abs() < 0.01,
+        "switched at {t} s, {cycle} cycles after the trot started"
+    );
     assert!(!d.state().fallen);
     // The diagonal pairs still alternate after the switch.
-    assert!(patterns.contains(&[true, false, false, true]) && patterns.contains(&[false, true, true, false]));
+    assert!(
+        patterns.contains(&[true, false, false, true])
+            && patterns.contains(&[false, true, true, false])
+    );
 }
 
 #[test]
@@ -143,7 +153,11 @@ fn the_transforms_are_the_links_world_placements_column_major_then_the_load() {
     let load = &m[16 * names.len()..];
     assert_eq!(load[15], 1.0);
     let appears = torso_z + 0.125 + LOAD_DROP_HEIGHT + 0.1;
-    assert!((load[14] as f64 - appears).abs() < 0.01, "the load appears above the torso: z = {} for {appears}", load[14]);
+    assert!(
+        (load[14] as f64 - appears).abs() < 0.01,
+        "the load appears above the torso: z = {} for {appears}",
+        load[14]
+    );
 }
 
 #[test]

@@ -20,12 +20,21 @@ fn no_panic<T>(what: &str, f: impl FnOnce() -> T) -> T {
 
 #[test]
 fn malformed_urdf_text_is_an_error() {
-    for (k, xml) in ["", "not xml", "<robot/>", "<robot name='r'><link/></robot>", &VEHICLE[..VEHICLE.len() / 2], "\u{0}\u{ffff}"]
-        .into_iter()
-        .enumerate()
+    for (k, xml) in [
+        "",
+        "not xml",
+        "<robot/>",
+        "<robot name='r'><link/></robot>",
+        &VEHICLE[..VEHICLE.len() / 2],
+        "\u{0}\u{ffff}",
+    ]
+    .into_iter()
+    .enumerate()
     {
         for floating in [false, true] {
-            let result = no_panic(&format!("from_urdf #{k}"), || Dynamics::from_urdf(xml, floating).map(|_| ()));
+            let result = no_panic(&format!("from_urdf #{k}"), || {
+                Dynamics::from_urdf(xml, floating).map(|_| ())
+            });
             assert!(result.is_err(), "#{k} loaded");
         }
     }
@@ -36,17 +45,23 @@ fn vectors_of_the_wrong_length_or_not_finite_are_errors() {
     let mut d = Dynamics::from_urdf(VEHICLE, true).unwrap();
     let (nq, nv) = (d.nq(), d.nv());
     let q0 = d.neutral();
-    let mut bad_q: Vec<Vec<f64>> = vec![vec![], vec![0.0; nq - 1], vec![0.0; nq + 1], vec![0.0; nq]];
+    let mut bad_q: Vec<Vec<f64>> =
+        vec![vec![], vec![0.0; nq - 1], vec![0.0; nq + 1], vec![0.0; nq]];
     for (k, x) in [(0, f64::NAN), (3, f64::INFINITY), (7, f64::NEG_INFINITY), (6, 1e300)] {
         let mut q = q0.clone();
         q[k] = x;
         bad_q.push(q);
     }
-    let bad_v: Vec<Vec<f64>> = vec![vec![], vec![0.0; nv - 1], vec![0.0; nv + 1], vec![f64::NAN; nv]];
+    let bad_v: Vec<Vec<f64>> =
+        vec![vec![], vec![0.0; nv - 1], vec![0.0; nv + 1], vec![f64::NAN; nv]];
     let v = vec![0.0; nv];
     for (k, q) in bad_q.iter().enumerate() {
         let at = |name: &str| format!("{name} with bad q #{k}");
-        assert!(no_panic(&at("mass_matrix"), || d.mass_matrix(q)).is_err(), "{}", at("mass_matrix"));
+        assert!(
+            no_panic(&at("mass_matrix"), || d.mass_matrix(q)).is_err(),
+            "{}",
+            at("mass_matrix")
+        );
         assert!(no_panic(&at("rnea"), || d.rnea(q, &v, &v)).is_err());
         assert!(no_panic(&at("nonlinear_effects"), || d.nonlinear_effects(q, &v)).is_err());
         assert!(no_panic(&at("aba"), || d.aba(q, &v, &v)).is_err());
@@ -75,7 +90,10 @@ fn the_demo_refuses_bad_commands_parameters_and_loads() {
     for x in bad {
         assert!(no_panic("set_command", || demo.set_command(x, 0.0)).is_err(), "forward {x}");
         assert!(no_panic("set_command", || demo.set_command(0.0, x)).is_err(), "lateral {x}");
-        assert!(no_panic("set_smc", || demo.set_smc(x, 1500.0, 30.0, 150.0)).is_err(), "lambda {x}");
+        assert!(
+            no_panic("set_smc", || demo.set_smc(x, 1500.0, 30.0, 150.0)).is_err(),
+            "lambda {x}"
+        );
         assert!(no_panic("set_smc", || demo.set_smc(30.0, 1500.0, x, 150.0)).is_err(), "D {x}");
         assert!(no_panic("drop_load", || demo.drop_load(x)).is_err(), "mass {x}");
         assert!(no_panic("drop_load_from", || demo.drop_load_from(60.0, x)).is_err(), "height {x}");

@@ -35,7 +35,9 @@ impl std::fmt::Display for Stop {
         match self {
             Stop::Plant(e) => write!(f, "plant: {e}"),
             Stop::Controller(e) => write!(f, "controller: {e}"),
-            Stop::Fell { time, height, tilt } => write!(f, "fell at t = {time:.3} s (height {height:.3} m, tilt {tilt:.3} rad)"),
+            Stop::Fell { time, height, tilt } => {
+                write!(f, "fell at t = {time:.3} s (height {height:.3} m, tilt {tilt:.3} rad)")
+            }
         }
     }
 }
@@ -51,7 +53,8 @@ pub struct ClosedLoop {
 
 /// The paper's vehicle on its own.
 pub fn vehicle() -> Model {
-    spatial::urdf::from_str(sim::VEHICLE_URDF, spatial::urdf::Root::FreeFlyer).expect("the embedded vehicle loads")
+    spatial::urdf::from_str(sim::VEHICLE_URDF, spatial::urdf::Root::FreeFlyer)
+        .expect("the embedded vehicle loads")
 }
 
 impl ClosedLoop {
@@ -62,15 +65,18 @@ impl ClosedLoop {
 
     /// CD+SMC with `Params::default()` on `model`, given to both the plant and the controller.
     pub fn with_model(model: Model, scenario: &Scenario) -> Self {
-        let plant = Plant::with_model(model.clone(), scenario).expect("the scenario builds a plant");
-        let controller = Controller::new(model, Params::default(), ControllerKind::CentroidalSmc).expect("the controller builds");
+        let plant =
+            Plant::with_model(model.clone(), scenario).expect("the scenario builds a plant");
+        let controller = Controller::new(model, Params::default(), ControllerKind::CentroidalSmc)
+            .expect("the controller builds");
         Self { plant, controller, command: Command::default(), tell_slope: false }
     }
 
     /// The state the controller is given from the plant's current observation.
     pub fn state(&self) -> Result<RobotState, Stop> {
         let obs = self.plant.observe();
-        let mut state = RobotState::from_generalized(obs.time, &obs.q, &obs.v).map_err(Stop::Controller)?;
+        let mut state =
+            RobotState::from_generalized(obs.time, &obs.q, &obs.v).map_err(Stop::Controller)?;
         if let Ok(flags) = <[bool; 4]>::try_from(obs.foot_contacts.as_slice()) {
             state.contacts = Some(flags);
         }
@@ -83,7 +89,8 @@ impl ClosedLoop {
     /// One control period.
     pub fn tick(&mut self) -> Result<(), Stop> {
         let state = self.state()?;
-        let torques = self.controller.tick(&state, &self.command).map_err(Stop::Controller)?.torques;
+        let torques =
+            self.controller.tick(&state, &self.command).map_err(Stop::Controller)?.torques;
         self.plant.step(&torques).map_err(Stop::Plant)?;
         let (height, tilt) = (self.height(), self.tilt());
         if height < FALLEN_HEIGHT || tilt > FALLEN_TILT {
@@ -109,21 +116,27 @@ impl ClosedLoop {
     /// The torso's true tilt from upright: the angle between its z axis and the world's (rad).
     pub fn tilt(&self) -> f64 {
         let q = self.plant.q();
-        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            q[6], q[3], q[4], q[5],
+        ));
         (r * nalgebra::Vector3::z()).z.clamp(-1.0, 1.0).acos()
     }
 
     /// The torso's true velocity in world axes (m/s).
     pub fn world_velocity(&self) -> nalgebra::Vector3<f64> {
         let (q, v) = (self.plant.q(), self.plant.v());
-        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            q[6], q[3], q[4], q[5],
+        ));
         r * nalgebra::Vector3::new(v[0], v[1], v[2])
     }
 
     /// The torso's true heading velocity: forward and lateral speed in the yawed frame (m/s).
     pub fn heading_velocity(&self) -> (f64, f64) {
         let q = self.plant.q();
-        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
+        let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            q[6], q[3], q[4], q[5],
+        ));
         let yaw = r.euler_angles().2;
         let w = self.world_velocity();
         let (s, c) = yaw.sin_cos();

@@ -90,7 +90,11 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
             yaw: 0.0,
             velocity: None,
         }));
-        events.push(Event::LoadRemoval(LoadRemoval { time: t + stay, lift_speed: 1.0, lift_duration: 0.5 }));
+        events.push(Event::LoadRemoval(LoadRemoval {
+            time: t + stay,
+            lift_speed: 1.0,
+            lift_duration: 0.5,
+        }));
         t += stay;
     }
     let mut t = 2.0;
@@ -99,7 +103,8 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
         if t > seconds {
             break;
         }
-        let (magnitude, direction) = (rng.uniform(100.0, 500.0), rng.uniform(0.0, std::f64::consts::TAU));
+        let (magnitude, direction) =
+            (rng.uniform(100.0, 500.0), rng.uniform(0.0, std::f64::consts::TAU));
         let duration = rng.uniform(0.1, 0.3);
         let force = [magnitude * direction.cos(), magnitude * direction.sin(), 0.0];
         events.push(Event::Push(Push { time: t, duration, force, point: [0.0; 3] }));
@@ -107,9 +112,16 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
     let mut t = 1.0;
     while t < seconds {
         let trot = rng.uniform(0.0, 1.0) < 0.85;
-        let (forward, lateral, yaw) = (rng.uniform(-0.5, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+        let (forward, lateral, yaw) =
+            (rng.uniform(-0.5, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
         // Standing commands keep their speeds: the controller holds the torso still until trot.
-        let command = Command { forward_speed: forward, lateral_speed: lateral, yaw_rate: yaw, trot, ..Command::default() };
+        let command = Command {
+            forward_speed: forward,
+            lateral_speed: lateral,
+            yaw_rate: yaw,
+            trot,
+            ..Command::default()
+        };
         commands.push((t, command));
         t += rng.uniform(4.0, 12.0);
     }
@@ -168,7 +180,13 @@ impl SoakReport {
 impl std::fmt::Display for SoakReport {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
-        writeln!(f, "soak, seed {}: {:.0} s simulated in {:.1} s of wall time", self.seed, self.simulated, self.wall.as_secs_f64())?;
+        writeln!(
+            f,
+            "soak, seed {}: {:.0} s simulated in {:.1} s of wall time",
+            self.seed,
+            self.simulated,
+            self.wall.as_secs_f64()
+        )?;
         writeln!(
             f,
             "  {} loads (0-80 kg) dropped and lifted off, {} pushes, {} command changes",
@@ -178,20 +196,37 @@ impl std::fmt::Display for SoakReport {
         for fall in &self.falls {
             writeln!(f, "    {fall}")?;
         }
-        writeln!(f, "  largest height error: {:.1} mm at t = {:.1} s", 1e3 * self.height_error.0, self.height_error.1)?;
+        writeln!(
+            f,
+            "  largest height error: {:.1} mm at t = {:.1} s",
+            1e3 * self.height_error.0,
+            self.height_error.1
+        )?;
         writeln!(
             f,
             "  settled ({SETTLE} s after any load event, push or command change; {:.0} % of the run):",
             100.0 * self.settled_fraction
         )?;
-        writeln!(f, "    largest height error {:.1} mm at t = {:.1} s", 1e3 * self.settled_height_error.0, self.settled_height_error.1)?;
+        writeln!(
+            f,
+            "    largest height error {:.1} mm at t = {:.1} s",
+            1e3 * self.settled_height_error.0,
+            self.settled_height_error.1
+        )?;
         writeln!(
             f,
             "    largest mass-estimate error {:.1} kg at t = {:.1} s (against the vehicle's 210 kg + the load on it)",
             self.mass_error.0, self.mass_error.1
         )?;
-        writeln!(f, "  largest mass-estimate error at any time: {:.1} kg at t = {:.1} s", self.any_mass_error.0, self.any_mass_error.1)?;
-        let (first, last) = (self.resident.first().copied().unwrap_or(0), self.resident.last().copied().unwrap_or(0));
+        writeln!(
+            f,
+            "  largest mass-estimate error at any time: {:.1} kg at t = {:.1} s",
+            self.any_mass_error.0, self.any_mass_error.1
+        )?;
+        let (first, last) = (
+            self.resident.first().copied().unwrap_or(0),
+            self.resident.last().copied().unwrap_or(0),
+        );
         writeln!(
             f,
             "  resident memory, each simulated minute: {:.2} MiB after the first, {:.2} MiB at the end, largest growth {} bytes ({} samples)",
@@ -201,9 +236,20 @@ impl std::fmt::Display for SoakReport {
             self.resident.len()
         )?;
         if self.live_heap.iter().any(|&b| b > 0) {
-            let (first, last) = (self.live_heap.first().copied().unwrap_or(0), self.live_heap.last().copied().unwrap_or(0));
-            writeln!(f, "  live heap: {first} bytes after the first minute, {last} at the end, largest growth {} bytes", self.heap_growth())?;
-            write!(f, "  heap allocations per control tick after the first minute: {:.2}", self.allocations_per_tick)?;
+            let (first, last) = (
+                self.live_heap.first().copied().unwrap_or(0),
+                self.live_heap.last().copied().unwrap_or(0),
+            );
+            writeln!(
+                f,
+                "  live heap: {first} bytes after the first minute, {last} at the end, largest growth {} bytes",
+                self.heap_growth()
+            )?;
+            write!(
+                f,
+                "  heap allocations per control tick after the first minute: {:.2}",
+                self.allocations_per_tick
+            )?;
         }
         Ok(())
     }
@@ -254,7 +300,8 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
     let (mut settled_ticks, mut all_ticks) = (0u64, 0u64);
     let mut last_on = f64::NEG_INFINITY;
     'episodes: while offset < seconds {
-        let scenario = Scenario { events: remaining_events(&plan.events, offset), ..Scenario::default() };
+        let scenario =
+            Scenario { events: remaining_events(&plan.events, offset), ..Scenario::default() };
         let mut l = ClosedLoop::new(&scenario);
         // After a restart, stand until the next command.
         l.command = Command::default();
@@ -267,7 +314,9 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
             if let Err(stop) = l.tick() {
                 let at = offset + l.plant.time();
                 let load = plan.loads.iter().find(|w| w.drop <= at && at < w.removal + 0.5);
-                let load = load.map_or("no load".to_string(), |w| format!("{:.1} kg load dropped at {:.1} s", w.mass, w.drop));
+                let load = load.map_or("no load".to_string(), |w| {
+                    format!("{:.1} kg load dropped at {:.1} s", w.mass, w.drop)
+                });
                 let c = l.command;
                 report.falls.push(format!(
                     "t = {at:.1} s: {} [{load}; command ({:.2}, {:.2}) m/s, {:.2} rad/s, trot {}]",
@@ -298,7 +347,11 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
                 if l.plant.report().load_on {
                     last_on = t;
                 }
-                let load = plan.loads.iter().find(|w| w.drop <= t && t < w.removal).map_or(0.0, |w| w.mass);
+                let load = plan
+                    .loads
+                    .iter()
+                    .find(|w| w.drop <= t && t < w.removal)
+                    .map_or(0.0, |w| w.mass);
                 let truth = vehicle_mass + if t - last_on < 0.1 { load } else { 0.0 };
                 let mass_error = (l.controller.output().diagnostics.mass_estimate - truth).abs();
                 if mass_error > report.any_mass_error.0 {
@@ -319,13 +372,15 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
                 ticks_since_first_sample += 1;
             }
             if t >= next_sample {
-                let (allocations, live) = (alloc_count::process_allocations(), alloc_count::live_bytes());
+                let (allocations, live) =
+                    (alloc_count::process_allocations(), alloc_count::live_bytes());
                 report.resident.push(resident_bytes().unwrap_or(0));
                 report.live_heap.push(live);
                 match first_sample_allocations {
                     None => first_sample_allocations = Some(allocations),
                     Some(first) if ticks_since_first_sample > 0 => {
-                        report.allocations_per_tick = (allocations - first) as f64 / ticks_since_first_sample as f64;
+                        report.allocations_per_tick =
+                            (allocations - first) as f64 / ticks_since_first_sample as f64;
                     }
                     Some(_) => {}
                 }
@@ -410,4 +465,3 @@ fn remaining_events(events: &[Event], offset: f64) -> Vec<Event> {
     }
     out
 }
-

@@ -18,9 +18,12 @@ fn main() -> ExitCode {
 fn run() -> Result<(), String> {
     let mut input = String::new();
     std::io::stdin().read_to_string(&mut input).map_err(|e| format!("cannot read stdin: {e}"))?;
-    let request: oracle_tests::Request = serde_json::from_str(&input).map_err(|e| format!("invalid request: {e}"))?;
-    let response = oracle_tests::evaluate(&request, std::path::Path::new(".")).map_err(|e| e.to_string())?;
+    let request: oracle_tests::Request =
+        serde_json::from_str(&input).map_err(|e| format!("invalid request: {e}"))?;
+    let response =
+        oracle_tests::evaluate(&request, std::path::Path::new(".")).map_err(|e| e.to_string())?;
     let mut out = std::io::stdout().lock();
-    serde_json::to_writer(&mut out, &response).map_err(|e| format!("cannot write the response: {e}"))?;
+    serde_json::to_writer(&mut out, &response)
+        .map_err(|e| format!("cannot write the response: {e}"))?;
     writeln!(out).map_err(|e| format!("cannot write the response: {e}"))
 }

@@ -13,7 +13,11 @@ pub const KD: f64 = 50.0;
 pub fn pd(plant: &Plant, posture: &[f64], kp: f64, kd: f64) -> Vec<f64> {
     let obs = plant.observe();
     let (q0, v0) = (obs.q.len() - posture.len(), obs.v.len() - posture.len());
-    posture.iter().enumerate().map(|(k, target)| kp * (target - obs.q[q0 + k]) - kd * obs.v[v0 + k]).collect()
+    posture
+        .iter()
+        .enumerate()
+        .map(|(k, target)| kp * (target - obs.q[q0 + k]) - kd * obs.v[v0 + k])
+        .collect()
 }
 
 /// Runs `seconds` of the plant with the standing PD.

@@ -18,7 +18,10 @@ pub const ROBOTS: [(&str, &str); 5] = [
     ("solo12", "oracle-tests/urdf/solo12.urdf"),
     ("hyq", "oracle-tests/urdf/hyq.urdf"),
     ("anymal_c", "oracle-tests/urdf/anymal_c.urdf"),
-    ("talos", "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"),
+    (
+        "talos",
+        "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf",
+    ),
     ("vehicle", "models/vehicle.urdf"),
 ];
 pub const COUNT: usize = 100;
@@ -66,13 +69,21 @@ pub fn read(robot: &str) -> Result<(String, Vec<State>), Box<dyn std::error::Err
     let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e} (run scripts/bench-compare, or `cargo bench -p spatial --bench write_states`)", path.display()))?;
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().ok_or("empty states file")?.split_whitespace().collect();
-    let [urdf, nq, nv, count] = header[..] else { return Err(format!("bad header in {}", path.display()).into()) };
+    let [urdf, nq, nv, count] = header[..] else {
+        return Err(format!("bad header in {}", path.display()).into());
+    };
     let (nq, nv, count): (usize, usize, usize) = (nq.parse()?, nv.parse()?, count.parse()?);
     let mut states = Vec::with_capacity(count);
     for line in lines.take(count) {
         let x = line.split_whitespace().map(str::parse).collect::<Result<Vec<f64>, _>>()?;
         if x.len() != nq + 3 * nv {
-            return Err(format!("a state line of {} has {} numbers, not {}", path.display(), x.len(), nq + 3 * nv).into());
+            return Err(format!(
+                "a state line of {} has {} numbers, not {}",
+                path.display(),
+                x.len(),
+                nq + 3 * nv
+            )
+            .into());
         }
         let (q, rest) = x.split_at(nq);
         let (v, rest) = rest.split_at(nv);

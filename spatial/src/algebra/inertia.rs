@@ -1,6 +1,6 @@
 use std::ops::{Add, AddAssign};
 
-use super::{skew, Force, Matrix3, Matrix6, Motion, Vector3};
+use super::{Force, Matrix3, Matrix6, Motion, Vector3, skew};
 
 /// A spatial inertia: mass, centre of mass and rotational inertia of a rigid body, in some
 /// frame.
@@ -125,7 +125,8 @@ impl InertiaRate {
         let (h, w, lin) = (&inertia.first_moment, &v.angular, &v.linear);
         let wi = skew(w) * inertia.rotational;
         let hv = h * lin.transpose();
-        let q = wi + wi.transpose() - hv - hv.transpose() + Matrix3::from_diagonal_element(2.0 * h.dot(lin));
+        let q = wi + wi.transpose() - hv - hv.transpose()
+            + Matrix3::from_diagonal_element(2.0 * h.dot(lin));
         Self { k: lin * inertia.mass + w.cross(h), q }
     }
 

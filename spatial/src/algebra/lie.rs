@@ -1,7 +1,7 @@
 //! Exponential and logarithm maps of SO(3) and SE(3), used to integrate and difference
 //! configurations on their manifold.
 
-use super::{skew, Matrix3, Motion, Vector3, SE3};
+use super::{Matrix3, Motion, SE3, Vector3, skew};
 
 /// Below this angle the closed forms are replaced by their Taylor series.
 const SMALL_ANGLE: f64 = 1e-2;
@@ -64,7 +64,10 @@ mod tests {
     #[test]
     fn log6_inverts_exp6_across_angles() {
         for &scale in &[0.0, 1e-7, 1e-3, 0.5, 2.0, 3.1] {
-            let m = Motion::new(Vector3::new(0.3, -1.2, 0.7), Vector3::new(0.2, -0.5, 0.8).normalize() * scale);
+            let m = Motion::new(
+                Vector3::new(0.3, -1.2, 0.7),
+                Vector3::new(0.2, -0.5, 0.8).normalize() * scale,
+            );
             let back = log6(&exp6(&m));
             assert!((back.to_vector() - m.to_vector()).amax() < 1e-12, "scale {scale}: {back:?}");
         }

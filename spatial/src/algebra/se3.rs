@@ -2,7 +2,7 @@ use std::ops::Mul;
 
 use nalgebra::{Quaternion, UnitQuaternion};
 
-use super::{skew, Force, Inertia, Matrix3, Matrix6, Motion, Vector3};
+use super::{Force, Inertia, Matrix3, Matrix6, Motion, Vector3, skew};
 
 /// A rigid transform `aMb`: the placement of frame `b` in frame `a`.
 ///
@@ -52,7 +52,9 @@ impl SE3 {
 
     /// The unit quaternion of the rotation (x, y, z, w order through `coords`).
     pub fn quaternion(&self) -> UnitQuaternion<f64> {
-        UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(self.rotation))
+        UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(
+            self.rotation,
+        ))
     }
 
     /// The inverse transform `bMa`.
@@ -185,8 +187,10 @@ impl Mul<&SE3> for &SE3 {
 /// of the two matrix products' 54, in the inner loop of CRBA.
 fn rotate_symmetric(r: &Matrix3, s: &Matrix3) -> Matrix3 {
     let t = r * s;
-    let entry = |a: usize, b: usize| t[(a, 0)] * r[(b, 0)] + t[(a, 1)] * r[(b, 1)] + t[(a, 2)] * r[(b, 2)];
-    let (xx, xy, xz, yy, yz, zz) = (entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2));
+    let entry =
+        |a: usize, b: usize| t[(a, 0)] * r[(b, 0)] + t[(a, 1)] * r[(b, 1)] + t[(a, 2)] * r[(b, 2)];
+    let (xx, xy, xz, yy, yz, zz) =
+        (entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2));
     Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
 
@@ -200,7 +204,11 @@ mod tests {
 
     #[test]
     fn the_blockwise_inertia_action_is_the_congruence_by_the_action_matrix() {
-        let inertia = Inertia::new(2.5, Vector3::new(0.1, -0.3, 0.2), Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4));
+        let inertia = Inertia::new(
+            2.5,
+            Vector3::new(0.1, -0.3, 0.2),
+            Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4),
+        );
         let (x, m) = (placement(), inertia.to_matrix());
         let x_inv = x.inverse().action_matrix();
         let expected = x_inv.transpose() * m * x_inv;

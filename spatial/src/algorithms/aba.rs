@@ -3,7 +3,7 @@
 use nalgebra::{DVector, SMatrix, SVector};
 
 use super::input::check_vector;
-use super::kinematics::{check_state, placements, Frames};
+use super::kinematics::{Frames, check_state, placements};
 use crate::algebra::{Force, Motion};
 use crate::model::{Joint, JointKind};
 use crate::{Data, Error, Model, Result};
@@ -24,13 +24,20 @@ use crate::{Data, Error, Model, Result};
 /// assert!(back.iter().all(|x| (x - 0.5).abs() < 1e-9));
 /// # Ok::<(), spatial::Error>(())
 /// ```
-pub fn aba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'d DVector<f64>> {
+pub fn aba<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<&'d DVector<f64>> {
     check_vector("tau", model.nv(), tau)?;
     check_state(model, data, q, Some(v), None)?;
     placements(model, data, q, Frames::Local);
     for (i, joint) in model.joints().iter().enumerate() {
         let joint_twist = joint.kind.motion(&v[joint.idx_v..joint.idx_v + joint.nv()]);
-        let vi = joint.parent.map_or(Motion::zero(), |p| data.li_m_i[i].act_inv_motion(&data.v[p])) + joint_twist;
+        let vi = joint.parent.map_or(Motion::zero(), |p| data.li_m_i[i].act_inv_motion(&data.v[p]))
+            + joint_twist;
         data.v[i] = vi;
         data.bias_acceleration[i] = vi.cross_motion(&joint_twist);
         data.articulated[i] = joint.inertia.to_matrix();
@@ -79,7 +86,9 @@ fn articulate<const N: usize>(data: &mut Data, i: usize, joint: &Joint, tau: &[f
     if let Some(p) = joint.parent {
         let u_d_inv = u_mat * d_inv;
         let ia_a = ia - u_d_inv * u_mat.transpose();
-        let pa = data.bias_force[i].to_vector() + ia_a * data.bias_acceleration[i].to_vector() + u_d_inv * u;
+        let pa = data.bias_force[i].to_vector()
+            + ia_a * data.bias_acceleration[i].to_vector()
+            + u_d_inv * u;
         data.articulated[p] += data.li_m_i[i].act_inertia_matrix(&ia_a);
         let pa_parent = data.li_m_i[i].act_force(&Force::from_vector(&pa));
         data.bias_force[p] += pa_parent;

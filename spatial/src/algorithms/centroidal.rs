@@ -2,9 +2,9 @@
 //! (Orin and Goswami), `hg`, the centroidal inertia and `dAg v`.
 
 use super::input::check_vector;
-use super::kinematics::{forward, velocities};
 use super::jacobians::world_columns;
-use crate::algebra::{Force, Inertia, InertiaRate, Motion, Vector3, Vector6, SE3};
+use super::kinematics::{forward, velocities};
+use crate::algebra::{Force, Inertia, InertiaRate, Motion, SE3, Vector3, Vector6};
 use crate::{Data, Model, Result};
 
 /// The centre of mass of the moving bodies in the world, at `q`.
@@ -26,7 +26,12 @@ pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Resul
 
 /// The centre of mass and its velocity in the world, at `(q, v)`; returns the velocity, the
 /// position is in [`Data::com`].
-pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Vector3> {
+pub fn center_of_mass_velocity<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<&'d Vector3> {
     forward(model, data, q, Some(v), None)?;
     data.com = com_of_placed_bodies(model, data);
     let mut momentum = Vector3::zeros();
@@ -39,7 +44,11 @@ pub fn center_of_mass_velocity<'d>(model: &Model, data: &'d mut Data, q: &[f64],
 }
 
 /// The Jacobian of the centre of mass, 3 x nv: `vcom = Jcom v`.
-pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d nalgebra::Matrix3xX<f64>> {
+pub fn jacobian_center_of_mass<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+) -> Result<&'d nalgebra::Matrix3xX<f64>> {
     forward(model, data, q, None, None)?;
     momentum_columns(model, data);
     data.jacobian_com.copy_from(&data.momentum.fixed_rows::<3>(0));
@@ -62,13 +71,19 @@ pub fn jacobian_center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64])
 /// assert!((hg.linear.x - model.total_mass()).abs() < 1e-9 && hg.angular.norm() < 1e-9);
 /// # Ok::<(), spatial::Error>(())
 /// ```
-pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
+pub fn ccrba<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<&'d nalgebra::Matrix6xX<f64>> {
     check_vector("v", model.nv(), v)?;
     forward(model, data, q, None, None)?;
     let total = momentum_columns(model, data);
     let com = total.com();
     for (mut col, at_origin) in data.ag.column_iter_mut().zip(data.momentum.column_iter()) {
-        let at_origin = Force::new(at_origin.fixed_rows::<3>(0).into(), at_origin.fixed_rows::<3>(3).into());
+        let at_origin =
+            Force::new(at_origin.fixed_rows::<3>(0).into(), at_origin.fixed_rows::<3>(3).into());
         col.copy_from(&at_origin.moment_about(&com).to_vector());
     }
     let mut hg = Vector6::zeros();
@@ -88,7 +103,12 @@ pub fn ccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Res
 /// `dIc_j S_j + Ic_j (v_j x S_j)`, where each body's inertia varies as
 /// `v x* I - I v x`; the centroidal column then moves with the centre of mass:
 /// `d/dt (h - c x h_lin) = dh - c x dh_lin - vcom x h_lin`.
-pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d nalgebra::Matrix6xX<f64>> {
+pub fn dccrba<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<&'d nalgebra::Matrix6xX<f64>> {
     ccrba(model, data, q, v)?;
     velocities(model, data, Some(v), None, &Motion::zero());
     let joints = model.joints();
@@ -109,7 +129,8 @@ pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Re
         for c in joint.idx_v..joint.idx_v + joint.nv() {
             let column = Motion::from_vector(&data.jacobian.fixed_view::<6, 1>(0, c).into_owned());
             let momentum_linear: Vector3 = data.momentum.fixed_view::<3, 1>(0, c).into_owned();
-            let rate = data.composite_rate[i].mul_motion(&column) + data.composite[i].mul_motion(&twist.cross_motion(&column));
+            let rate = data.composite_rate[i].mul_motion(&column)
+                + data.composite[i].mul_motion(&twist.cross_motion(&column));
             let mut centroidal = rate.moment_about(&com);
             centroidal.angular -= vcom.cross(&momentum_linear);
             data.dag.set_column(c, &centroidal.to_vector());
@@ -122,7 +143,12 @@ pub fn dccrba<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Re
 /// i.e. `d hg / dt = Ag a + dAg v`. Without gravity and at `a = 0`, it is the sum of the
 /// bodies' rates of momentum, with the moment taken about the centre of mass (whose own
 /// velocity is parallel to the linear momentum, so it adds nothing).
-pub fn centroidal_momentum_drift<'d>(model: &Model, data: &'d mut Data, q: &[f64], v: &[f64]) -> Result<&'d Force> {
+pub fn centroidal_momentum_drift<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<&'d Force> {
     forward(model, data, q, Some(v), None)?;
     data.com = com_of_placed_bodies(model, data);
     let mut rate = Force::zero();

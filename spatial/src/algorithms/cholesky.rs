@@ -56,12 +56,17 @@ pub fn cholesky_solve(model: &Model, data: &Data, b: &mut [f64]) -> Result<()> {
 }
 
 /// The inverse of the mass matrix of the last [`crba`](crate::crba), from its factors.
-pub fn mass_matrix_inverse<'d>(model: &Model, data: &'d mut Data) -> Result<&'d nalgebra::DMatrix<f64>> {
+pub fn mass_matrix_inverse<'d>(
+    model: &Model,
+    data: &'d mut Data,
+) -> Result<&'d nalgebra::DMatrix<f64>> {
     check_data(model, data)?;
     cholesky_decompose(model, data)?;
     let mut inverse = std::mem::replace(&mut data.mass_inverse, nalgebra::DMatrix::zeros(0, 0));
     inverse.fill_with_identity();
-    let result = inverse.column_iter_mut().try_for_each(|mut col| cholesky_solve(model, data, col.as_mut_slice()));
+    let result = inverse
+        .column_iter_mut()
+        .try_for_each(|mut col| cholesky_solve(model, data, col.as_mut_slice()));
     data.mass_inverse = inverse;
     result.map(|()| &data.mass_inverse)
 }

@@ -6,7 +6,7 @@
 use rand::Rng;
 
 use super::input::{check_length, check_q, check_vector};
-use crate::algebra::{exp6, log6, Motion, Vector6, SE3};
+use crate::algebra::{Motion, SE3, Vector6, exp6, log6};
 use crate::model::JointKind;
 use crate::{Model, Result};
 
@@ -29,13 +29,21 @@ pub fn neutral(model: &Model, q: &mut [f64]) -> Result<()> {
 /// Writes a random configuration into `q`: each bounded coordinate uniform between its limits,
 /// an unbounded one (free-flyer translation without limits) uniform in `[-1, 1]`, free-flyer
 /// orientations uniform on SO(3) and continuous joints uniform on the circle.
-pub fn random_configuration<R: Rng + ?Sized>(model: &Model, rng: &mut R, q: &mut [f64]) -> Result<()> {
+pub fn random_configuration<R: Rng + ?Sized>(
+    model: &Model,
+    rng: &mut R,
+    q: &mut [f64],
+) -> Result<()> {
     check_length("q", model.nq(), q.len())?;
     for joint in model.joints() {
         let qj = &mut q[joint.idx_q..joint.idx_q + joint.nq()];
         let (lo, hi) = (joint.limits.lower, joint.limits.upper);
         let uniform = |rng: &mut R| {
-            if lo.is_finite() && hi.is_finite() { rng.random_range(lo..=hi) } else { rng.random_range(-1.0..=1.0) }
+            if lo.is_finite() && hi.is_finite() {
+                rng.random_range(lo..=hi)
+            } else {
+                rng.random_range(-1.0..=1.0)
+            }
         };
         match joint.kind {
             JointKind::FreeFlyer => {
@@ -60,7 +68,12 @@ fn random_rotation<R: Rng + ?Sized>(rng: &mut R) -> nalgebra::Quaternion<f64> {
     let (u1, u2, u3): (f64, f64, f64) = (rng.random(), rng.random(), rng.random());
     let tau = std::f64::consts::TAU;
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    nalgebra::Quaternion::new(b * (tau * u3).cos(), a * (tau * u2).sin(), a * (tau * u2).cos(), b * (tau * u3).sin())
+    nalgebra::Quaternion::new(
+        b * (tau * u3).cos(),
+        a * (tau * u2).sin(),
+        a * (tau * u2).cos(),
+        b * (tau * u3).sin(),
+    )
 }
 
 /// Writes into `q_out` the configuration reached from `q` after a unit time at velocity `v`.
@@ -69,7 +82,8 @@ pub fn integrate(model: &Model, q: &[f64], v: &[f64], q_out: &mut [f64]) -> Resu
     check_vector("v", model.nv(), v)?;
     check_length("q_out", model.nq(), q_out.len())?;
     for joint in model.joints() {
-        let (iq, iv) = (joint.idx_q..joint.idx_q + joint.nq(), joint.idx_v..joint.idx_v + joint.nv());
+        let (iq, iv) =
+            (joint.idx_q..joint.idx_q + joint.nq(), joint.idx_v..joint.idx_v + joint.nv());
         let (q0, vj, out) = (&q[iq.clone()], &v[iv], &mut q_out[iq]);
         match joint.kind {
             JointKind::FreeFlyer => {
@@ -79,11 +93,20 @@ pub fn integrate(model: &Model, q: &[f64], v: &[f64], q_out: &mut [f64]) -> Resu
                 // in the start's hemisphere (as Pinocchio does), so that the quaternion moves
                 // continuously along a trajectory.
                 let start = SE3::unit_quaternion_xyzw(&q0[3..7]);
-                let mut r = (start * nalgebra::UnitQuaternion::from_scaled_axis(step.angular)).into_inner();
+                let mut r =
+                    (start * nalgebra::UnitQuaternion::from_scaled_axis(step.angular)).into_inner();
                 if r.coords.dot(&start.coords) < 0.0 {
                     r = -r;
                 }
-                out.copy_from_slice(&[x.translation.x, x.translation.y, x.translation.z, r.i, r.j, r.k, r.w]);
+                out.copy_from_slice(&[
+                    x.translation.x,
+                    x.translation.y,
+                    x.translation.z,
+                    r.i,
+                    r.j,
+                    r.k,
+                    r.w,
+                ]);
             }
             JointKind::RevoluteUnbounded { .. } => {
                 let (c, s) = (vj[0].cos(), vj[0].sin());

@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use super::kinematics::{check_state, placements, Frames};
+use super::kinematics::{Frames, check_state, placements};
 use crate::{Data, Model, Result};
 
 /// The full symmetric joint-space mass matrix `M(q)`.
@@ -76,7 +76,9 @@ fn composite_mass_matrix(model: &Model, data: &mut Data) {
 
 #[cfg(test)]
 mod tests {
-    use crate::{Data, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, Vector3, SE3};
+    use crate::{
+        Data, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, SE3, Vector3,
+    };
 
     /// Three hinges with a body each: a chain (`parents` 0, 1) or a fork (0, 0).
     fn three_hinges(second_parent: usize) -> Model {
@@ -86,7 +88,15 @@ mod tests {
         let body = Inertia::new(1.0, Vector3::new(0.1, 0.0, -0.25), Matrix3::identity() * 1e-2);
         let mut joints = Vec::new();
         for (k, parent) in [None, Some(0), Some(second_parent)].into_iter().enumerate() {
-            let j = b.add_joint(parent.map(|p| joints[p]), &format!("j{k}"), hinge.clone(), offset, JointLimits::default()).unwrap();
+            let j = b
+                .add_joint(
+                    parent.map(|p| joints[p]),
+                    &format!("j{k}"),
+                    hinge.clone(),
+                    offset,
+                    JointLimits::default(),
+                )
+                .unwrap();
             b.add_body(Some(j), &format!("b{k}"), SE3::identity(), body).unwrap();
             joints.push(j);
         }
@@ -105,6 +115,9 @@ mod tests {
         let mut shared = Data::new(&chain);
         assert_ne!(super::crba(&chain, &mut shared, &q).unwrap()[(1, 2)], 0.0);
         assert_eq!(super::crba(&fork, &mut shared, &q).unwrap(), &expected);
-        assert_eq!(super::crba(&chain, &mut shared, &q).unwrap(), super::crba(&chain, &mut Data::new(&chain), &q).unwrap());
+        assert_eq!(
+            super::crba(&chain, &mut shared, &q).unwrap(),
+            super::crba(&chain, &mut Data::new(&chain), &q).unwrap()
+        );
     }
 }

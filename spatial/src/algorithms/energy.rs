@@ -6,7 +6,8 @@ use crate::{Data, Model, Result};
 /// The kinetic energy `v^T M(q) v / 2` (J).
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<f64> {
     forward(model, data, q, Some(v), None)?;
-    data.kinetic_energy = model.joints().iter().zip(&data.v).map(|(j, vi)| j.inertia.kinetic_energy(vi)).sum();
+    data.kinetic_energy =
+        model.joints().iter().zip(&data.v).map(|(j, vi)| j.inertia.kinetic_energy(vi)).sum();
     Ok(data.kinetic_energy)
 }
 

@@ -38,7 +38,12 @@ pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<SE3> 
 }
 
 /// Twist of a frame in `reference`, after forward kinematics with velocity.
-pub fn frame_velocity(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame) -> Result<Motion> {
+pub fn frame_velocity(
+    model: &Model,
+    data: &Data,
+    frame: usize,
+    reference: ReferenceFrame,
+) -> Result<Motion> {
     check_data(model, data)?;
     let (local, _) = frame_motions(model, data, frame)?;
     express(model, data, frame, reference, local)
@@ -46,10 +51,16 @@ pub fn frame_velocity(model: &Model, data: &Data, frame: usize, reference: Refer
 
 /// Classical acceleration of a frame in `reference` (the linear part is the acceleration of
 /// the frame's origin, not the spatial one), after forward kinematics with acceleration.
-pub fn frame_classical_acceleration(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame) -> Result<Motion> {
+pub fn frame_classical_acceleration(
+    model: &Model,
+    data: &Data,
+    frame: usize,
+    reference: ReferenceFrame,
+) -> Result<Motion> {
     check_data(model, data)?;
     let (v, a) = frame_motions(model, data, frame)?;
-    let (v, mut a) = (express(model, data, frame, reference, v)?, express(model, data, frame, reference, a)?);
+    let (v, mut a) =
+        (express(model, data, frame, reference, v)?, express(model, data, frame, reference, a)?);
     a.linear += v.angular.cross(&v.linear);
     Ok(a)
 }
@@ -65,11 +76,19 @@ fn frame_motions(model: &Model, data: &Data, frame: usize) -> Result<(Motion, Mo
 }
 
 /// Re-expresses a motion given in the frame's own axes at its origin.
-fn express(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame, local: Motion) -> Result<Motion> {
+fn express(
+    model: &Model,
+    data: &Data,
+    frame: usize,
+    reference: ReferenceFrame,
+    local: Motion,
+) -> Result<Motion> {
     let o_m_f = frame_placement(model, data, frame)?;
     Ok(match reference {
         ReferenceFrame::Local => local,
         ReferenceFrame::World => o_m_f.act_motion(&local),
-        ReferenceFrame::LocalWorldAligned => Motion::new(o_m_f.rotation * local.linear, o_m_f.rotation * local.angular),
+        ReferenceFrame::LocalWorldAligned => {
+            Motion::new(o_m_f.rotation * local.linear, o_m_f.rotation * local.angular)
+        }
     })
 }

@@ -18,7 +18,12 @@ pub(crate) fn check_q(model: &Model, q: &[f64]) -> Result<()> {
         };
         let norm = q[unit.clone()].iter().map(|x| x * x).sum::<f64>().sqrt();
         if (norm - 1.0).abs() > UNIT_NORM_TOLERANCE {
-            return Err(Error::NotNormalized { joint: joint.name.clone(), index: unit.start, len: unit.len(), norm });
+            return Err(Error::NotNormalized {
+                joint: joint.name.clone(),
+                index: unit.start,
+                len: unit.len(),
+                norm,
+            });
         }
     }
     Ok(())

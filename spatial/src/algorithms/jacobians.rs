@@ -10,7 +10,11 @@ use crate::{Data, Error, Model, Result};
 
 /// Computes placements and the world Jacobian columns of every joint: column `k` is the world
 /// twist (at the world origin) that a unit velocity of coordinate `k` gives its body.
-pub fn compute_joint_jacobians<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Matrix6xX<f64>> {
+pub fn compute_joint_jacobians<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+) -> Result<&'d Matrix6xX<f64>> {
     forward(model, data, q, None, None)?;
     world_columns(model, data);
     Ok(&data.jacobian)
@@ -28,7 +32,13 @@ pub(crate) fn world_columns(model: &Model, data: &mut Data) {
 /// The Jacobian of joint `joint`'s frame in `reference`, from the columns of the last
 /// [`compute_joint_jacobians`]; `out` must be 6 x nv. Columns of joints that do not move it
 /// are zero.
-pub fn joint_jacobian(model: &Model, data: &Data, joint: usize, reference: ReferenceFrame, out: &mut Matrix6xX<f64>) -> Result<()> {
+pub fn joint_jacobian(
+    model: &Model,
+    data: &Data,
+    joint: usize,
+    reference: ReferenceFrame,
+    out: &mut Matrix6xX<f64>,
+) -> Result<()> {
     check_data(model, data)?;
     if joint >= model.joints().len() {
         return Err(Error::UnknownJoint(format!("#{joint}")));
@@ -38,7 +48,13 @@ pub fn joint_jacobian(model: &Model, data: &Data, joint: usize, reference: Refer
 
 /// The Jacobian of frame `frame` in `reference`, from the columns of the last
 /// [`compute_joint_jacobians`] (and the joint placements it computed); `out` must be 6 x nv.
-pub fn frame_jacobian(model: &Model, data: &Data, frame: usize, reference: ReferenceFrame, out: &mut Matrix6xX<f64>) -> Result<()> {
+pub fn frame_jacobian(
+    model: &Model,
+    data: &Data,
+    frame: usize,
+    reference: ReferenceFrame,
+    out: &mut Matrix6xX<f64>,
+) -> Result<()> {
     check_data(model, data)?;
     check_frame(model, frame)?;
     let f = &model.frames()[frame];
@@ -75,9 +91,20 @@ pub fn compute_frame_jacobian(
 
 /// Copies the world columns of the joints supporting `joint`, re-expressed in `reference` for a
 /// frame placed at `o_m_f`.
-fn fill(model: &Model, data: &Data, joint: Option<usize>, o_m_f: &SE3, reference: ReferenceFrame, out: &mut Matrix6xX<f64>) -> Result<()> {
+fn fill(
+    model: &Model,
+    data: &Data,
+    joint: Option<usize>,
+    o_m_f: &SE3,
+    reference: ReferenceFrame,
+    out: &mut Matrix6xX<f64>,
+) -> Result<()> {
     if out.ncols() != model.nv() {
-        return Err(Error::Dimension { what: "Jacobian columns", expected: model.nv(), got: out.ncols() });
+        return Err(Error::Dimension {
+            what: "Jacobian columns",
+            expected: model.nv(),
+            got: out.ncols(),
+        });
     }
     out.as_mut_slice().fill(0.0);
     let mut support = joint;
@@ -88,9 +115,10 @@ fn fill(model: &Model, data: &Data, joint: Option<usize>, o_m_f: &SE3, reference
             let expressed = match reference {
                 ReferenceFrame::World => world,
                 ReferenceFrame::Local => o_m_f.act_inv_motion(&world),
-                ReferenceFrame::LocalWorldAligned => {
-                    Motion::new(world.linear - o_m_f.translation.cross(&world.angular), world.angular)
-                }
+                ReferenceFrame::LocalWorldAligned => Motion::new(
+                    world.linear - o_m_f.translation.cross(&world.angular),
+                    world.angular,
+                ),
             };
             out.set_column(c, &expressed.to_vector());
         }

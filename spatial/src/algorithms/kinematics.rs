@@ -10,19 +10,36 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
 }
 
 /// Computes placements and the twist of every body in its own frame.
-pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<()> {
+pub fn forward_kinematics_velocity(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<()> {
     forward(model, data, q, Some(v), None)
 }
 
 /// Computes placements, twists and the spatial acceleration (without gravity) of every body
 /// in its own frame.
-pub fn forward_kinematics_acceleration(model: &Model, data: &mut Data, q: &[f64], v: &[f64], a: &[f64]) -> Result<()> {
+pub fn forward_kinematics_acceleration(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    a: &[f64],
+) -> Result<()> {
     forward(model, data, q, Some(v), Some(a))
 }
 
 /// Checks the state, then runs the forward passes an algorithm starts from: world placements,
 /// and with `v` the twists and accelerations (those of zero joint acceleration without `a`).
-pub(crate) fn forward(model: &Model, data: &mut Data, q: &[f64], v: Option<&[f64]>, a: Option<&[f64]>) -> Result<()> {
+pub(crate) fn forward(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: Option<&[f64]>,
+    a: Option<&[f64]>,
+) -> Result<()> {
     check_state(model, data, q, v, a)?;
     placements(model, data, q, Frames::World);
     if let Some(v) = v {
@@ -32,7 +49,13 @@ pub(crate) fn forward(model: &Model, data: &mut Data, q: &[f64], v: Option<&[f64
 }
 
 /// Checks that `data` fits the model and that q (and v, a when given) are valid.
-pub(crate) fn check_state(model: &Model, data: &Data, q: &[f64], v: Option<&[f64]>, a: Option<&[f64]>) -> Result<()> {
+pub(crate) fn check_state(
+    model: &Model,
+    data: &Data,
+    q: &[f64],
+    v: Option<&[f64]>,
+    a: Option<&[f64]>,
+) -> Result<()> {
     check_data(model, data)?;
     check_q(model, q)?;
     for (what, x) in [("v", v), ("a", a)] {
@@ -72,12 +95,21 @@ pub(crate) fn placements(model: &Model, data: &mut Data, q: &[f64], frames: Fram
 /// `data.v` and `data.a`; the world moves with the acceleration `world` (zero, or minus gravity
 /// to fold gravity in). Without `v` the twists are zero, without `a` the joint accelerations.
 /// Placements in parents must be current.
-pub(crate) fn velocities(model: &Model, data: &mut Data, v: Option<&[f64]>, a: Option<&[f64]>, world: &Motion) {
+pub(crate) fn velocities(
+    model: &Model,
+    data: &mut Data,
+    v: Option<&[f64]>,
+    a: Option<&[f64]>,
+    world: &Motion,
+) {
     for (i, joint) in model.joints().iter().enumerate() {
         let dofs = joint.idx_v..joint.idx_v + joint.nv();
         let joint_twist = v.map_or(Motion::zero(), |v| joint.kind.motion(&v[dofs.clone()]));
         let (parent_v, parent_a) = match joint.parent {
-            Some(p) => (data.li_m_i[i].act_inv_motion(&data.v[p]), data.li_m_i[i].act_inv_motion(&data.a[p])),
+            Some(p) => (
+                data.li_m_i[i].act_inv_motion(&data.v[p]),
+                data.li_m_i[i].act_inv_motion(&data.a[p]),
+            ),
             None => (Motion::zero(), data.li_m_i[i].act_inv_motion(world)),
         };
         let vi = parent_v + joint_twist;

@@ -1,7 +1,7 @@
 //! Building a [`Model`] joint by joint.
 
 use super::{Frame, FrameKind, Geometry, Joint, JointKind, JointLimits, Model};
-use crate::algebra::{Inertia, Vector3, SE3};
+use crate::algebra::{Inertia, SE3, Vector3};
 use crate::{Error, Result};
 
 /// Relative tolerance on the eigenvalues of a rotational inertia: a slightly negative one from
@@ -73,7 +73,8 @@ impl ModelBuilder {
             )));
         }
         let kind = normalized_axis(kind, name)?;
-        let (idx_q, idx_v) = self.joints.last().map_or((0, 0), |j| (j.idx_q + j.nq(), j.idx_v + j.nv()));
+        let (idx_q, idx_v) =
+            self.joints.last().map_or((0, 0), |j| (j.idx_q + j.nq(), j.idx_v + j.nv()));
         let index = self.joints.len();
         self.joints.push(Joint {
             name: name.to_string(),
@@ -87,15 +88,26 @@ impl ModelBuilder {
             damping: 0.0,
             friction: 0.0,
         });
-        self.frames.push(Frame { name: name.to_string(), kind: FrameKind::Joint, parent_joint: Some(index), placement: SE3::identity() });
+        self.frames.push(Frame {
+            name: name.to_string(),
+            kind: FrameKind::Joint,
+            parent_joint: Some(index),
+            placement: SE3::identity(),
+        });
         Ok(index)
     }
 
     /// Sets the viscous damping and Coulomb friction of a joint (kept for simulators).
     pub fn set_joint_dynamics(&mut self, joint: usize, damping: f64, friction: f64) -> Result<()> {
-        let j = self.joints.get_mut(joint).ok_or_else(|| Error::Model(format!("no joint with index {joint}")))?;
+        let j = self
+            .joints
+            .get_mut(joint)
+            .ok_or_else(|| Error::Model(format!("no joint with index {joint}")))?;
         if !(damping >= 0.0 && friction >= 0.0 && damping.is_finite() && friction.is_finite()) {
-            return Err(Error::Model(format!("joint '{}': damping {damping} and friction {friction} must be finite and non-negative", j.name)));
+            return Err(Error::Model(format!(
+                "joint '{}': damping {damping} and friction {friction} must be finite and non-negative",
+                j.name
+            )));
         }
         j.damping = damping;
         j.friction = friction;
@@ -105,7 +117,13 @@ impl ModelBuilder {
     /// Attaches a body called `name` to the joint `parent` (`None`: the world) at `placement`
     /// in the joint's frame: its inertia (given in the body's own frame) is added to the
     /// joint's, and a [`FrameKind::Body`] frame is added. Returns the frame's index.
-    pub fn add_body(&mut self, parent: Option<usize>, name: &str, placement: SE3, inertia: Inertia) -> Result<usize> {
+    pub fn add_body(
+        &mut self,
+        parent: Option<usize>,
+        name: &str,
+        placement: SE3,
+        inertia: Inertia,
+    ) -> Result<usize> {
         self.check_parent(parent, name)?;
         check_finite_placement(&placement, &format!("body '{name}'"))?;
         check_inertia(&inertia, name)?;
@@ -119,7 +137,13 @@ impl ModelBuilder {
 
     /// Adds a frame at `placement` in the frame of joint `parent` (`None`: the world).
     /// Returns its index.
-    pub fn add_frame(&mut self, name: &str, kind: FrameKind, parent: Option<usize>, placement: SE3) -> Result<usize> {
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        kind: FrameKind,
+        parent: Option<usize>,
+        placement: SE3,
+    ) -> Result<usize> {
         self.check_parent(parent, name)?;
         check_finite_placement(&placement, &format!("frame '{name}'"))?;
         self.frames.push(Frame { name: name.to_string(), kind, parent_joint: parent, placement });
@@ -129,7 +153,10 @@ impl ModelBuilder {
     /// Adds a visual or collision shape; `geometry.frame` must be a frame already added.
     pub fn add_geometry(&mut self, geometry: Geometry) -> Result<()> {
         if geometry.frame >= self.frames.len() {
-            return Err(Error::Model(format!("geometry of link '{}' names frame {}, which does not exist", geometry.link, geometry.frame)));
+            return Err(Error::Model(format!(
+                "geometry of link '{}' names frame {}, which does not exist",
+                geometry.link, geometry.frame
+            )));
         }
         self.geometries.push(geometry);
         Ok(())
@@ -219,7 +246,10 @@ fn normalized_axis(kind: JointKind, joint: &str) -> Result<JointKind> {
         if axis.amax() > 1e-12 && n.is_finite() {
             Ok(scaled / n)
         } else {
-            Err(Error::Model(format!("joint '{joint}' has axis {:?}, which has no direction", axis.as_slice())))
+            Err(Error::Model(format!(
+                "joint '{joint}' has axis {:?}, which has no direction",
+                axis.as_slice()
+            )))
         }
     };
     Ok(match kind {
@@ -235,7 +265,9 @@ fn normalized_axis(kind: JointKind, joint: &str) -> Result<JointKind> {
 pub(crate) fn check_inertia(inertia: &Inertia, body: &str) -> Result<()> {
     let m = inertia.mass();
     if !m.is_finite() || m < 0.0 {
-        return Err(Error::Model(format!("body '{body}' has mass {m}, which must be finite and non-negative")));
+        return Err(Error::Model(format!(
+            "body '{body}' has mass {m}, which must be finite and non-negative"
+        )));
     }
     let rotational = inertia.rotational_at_com();
     if !rotational.iter().chain(inertia.first_moment().iter()).all(|x| x.is_finite()) {
@@ -247,7 +279,8 @@ pub(crate) fn check_inertia(inertia: &Inertia, body: &str) -> Result<()> {
     // since at full size entries near f64::MAX overflow them (and the tolerance) to infinity.
     let c = inertia.com();
     let size = rotational.amax().max(m * c.amax() * c.amax());
-    let eigen = if size > 0.0 { (rotational / size).symmetric_eigenvalues() } else { Vector3::zeros() };
+    let eigen =
+        if size > 0.0 { (rotational / size).symmetric_eigenvalues() } else { Vector3::zeros() };
     if eigen.min() < -INERTIA_EIGEN_TOLERANCE {
         return Err(Error::Model(format!(
             "body '{body}' has a rotational inertia with eigenvalue {}, which is not positive semi-definite",

@@ -1,7 +1,7 @@
 //! The visual and collision shapes of links, kept for rendering and contact; dynamics
 //! ignores them.
 
-use crate::algebra::{Vector3, SE3};
+use crate::algebra::{SE3, Vector3};
 
 /// A geometric primitive or mesh, in the shape's own frame.
 #[derive(Clone, Debug, PartialEq)]

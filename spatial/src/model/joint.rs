@@ -1,6 +1,6 @@
 //! Joint kinds: their configuration and velocity spaces and their motion.
 
-use crate::algebra::{skew, Matrix3, Motion, Vector3, SE3};
+use crate::algebra::{Matrix3, Motion, SE3, Vector3, skew};
 
 /// What a joint lets its child body do relative to its parent.
 ///
@@ -100,14 +100,23 @@ impl JointKind {
             }
             _ => return placement * &self.transform(q),
         };
-        let (c0, c1, c2) = (placement.rotation.column(0), placement.rotation.column(1), placement.rotation.column(2));
+        let (c0, c1, c2) = (
+            placement.rotation.column(0),
+            placement.rotation.column(1),
+            placement.rotation.column(2),
+        );
         // R_k e_i = cos e_i + sin e_j and R_k e_j = -sin e_i + cos e_j, (i, j, k) cyclic. Each
         // case is written out: columns written at a run-time index stall the reads after them.
         let columns = match (0..3).find(|&k| axis[k] == 1.0) {
             Some(0) => [c0.into(), c1 * cos + c2 * sin, c2 * cos - c1 * sin],
             Some(1) => [c0 * cos - c2 * sin, c1.into(), c2 * cos + c0 * sin],
             Some(_) => [c0 * cos + c1 * sin, c1 * cos - c0 * sin, c2.into()],
-            None => return SE3::new(placement.rotation * rotation_about(axis, sin, cos), placement.translation),
+            None => {
+                return SE3::new(
+                    placement.rotation * rotation_about(axis, sin, cos),
+                    placement.translation,
+                );
+            }
         };
         let rotation = Matrix3::from_columns(&columns);
         SE3::new(rotation, placement.translation)
@@ -130,9 +139,14 @@ impl JointKind {
     /// `I S_k`: the momentum, in the child frame, of the body `inertia` moving along column `k`
     /// of the subspace. The same as `inertia.mul_motion(&self.subspace_column(k))` without the
     /// products by the column's zero half.
-    pub(crate) fn inertia_column(&self, inertia: &crate::algebra::Inertia, k: usize) -> crate::algebra::Force {
+    pub(crate) fn inertia_column(
+        &self,
+        inertia: &crate::algebra::Inertia,
+        k: usize,
+    ) -> crate::algebra::Force {
         use crate::algebra::Force;
-        let (m, h, rotational) = (inertia.mass(), inertia.first_moment(), inertia.rotational_at_origin());
+        let (m, h, rotational) =
+            (inertia.mass(), inertia.first_moment(), inertia.rotational_at_origin());
         let angular = |axis: &Vector3| Force::new(axis.cross(&h), rotational * axis);
         let linear = |axis: &Vector3| Force::new(axis * m, h.cross(axis));
         match self {
@@ -146,23 +160,30 @@ impl JointKind {
     /// The joint twist `S v` in the child frame (`v.len() == nv`).
     pub(crate) fn motion(&self, v: &[f64]) -> Motion {
         match self {
-            JointKind::FreeFlyer => Motion::new(
-                Vector3::new(v[0], v[1], v[2]),
-                Vector3::new(v[3], v[4], v[5]),
-            ),
+            JointKind::FreeFlyer => {
+                Motion::new(Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]))
+            }
             _ => self.subspace_column(0) * v[0],
         }
     }
 
     /// The projections `S^T f` of many forces, handed to `out` with each force's index: the
     /// joint's kind is matched once for all of them.
-    pub(crate) fn project_forces(&self, forces: &[crate::algebra::Force], mut out: impl FnMut(usize, &[f64])) {
+    pub(crate) fn project_forces(
+        &self,
+        forces: &[crate::algebra::Force],
+        mut out: impl FnMut(usize, &[f64]),
+    ) {
         match self {
             JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
                 forces.iter().enumerate().for_each(|(k, f)| out(k, &[axis.dot(&f.angular)]));
             }
-            JointKind::Prismatic { axis } => forces.iter().enumerate().for_each(|(k, f)| out(k, &[axis.dot(&f.linear)])),
-            JointKind::FreeFlyer => forces.iter().enumerate().for_each(|(k, f)| out(k, f.to_vector().as_slice())),
+            JointKind::Prismatic { axis } => {
+                forces.iter().enumerate().for_each(|(k, f)| out(k, &[axis.dot(&f.linear)]))
+            }
+            JointKind::FreeFlyer => {
+                forces.iter().enumerate().for_each(|(k, f)| out(k, f.to_vector().as_slice()))
+            }
         }
     }
 

@@ -11,7 +11,7 @@ pub use frame::{Frame, FrameKind};
 pub use geometry::{Geometry, GeometryRole, Shape};
 pub use joint::JointKind;
 
-use crate::algebra::{Inertia, Motion, Vector3, SE3};
+use crate::algebra::{Inertia, Motion, SE3, Vector3};
 use crate::{Error, Result};
 
 /// Position, velocity and effort limits of one joint's coordinates.
@@ -30,7 +30,12 @@ pub struct JointLimits {
 impl Default for JointLimits {
     /// No limits at all.
     fn default() -> Self {
-        Self { lower: f64::NEG_INFINITY, upper: f64::INFINITY, velocity: f64::INFINITY, effort: f64::INFINITY }
+        Self {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        }
     }
 }
 
@@ -154,13 +159,19 @@ impl Model {
 
     /// Index of the joint called `name`.
     pub fn joint_index(&self, name: &str) -> Result<usize> {
-        self.joints.iter().position(|j| j.name == name).ok_or_else(|| Error::UnknownJoint(name.to_string()))
+        self.joints
+            .iter()
+            .position(|j| j.name == name)
+            .ok_or_else(|| Error::UnknownJoint(name.to_string()))
     }
 
     /// Index of the first frame called `name` (frames of a link and of a joint may share a
     /// name; the earlier one wins, as in Pinocchio).
     pub fn frame_index(&self, name: &str) -> Result<usize> {
-        self.frames.iter().position(|f| f.name == name).ok_or_else(|| Error::UnknownFrame(name.to_string()))
+        self.frames
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| Error::UnknownFrame(name.to_string()))
     }
 
     /// Lower position limit of every coordinate of q.

@@ -40,19 +40,24 @@ pub fn from_str(xml: &str, root: Root) -> Result<Model> {
 /// Reads a model from a URDF file.
 pub fn from_path(path: impl AsRef<Path>, root: Root) -> Result<Model> {
     let path = path.as_ref();
-    let xml = std::fs::read_to_string(path).map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
+    let xml = std::fs::read_to_string(path)
+        .map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
     from_str(&xml, root)
 }
 
 /// The tree walk that turns parsed links and joints into a model.
 fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
-    let links: HashMap<&str, &LinkSpec> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    let links: HashMap<&str, &LinkSpec> =
+        robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut children: HashMap<&str, Vec<&JointSpec>> = HashMap::new();
     let mut parent_of: HashMap<&str, &JointSpec> = HashMap::new();
     for joint in &robot.joints {
         for link in [&joint.parent, &joint.child] {
             if !links.contains_key(link.as_str()) {
-                return Err(Error::Urdf(format!("joint '{}' names link '{link}', which does not exist", joint.name)));
+                return Err(Error::Urdf(format!(
+                    "joint '{}' names link '{link}', which does not exist",
+                    joint.name
+                )));
             }
         }
         if let Some(first) = parent_of.insert(&joint.child, joint) {
@@ -66,7 +71,12 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
     for list in children.values_mut() {
         list.sort_by(|a, b| a.name.cmp(&b.name));
     }
-    let roots: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !parent_of.contains_key(l)).collect();
+    let roots: Vec<&str> = robot
+        .links
+        .iter()
+        .map(|l| l.name.as_str())
+        .filter(|l| !parent_of.contains_key(l))
+        .collect();
     let root_link = match roots.as_slice() {
         [one] => *one,
         [] => {
@@ -80,7 +90,13 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
 
     let mut builder = ModelBuilder::new(&robot.name);
     let root_joint = match root {
-        Root::FreeFlyer => Some(builder.add_joint(None, "root_joint", JointKind::FreeFlyer, SE3::identity(), JointLimits::default())?),
+        Root::FreeFlyer => Some(builder.add_joint(
+            None,
+            "root_joint",
+            JointKind::FreeFlyer,
+            SE3::identity(),
+            JointLimits::default(),
+        )?),
         Root::Fixed => None,
     };
     let mut reached = HashSet::new();
@@ -94,7 +110,13 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
                 let link = links[name];
                 let frame = builder.add_body(joint, name, placement, link.inertia)?;
                 for g in &link.geometries {
-                    let geometry = Geometry { link: name.to_string(), frame, placement: g.origin, shape: g.shape.clone(), role: g.role };
+                    let geometry = Geometry {
+                        link: name.to_string(),
+                        frame,
+                        placement: g.origin,
+                        shape: g.shape.clone(),
+                        role: g.role,
+                    };
                     builder.add_geometry(geometry)?;
                 }
                 for child in children.get(name).into_iter().flatten().rev() {
@@ -118,7 +140,8 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
         }
     }
     if reached.len() != robot.links.len() {
-        let unreached: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|l| !reached.contains(l)).collect();
+        let unreached: Vec<&str> =
+            robot.links.iter().map(|l| l.name.as_str()).filter(|l| !reached.contains(l)).collect();
         return Err(Error::Urdf(format!(
             "links {} are not connected to the root link '{root_link}' (a cycle among them)",
             unreached.join(", ")
@@ -159,7 +182,10 @@ fn joint_kind(joint: &JointSpec) -> Result<Option<JointKind>> {
         JointType::Prismatic => JointKind::Prismatic { axis },
         JointType::Floating => JointKind::FreeFlyer,
         JointType::Planar => {
-            return Err(Error::Urdf(format!("joint '{}' is planar, which this library does not support", joint.name)));
+            return Err(Error::Urdf(format!(
+                "joint '{}' is planar, which this library does not support",
+                joint.name
+            )));
         }
     }))
 }

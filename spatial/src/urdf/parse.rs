@@ -5,7 +5,7 @@ use std::collections::HashSet;
 
 use roxmltree::{Document, Node};
 
-use crate::algebra::{Inertia, Matrix3, Vector3, SE3};
+use crate::algebra::{Inertia, Matrix3, SE3, Vector3};
 use crate::model::{GeometryRole, JointLimits, Shape};
 use crate::{Error, Result};
 
@@ -55,9 +55,16 @@ pub(super) fn robot(xml: &str) -> Result<RobotSpec> {
     let doc = Document::parse(xml).map_err(|e| Error::Urdf(format!("malformed XML: {e}")))?;
     let root = doc.root_element();
     if root.tag_name().name() != "robot" {
-        return Err(Error::Urdf(format!("the root element is <{}>, not <robot>", root.tag_name().name())));
+        return Err(Error::Urdf(format!(
+            "the root element is <{}>, not <robot>",
+            root.tag_name().name()
+        )));
     }
-    let mut robot = RobotSpec { name: root.attribute("name").unwrap_or("").to_string(), links: Vec::new(), joints: Vec::new() };
+    let mut robot = RobotSpec {
+        name: root.attribute("name").unwrap_or("").to_string(),
+        links: Vec::new(),
+        joints: Vec::new(),
+    };
     let (mut link_names, mut joint_names) = (HashSet::new(), HashSet::new());
     for node in root.children().filter(Node::is_element) {
         match node.tag_name().name() {
@@ -90,12 +97,14 @@ fn link(node: Node) -> Result<LinkSpec> {
     let inertia = match child(node, "inertial") {
         Some(inertial) => {
             let origin = origin(inertial, &what)?;
-            let mass_node = child(inertial, "mass").ok_or_else(|| Error::Urdf(format!("{what}: <inertial> has no <mass>")))?;
+            let mass_node = child(inertial, "mass")
+                .ok_or_else(|| Error::Urdf(format!("{what}: <inertial> has no <mass>")))?;
             let mass = number(mass_node, "value", &what)?;
             let rotational = match child(inertial, "inertia") {
                 Some(i) => {
                     let n = |a| number(i, a, &what);
-                    let (xx, xy, xz, yy, yz, zz) = (n("ixx")?, n("ixy")?, n("ixz")?, n("iyy")?, n("iyz")?, n("izz")?);
+                    let (xx, xy, xz, yy, yz, zz) =
+                        (n("ixx")?, n("ixy")?, n("ixz")?, n("iyy")?, n("iyz")?, n("izz")?);
                     Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
                 }
                 None => Matrix3::zeros(),
@@ -108,7 +117,8 @@ fn link(node: Node) -> Result<LinkSpec> {
     for (tag, role) in [("visual", GeometryRole::Visual), ("collision", GeometryRole::Collision)] {
         for g in node.children().filter(|c| c.has_tag_name(tag)) {
             let origin = origin(g, &what)?;
-            let shape_parent = child(g, "geometry").ok_or_else(|| Error::Urdf(format!("{what}: <{tag}> has no <geometry>")))?;
+            let shape_parent = child(g, "geometry")
+                .ok_or_else(|| Error::Urdf(format!("{what}: <{tag}> has no <geometry>")))?;
             geometries.push(GeometrySpec { role, origin, shape: shape(shape_parent, &what)? });
         }
     }
@@ -121,8 +131,13 @@ fn shape(geometry: Node, what: &str) -> Result<Shape> {
         .find(Node::is_element)
         .ok_or_else(|| Error::Urdf(format!("{what}: <geometry> is empty")))?;
     Ok(match node.tag_name().name() {
-        "box" => Shape::Box { size: vector(node, "size", what)?.ok_or_else(|| missing("size", "box", what))? },
-        "cylinder" => Shape::Cylinder { radius: number(node, "radius", what)?, length: number(node, "length", what)? },
+        "box" => Shape::Box {
+            size: vector(node, "size", what)?.ok_or_else(|| missing("size", "box", what))?,
+        },
+        "cylinder" => Shape::Cylinder {
+            radius: number(node, "radius", what)?,
+            length: number(node, "length", what)?,
+        },
         "sphere" => Shape::Sphere { radius: number(node, "radius", what)? },
         "mesh" => Shape::Mesh {
             filename: required(node, "filename", what)?.to_string(),
@@ -155,7 +170,9 @@ fn joint(node: Node) -> Result<JointSpec> {
     };
     let mut limits = JointLimits::default();
     if let Some(l) = child(node, "limit") {
-        let optional = |a: &str| -> Result<Option<f64>> { l.attribute(a).map(|_| number(l, a, &what)).transpose() };
+        let optional = |a: &str| -> Result<Option<f64>> {
+            l.attribute(a).map(|_| number(l, a, &what)).transpose()
+        };
         if kind != JointType::Continuous {
             limits.lower = optional("lower")?.unwrap_or(0.0);
             limits.upper = optional("upper")?.unwrap_or(0.0);
@@ -165,11 +182,23 @@ fn joint(node: Node) -> Result<JointSpec> {
     }
     let (mut damping, mut friction) = (0.0, 0.0);
     if let Some(d) = child(node, "dynamics") {
-        let optional = |a: &str| -> Result<f64> { Ok(d.attribute(a).map(|_| number(d, a, &what)).transpose()?.unwrap_or(0.0)) };
+        let optional = |a: &str| -> Result<f64> {
+            Ok(d.attribute(a).map(|_| number(d, a, &what)).transpose()?.unwrap_or(0.0))
+        };
         damping = optional("damping")?;
         friction = optional("friction")?;
     }
-    Ok(JointSpec { name, kind, parent, child: child_link, origin: origin(node, &what)?, axis, limits, damping, friction })
+    Ok(JointSpec {
+        name,
+        kind,
+        parent,
+        child: child_link,
+        origin: origin(node, &what)?,
+        axis,
+        limits,
+        damping,
+        friction,
+    })
 }
 
 /// The `<origin xyz rpy>` child of `node`; the identity when absent.
@@ -199,7 +228,9 @@ fn missing(attribute: &str, tag: &str, what: &str) -> Error {
 fn parse_finite(text: &str, attribute: &str, tag: &str, what: &str) -> Result<f64> {
     match text.parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
-        _ => Err(Error::Urdf(format!("{what}: <{tag} {attribute}=\"{text}\"> is not a finite number"))),
+        _ => Err(Error::Urdf(format!(
+            "{what}: <{tag} {attribute}=\"{text}\"> is not a finite number"
+        ))),
     }
 }
 
@@ -213,9 +244,14 @@ fn number(node: Node, attribute: &str, what: &str) -> Result<f64> {
 fn vector(node: Node, attribute: &str, what: &str) -> Result<Option<Vector3>> {
     let Some(text) = node.attribute(attribute) else { return Ok(None) };
     let tag = node.tag_name().name();
-    let values: Vec<f64> = text.split_whitespace().map(|t| parse_finite(t, attribute, tag, what)).collect::<Result<_>>()?;
+    let values: Vec<f64> = text
+        .split_whitespace()
+        .map(|t| parse_finite(t, attribute, tag, what))
+        .collect::<Result<_>>()?;
     match values.as_slice() {
         [x, y, z] => Ok(Some(Vector3::new(*x, *y, *z))),
-        _ => Err(Error::Urdf(format!("{what}: <{tag} {attribute}=\"{text}\"> needs three numbers"))),
+        _ => {
+            Err(Error::Urdf(format!("{what}: <{tag} {attribute}=\"{text}\"> needs three numbers")))
+        }
     }
 }

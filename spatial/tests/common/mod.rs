@@ -29,7 +29,8 @@ impl State {
         let mut rng = SmallRng::seed_from_u64(seed);
         let mut q = vec![0.0; model.nq()];
         spatial::random_configuration(model, &mut rng, &mut q).unwrap();
-        let mut uniform = || (0..model.nv()).map(|_| rng.random_range(-1.0..1.0)).collect::<Vec<f64>>();
+        let mut uniform =
+            || (0..model.nv()).map(|_| rng.random_range(-1.0..1.0)).collect::<Vec<f64>>();
         let (v, a, tau) = (uniform(), uniform(), uniform());
         Self { q, v, a, tau }
     }

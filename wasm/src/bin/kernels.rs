@@ -39,7 +39,9 @@ fn main() -> Result<(), String> {
             }
             kernels.push(format!("\"{kernel}\": {:.2}", best / BATCH as f64 * 1e9));
         }
-        let name = std::path::Path::new(path).file_stem().map_or(path.clone(), |s| s.to_string_lossy().into_owned());
+        let name = std::path::Path::new(path)
+            .file_stem()
+            .map_or(path.clone(), |s| s.to_string_lossy().into_owned());
         models.push(format!(
             "\"{name}\": {{\"nv\": {}, \"kernels\": {{{}}}, \"checksums\": {{{}}}}}",
             bench.model().nv(),
