@@ -1102,7 +1102,7 @@ fn load_without_panic(xml: &str, roots: &[Root], what: &str) {
 
 /// One root for mutation `k`, alternating, to keep the sweep short.
 fn alternate(k: usize) -> [Root; 1] {
-    [if k % 2 == 0 { Root::Fixed } else { Root::FreeFlyer }]
+    [if k.is_multiple_of(2) { Root::Fixed } else { Root::FreeFlyer }]
 }
 
 /// Byte ranges of every attribute value (between the quotes) in the document.

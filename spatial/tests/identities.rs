@@ -403,7 +403,7 @@ fn centroidal_drift_matches_finite_differences() {
         let analytic = &ag * dv(&s.a) + drift;
         let scale = hg.amax() + analytic.amax() + ag.abs().column_sum().amax();
         let mut data_fd = Data::new(model);
-        central(&mut worst, &at, |h| {
+        central(&mut worst, at, |h| {
             let mut hg_at = |t: f64| {
                 let (q, v) = (step(model, &s.q, &s.v, t), axpy(&s.v, &s.a, t));
                 spatial::ccrba(model, &mut data_fd, &q, &v).unwrap();

@@ -172,14 +172,14 @@ impl Mul for SE3 {
     type Output = SE3;
     /// Composition: `aMb * bMc = aMc`.
     fn mul(self, o: SE3) -> SE3 {
-        &self * &o
+        SE3::new(self.rotation * o.rotation, self.rotation * o.translation + self.translation)
     }
 }
 
 impl Mul<&SE3> for &SE3 {
     type Output = SE3;
     fn mul(self, o: &SE3) -> SE3 {
-        SE3::new(self.rotation * o.rotation, self.rotation * o.translation + self.translation)
+        *self * *o
     }
 }
 

@@ -12,7 +12,7 @@ pub fn cholesky_decompose(model: &Model, data: &mut Data) -> Result<()> {
     let h = &mut data.mass_factor;
     h.copy_from(&data.mass_matrix);
     for k in (0..model.nv()).rev() {
-        if !(h[(k, k)] > 0.0) {
+        if h[(k, k)].is_nan() || h[(k, k)] <= 0.0 {
             return Err(Error::NotPositiveDefinite { index: k });
         }
         let mut i = parent[k];

@@ -92,7 +92,7 @@ mod tests {
                 .add_joint(
                     parent.map(|p| joints[p]),
                     &format!("j{k}"),
-                    hinge.clone(),
+                    hinge,
                     offset,
                     JointLimits::default(),
                 )
