@@ -10,7 +10,10 @@ MODELS and writes one JSON file per model.  Two subcommands share one code path:
 
     oracle.py live [--seed N] --out DIR [--states K]
         Draws fresh states from seed N (a random one from os.urandom if omitted),
-        prints `oracle live seed: N` on stdout and writes DIR/<name>.json.
+        prints `oracle live seed: N` on stdout and writes DIR/<name>.json for the
+        models in MODELS and for every other URDF of example-robot-data that
+        Pinocchio loads (the sweep, with a free-flyer root and frames picked from
+        the model: see `sweep_specs`).
 
 File format (paths are relative to the repository root; matrices are lists of
 rows; every six-dimensional vector or Jacobian row block is LINEAR first, then
@@ -24,7 +27,10 @@ angular, i.e. Pinocchio's Motion/Force `.vector` order):
                   "joint_names": model.names[1:] (without "universe"),
                   "results": [one object per state, see `evaluate_state`]}}
 
-"expected" follows the `spatial-eval` output protocol.  Each result holds
+"expected" follows the `spatial-eval` output protocol. A quantity that Pinocchio
+returns with a NaN or an infinity in it (ABA on an inertia that is not physical)
+is left out of its state's result and named in that result's "errors", as
+`spatial-eval` leaves out a quantity it cannot compute.  Each result holds
 M (crba), nle, gravity, rnea(q, v, a), aba(q, v, tau), com, vcom, Jcom, Ag, hg,
 dAg_v (= dAg @ v), dAg (the whole matrix), kinetic_energy, potential_energy, Minv (M^-1, symmetric),
 integrate (q (+) v, a configuration after a unit time at v), difference
@@ -82,12 +88,18 @@ class ModelSpec:
     optional_frames: tuple[str, ...] = ()
 
 
+# example-robot-data's robots in the venv. The path goes through the venv's link to the wheels'
+# prefix (made by scripts/venv), so that it names no Python version.
+ROBOTS_DIR = "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots"
+
 # Talos is read from the venv's example-robot-data rather than committed: its file header
 # licenses it CC BY-NC-ND 3.0, which this repository does not redistribute. Its fixture is
-# therefore checked only where the venv exists (the test command makes it).
-# The path goes through the venv's link to the wheels' prefix (made by scripts/venv), so that it
-# names no Python version.
-TALOS_URDF = "oracle-tests/.venv/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_full_v2.urdf"
+# therefore checked only where the venv exists (the test command makes it). TIAGo and Romeo
+# are read from there too; their URDFs carry inertias that are not physical (TIAGo's antennas
+# are not positive semi-definite, Romeo's torso and hips neither), which Pinocchio loads.
+TALOS_URDF = f"{ROBOTS_DIR}/talos_data/robots/talos_full_v2.urdf"
+TIAGO_URDF = f"{ROBOTS_DIR}/tiago_description/robots/tiago_no_hand.urdf"
+ROMEO_URDF = f"{ROBOTS_DIR}/romeo_description/urdf/romeo_laas_small.urdf"
 
 MODELS = (
     ModelSpec("solo12", "oracle-tests/urdf/solo12.urdf", "free_flyer",
@@ -104,6 +116,10 @@ MODELS = (
               ("FL_foot", "RR_foot", "FR_calf_joint", "imu_link")),
     ModelSpec("talos_full_v2", TALOS_URDF, "free_flyer",
               ("left_sole_link", "gripper_right_base_link", "leg_right_4_joint")),
+    ModelSpec("tiago_no_hand", TIAGO_URDF, "free_flyer",
+              ("arm_tool_link", "base_antenna_left_link", "head_2_joint", "wheel_left_link")),
+    ModelSpec("romeo_laas_small", ROMEO_URDF, "free_flyer",
+              ("r_wrist", "RArm_effector", "LHipPitch_link", "gaze")),
     ModelSpec("ur5", "oracle-tests/urdf/ur5.urdf", "fixed",
               ("tool0", "ee_link", "elbow_joint", "wrist_3_joint")),
     ModelSpec("panda", "oracle-tests/urdf/panda.urdf", "fixed",
@@ -115,6 +131,38 @@ MODELS = (
     ModelSpec("vehicle", "models/vehicle.urdf", "free_flyer",
               ("FL_foot", "FR_foot", "RL_foot", "RR_foot"), optional_frames=("FL_knee",)),
 )
+
+
+# Frames the sweep reports per model: a leaf, and frames spread along the frame list.
+SWEEP_FRAMES = 3
+
+
+def sweep_specs():
+    """One free-flyer ModelSpec per example-robot-data URDF that Pinocchio loads and that no
+    model of MODELS already reads (compared by content), named `erd_<path>`. Its frames are
+    SWEEP_FRAMES of the model's uniquely named frames, evenly spaced and ending at the last."""
+    robots = REPO_ROOT / ROBOTS_DIR
+    covered = {(REPO_ROOT / spec.urdf).read_bytes() for spec in MODELS
+               if (REPO_ROOT / spec.urdf).exists()}
+    specs = []
+    for path in sorted(robots.rglob("*.urdf")):
+        if path.read_bytes() in covered:
+            continue
+        relative = path.relative_to(robots)
+        urdf = f"{ROBOTS_DIR}/{relative}"
+        try:
+            model = pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
+        except (RuntimeError, ValueError) as error:
+            print(f"sweep: {relative}: Pinocchio does not load it ({str(error).splitlines()[0]}), "
+                  "skipped", file=sys.stderr)
+            continue
+        names = [frame.name for frame in model.frames[1:]]
+        unique = [name for name in names if names.count(name) == 1]
+        step = max(1, len(unique) // SWEEP_FRAMES)
+        frames = tuple(unique[::-1][::step][:SWEEP_FRAMES][::-1])
+        slug = str(relative.with_suffix("")).replace("/", "_").replace(".", "_")
+        specs.append(ModelSpec(f"erd_{slug}", urdf, "free_flyer", frames))
+    return specs
 
 
 def build_model(spec):
@@ -222,7 +270,7 @@ def evaluate_state(model, frame_names, state):
     minv = pin.computeMinverse(model, fresh(), q)
     minv = np.triu(minv) + np.triu(minv, 1).T
 
-    return {
+    return finite_only({
         "M": as_list(mass_matrix),
         "nle": as_list(pin.nonLinearEffects(model, fresh(), q, v)),
         "gravity": as_list(pin.computeGeneralizedGravity(model, fresh(), q)),
@@ -242,7 +290,24 @@ def evaluate_state(model, frame_names, state):
         "difference": as_list(pin.difference(model, pin.neutral(model), q)),
         "frames": {name: evaluate_frame(model, model.getFrameId(name), q, v, a)
                    for name in frame_names},
-    }
+    })
+
+
+def finite_only(result):
+    """`result` without the quantities that hold a NaN or an infinity, each named in the
+    result's "errors" instead (json.dump with allow_nan=False refuses them)."""
+    errors = {}
+    for key in [key for key, value in result.items() if key != "frames"]:
+        if not np.all(np.isfinite(np.asarray(result[key], dtype=float))):
+            errors[key] = "Pinocchio returned values that are not finite"
+            del result[key]
+    for name, frame in result["frames"].items():
+        for key, value in frame.items():
+            if not np.all(np.isfinite(np.asarray(value, dtype=float))):
+                raise ValueError(f"frame {name}: {key} is not finite")
+    if errors:
+        result["errors"] = errors
+    return result
 
 
 def oracle_document(spec, seed, count):
@@ -270,10 +335,11 @@ def oracle_document(spec, seed, count):
     }
 
 
-def write_all(out_dir, seed, count):
-    """Write <out_dir>/<name>.json for every model in MODELS; one stderr line per model."""
+def write_all(out_dir, seed, specs, count):
+    """Write <out_dir>/<name>.json with `count` states for every model of `specs`; one stderr
+    line per model."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    for spec in MODELS:
+    for spec in specs:
         document = oracle_document(spec, seed, count)
         if document is None:
             continue
@@ -316,11 +382,11 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     if args.command == "fixtures":
-        write_all(FIXTURE_DIR, FIXTURE_SEED, FIXTURE_STATES)
+        write_all(FIXTURE_DIR, FIXTURE_SEED, MODELS, FIXTURE_STATES)
     else:
         seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little")
         print(f"oracle live seed: {seed}", flush=True)
-        write_all(args.out, seed, args.states)
+        write_all(args.out, seed, [*MODELS, *sweep_specs()], args.states)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,17 @@
 //! `results[0].frames.FL_foot.J_world`); it passes when its largest absolute error is at most
 //! `RELATIVE_TOLERANCE * (1 + largest absolute value of the reference)`. Sizes and names must
 //! match exactly.
+//!
+//! The two quantities that solve with the mass matrix, `aba` and `Minv`, may also differ by
+//! what perturbation theory allows any backward-stable solve: `cond(M) * f64::EPSILON` times
+//! their size, with `cond(M)` the reference M's condition number. For the robots of the
+//! fixtures this is far below the first term; it matters where M is nearly singular (iCub's
+//! reaches 1e12), where Pinocchio's own answer is farther than the first term from the exact
+//! solution.
+//!
+//! A quantity the reference leaves out (Pinocchio returned NaN: its `errors` say so) is not
+//! compared, and is listed in [`Report::not_compared`] with both sides' word on it; a quantity
+//! the reference has and the answer leaves out fails, with the answer's reason.
 
 use std::collections::BTreeMap;
 
@@ -24,6 +35,9 @@ pub struct Report {
     pub worst: BTreeMap<String, (f64, String)>,
     /// Every quantity that failed, with its error and tolerance.
     pub failures: Vec<String>,
+    /// Every quantity the reference could not give, with the reference's reason and what the
+    /// answer gave instead.
+    pub not_compared: Vec<String>,
 }
 
 impl Report {
@@ -36,6 +50,7 @@ impl Report {
     pub fn merge(&mut self, other: Report) {
         self.quantities += other.quantities;
         self.failures.extend(other.failures);
+        self.not_compared.extend(other.not_compared);
         for (kind, (ratio, path)) in other.worst {
             self.note(kind, ratio, path);
         }
@@ -56,32 +71,72 @@ pub fn compare(label: &str, reference: &Response, actual: &Response) -> Report {
         serde_json::to_value(actual).expect("a response serialises"),
     );
     let mut report = Report::default();
-    walk(label, "", &r, &a, &mut report);
+    let conditioning: Vec<f64> =
+        reference.results.iter().map(|s| s.mass_matrix.as_deref().map_or(1.0, condition)).collect();
+    walk(&Context { label, conditioning }, "", &r, &a, &mut report);
+    for (k, (expected, got)) in reference.results.iter().zip(&actual.results).enumerate() {
+        for (quantity, reason) in &expected.errors {
+            let ours = got.errors.get(quantity).map_or("computed", String::as_str);
+            report.not_compared.push(format!(
+                "{label}.results[{k}].{quantity}: reference: {reason}; ours: {ours}"
+            ));
+        }
+    }
     report
 }
 
-fn walk(label: &str, path: &str, reference: &Value, actual: &Value, report: &mut Report) {
+/// What every quantity's check needs besides its numbers.
+struct Context<'a> {
+    /// Prefixes every path in the report.
+    label: &'a str,
+    /// The condition number of the reference M at each state.
+    conditioning: Vec<f64>,
+}
+
+/// The condition number of a symmetric matrix given by rows: the ratio of its extreme
+/// eigenvalues, or 1 where it is not positive definite (Pinocchio's solves then give NaN).
+fn condition(rows: &[Vec<f64>]) -> f64 {
+    let n = rows.len();
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| rows[i].get(j).copied().unwrap_or(f64::NAN));
+    if n == 0 || !m.iter().all(|x| x.is_finite()) {
+        return 1.0;
+    }
+    let eigen = m.symmetric_eigenvalues();
+    let (low, high) = (eigen.min(), eigen.max());
+    if low > 0.0 { high / low } else { 1.0 }
+}
+
+fn walk(ctx: &Context, path: &str, reference: &Value, actual: &Value, report: &mut Report) {
+    let label = ctx.label;
     if let Some(numbers) = flatten(reference) {
         match flatten(actual) {
-            Some(got) if same_shape(reference, actual) => {
-                check(label, path, &numbers, &got, report)
-            }
+            Some(got) if same_shape(reference, actual) => check(ctx, path, &numbers, &got, report),
             _ => report.failures.push(format!("{label}{path}: shape differs from the reference")),
         }
         return;
     }
     match (reference, actual) {
         (Value::Object(r), Value::Object(a)) => {
-            for (key, rv) in r {
+            // Warnings and errors are words, not numbers: `compare` reports the errors.
+            for (key, rv) in
+                r.iter().filter(|(key, _)| !matches!(key.as_str(), "errors" | "warnings"))
+            {
                 match a.get(key) {
-                    Some(av) => walk(label, &format!("{path}.{key}"), rv, av, report),
-                    None => report.failures.push(format!("{label}{path}.{key}: missing")),
+                    Some(av) => walk(ctx, &format!("{path}.{key}"), rv, av, report),
+                    None => {
+                        let reason =
+                            a.get("errors").and_then(|e| e.get(key)).and_then(Value::as_str);
+                        report.failures.push(format!(
+                            "{label}{path}.{key}: missing ({})",
+                            reason.unwrap_or("no reason given")
+                        ))
+                    }
                 }
             }
         }
         (Value::Array(r), Value::Array(a)) if r.len() == a.len() => {
             for (k, (rv, av)) in r.iter().zip(a).enumerate() {
-                walk(label, &format!("{path}[{k}]"), rv, av, report);
+                walk(ctx, &format!("{path}[{k}]"), rv, av, report);
             }
         }
         _ if reference == actual => {}
@@ -120,12 +175,17 @@ fn same_shape(a: &Value, b: &Value) -> bool {
     }
 }
 
-fn check(label: &str, path: &str, reference: &[f64], actual: &[f64], report: &mut Report) {
+fn check(ctx: &Context, path: &str, reference: &[f64], actual: &[f64], report: &mut Report) {
+    let label = ctx.label;
     let scale = reference.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let tolerance = RELATIVE_TOLERANCE * (1.0 + scale);
+    let kind = kind_of(path);
+    let solve = match (kind.as_str(), state_index(path)) {
+        ("aba" | "Minv", Some(k)) => ctx.conditioning[k] * f64::EPSILON * scale,
+        _ => 0.0,
+    };
+    let tolerance = RELATIVE_TOLERANCE * (1.0 + scale) + solve;
     let error = reference.iter().zip(actual).fold(0.0f64, |m, (r, a)| m.max((r - a).abs()));
     report.quantities += 1;
-    let kind = kind_of(path);
     // A NaN error compares false everywhere: count it as a failure explicitly.
     if error.is_nan() || error > tolerance {
         report
@@ -139,12 +199,18 @@ fn check(label: &str, path: &str, reference: &[f64], actual: &[f64], report: &mu
     );
 }
 
+/// `.results[3].aba` -> 3; `.nq` -> `None`.
+fn state_index(path: &str) -> Option<usize> {
+    path.strip_prefix(".results[")?.split(']').next()?.parse().ok()
+}
+
 /// `.results[3].frames.FL_foot.J_world` -> `frames.J_world`; `.results[0].M` -> `M`.
 fn kind_of(path: &str) -> String {
     let parts: Vec<&str> =
         path.split('.').filter(|p| !p.is_empty() && !p.starts_with("results")).collect();
     match parts.as_slice() {
-        ["frames", _, quantity] => format!("frames.{quantity}"),
+        // A frame's name may hold dots ("link_11.0_tip"): the quantity is the last part.
+        ["frames", .., quantity] => format!("frames.{quantity}"),
         _ => parts.join("."),
     }
 }
@@ -160,25 +226,27 @@ mod tests {
             nv: 1,
             total_mass: 2.0,
             joint_names: vec![name.to_string()],
+            warnings: Vec::new(),
             results: vec![StateResult {
-                mass_matrix: vec![vec![m00]],
-                nle: vec![1.0],
-                gravity: vec![1.0],
-                rnea: vec![1.0],
-                aba: vec![1.0],
-                com: vec![0.0, 0.0, 1.0],
-                vcom: vec![0.0; 3],
-                jcom: vec![vec![0.0]; 3],
-                ag: vec![vec![0.0]; 6],
-                hg: vec![0.0; 6],
-                dag_v: vec![0.0; 6],
-                dag: vec![vec![0.0]; 6],
-                kinetic_energy: 0.0,
-                potential_energy: 1.0,
-                mass_inverse: vec![vec![1.0 / m00]],
-                integrate: vec![0.0],
-                difference: vec![0.0],
+                mass_matrix: Some(vec![vec![m00]]),
+                nle: Some(vec![1.0]),
+                gravity: Some(vec![1.0]),
+                rnea: Some(vec![1.0]),
+                aba: Some(vec![1.0]),
+                com: Some(vec![0.0, 0.0, 1.0]),
+                vcom: Some(vec![0.0; 3]),
+                jcom: Some(vec![vec![0.0]; 3]),
+                ag: Some(vec![vec![0.0]; 6]),
+                hg: Some(vec![0.0; 6]),
+                dag_v: Some(vec![0.0; 6]),
+                dag: Some(vec![vec![0.0]; 6]),
+                kinetic_energy: Some(0.0),
+                potential_energy: Some(1.0),
+                mass_inverse: Some(vec![vec![1.0 / m00]]),
+                integrate: Some(vec![0.0]),
+                difference: Some(vec![0.0]),
                 frames: Default::default(),
+                errors: Default::default(),
             }],
         }
     }
@@ -200,7 +268,51 @@ mod tests {
         assert!(!compare("r", &reference, &response(1.0, "k")).passed());
         assert!(!compare("r", &reference, &response(f64::NAN, "j")).passed());
         let mut wide = response(1.0, "j");
-        wide.results[0].mass_matrix = vec![vec![1.0, 0.0]];
+        wide.results[0].mass_matrix = Some(vec![vec![1.0, 0.0]]);
         assert!(!compare("r", &reference, &wide).passed());
+    }
+
+    #[test]
+    fn a_quantity_the_reference_lacks_is_listed_and_one_we_lack_fails_with_our_reason() {
+        let mut reference = response(1.0, "j");
+        reference.results[0].aba = None;
+        reference.results[0].errors.insert("aba".into(), "not finite".into());
+        let mut ours = response(1.0, "j");
+        ours.results[0].aba = Some(vec![123.0]);
+        let report = compare("r", &reference, &ours);
+        assert!(report.passed(), "{:?}", report.failures);
+        assert_eq!(
+            report.not_compared,
+            ["r.results[0].aba: reference: not finite; ours: computed"]
+        );
+        ours.results[0].mass_inverse = None;
+        ours.results[0].errors.insert("Minv".into(), "not positive definite".into());
+        let report = compare("r", &reference, &ours);
+        assert_eq!(report.failures, ["r.results[0].Minv: missing (not positive definite)"]);
+    }
+
+    #[test]
+    fn only_the_solves_may_differ_by_what_the_conditioning_of_m_allows() {
+        let nearly_singular = vec![vec![1.0, 0.0], vec![0.0, 1e-12]];
+        let mut reference = response(1.0, "j");
+        reference.results[0].mass_matrix = Some(nearly_singular.clone());
+        // cond(M) = 1e12: aba and Minv (of size 1) may differ by 1e12 * eps = 2.2e-4.
+        let off = |reference: &Response, quantity: &str, by: f64| {
+            let mut ours = reference.clone();
+            let state = &mut ours.results[0];
+            match quantity {
+                "aba" => state.aba = Some(vec![1.0 + by]),
+                "Minv" => state.mass_inverse = Some(vec![vec![1.0 + by]]),
+                _ => state.rnea = Some(vec![1.0 + by]),
+            }
+            compare("r", reference, &ours)
+        };
+        assert!(off(&reference, "aba", 2e-4).passed());
+        assert!(off(&reference, "Minv", 2e-4).passed());
+        assert!(!off(&reference, "aba", 3e-4).passed());
+        assert!(!off(&reference, "rnea", 2e-8).passed(), "rnea does not solve with M");
+        // With a well-conditioned M the plain tolerance holds for the solves too.
+        reference.results[0].mass_matrix = Some(vec![vec![1.0, 0.0], vec![0.0, 1.0]]);
+        assert!(!off(&reference, "aba", 2e-8).passed());
     }
 }

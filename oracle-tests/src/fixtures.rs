@@ -78,9 +78,17 @@ pub fn check_dir(
             Err(e) => report.failures.push(format!("{name}: {e}")),
         }
     }
+    for line in &report.not_compared {
+        println!("not compared: {line}");
+    }
     for (kind, (ratio, path)) in &report.worst {
         println!("{kind:<52} worst error/tolerance {ratio:.2e} at {path}");
     }
-    println!("{} quantities compared, {} failed", report.quantities, report.failures.len());
+    println!(
+        "{} quantities compared, {} failed, {} not compared",
+        report.quantities,
+        report.failures.len(),
+        report.not_compared.len()
+    );
     report
 }

@@ -12,7 +12,7 @@ pub mod protocol;
 
 use std::collections::BTreeMap;
 
-use spatial::{Data, Model, ReferenceFrame, urdf};
+use spatial::{Data, Error, Model, ReferenceFrame, urdf};
 
 pub use protocol::{FrameResult, Request, Response, Root, State, StateResult};
 
@@ -45,6 +45,7 @@ pub fn evaluate(request: &Request, base: &std::path::Path) -> Result<Response, E
         nv: model.nv(),
         total_mass: model.total_mass(),
         joint_names: model.joints().iter().map(|j| j.name.clone()).collect(),
+        warnings: model.warnings().iter().map(ToString::to_string).collect(),
         results,
     })
 }
@@ -81,32 +82,84 @@ fn evaluate_state(
     s: &State,
 ) -> spatial::Result<StateResult> {
     let (q, v, a, tau) = (&s.q[..], &s.v[..], &s.a[..], &s.tau[..]);
-    let mass_matrix = rows(spatial::crba(model, data, q)?);
-    let nle = spatial::nonlinear_effects(model, data, q, v)?.as_slice().to_vec();
-    let gravity = spatial::generalized_gravity(model, data, q)?.as_slice().to_vec();
-    let rnea = spatial::rnea(model, data, q, v, a)?.as_slice().to_vec();
-    let aba = spatial::aba(model, data, q, v, tau)?.as_slice().to_vec();
-    let vcom = spatial::center_of_mass_velocity(model, data, q, v)?.as_slice().to_vec();
-    let com = data.com().as_slice().to_vec();
-    let jcom = rows(spatial::jacobian_center_of_mass(model, data, q)?);
-    let ag = rows(spatial::ccrba(model, data, q, v)?);
-    let hg = data.centroidal_momentum().to_vector().as_slice().to_vec();
-    let dag_v =
-        spatial::centroidal_momentum_drift(model, data, q, v)?.to_vector().as_slice().to_vec();
-    let dag = rows(spatial::dccrba(model, data, q, v)?);
-    let kinetic_energy = spatial::kinetic_energy(model, data, q, v)?;
-    let potential_energy = spatial::potential_energy(model, data, q)?;
-    spatial::crba(model, data, q)?;
-    let mass_inverse = rows(spatial::mass_matrix_inverse(model, data)?);
-    let mut integrate = vec![0.0; model.nq()];
-    spatial::integrate(model, q, v, &mut integrate)?;
     let mut neutral = vec![0.0; model.nq()];
     spatial::neutral(model, &mut neutral)?;
+    let mut integrate = vec![0.0; model.nq()];
     let mut difference = vec![0.0; model.nv()];
-    spatial::difference(model, &neutral, q, &mut difference)?;
+    let mut e = BTreeMap::new();
+    let m = &mut e;
+    Ok(StateResult {
+        mass_matrix: quantity(m, "M", spatial::crba(model, data, q).map(rows))?,
+        nle: quantity(m, "nle", spatial::nonlinear_effects(model, data, q, v).map(list))?,
+        gravity: quantity(m, "gravity", spatial::generalized_gravity(model, data, q).map(list))?,
+        rnea: quantity(m, "rnea", spatial::rnea(model, data, q, v, a).map(list))?,
+        aba: quantity(m, "aba", spatial::aba(model, data, q, v, tau).map(list))?,
+        vcom: quantity(m, "vcom", spatial::center_of_mass_velocity(model, data, q, v).map(list))?,
+        com: Some(list(data.com())),
+        jcom: quantity(m, "Jcom", spatial::jacobian_center_of_mass(model, data, q).map(rows))?,
+        ag: quantity(m, "Ag", spatial::ccrba(model, data, q, v).map(rows))?,
+        hg: Some(list(&data.centroidal_momentum().to_vector())),
+        dag_v: quantity(
+            m,
+            "dAg_v",
+            spatial::centroidal_momentum_drift(model, data, q, v).map(|h| list(&h.to_vector())),
+        )?,
+        dag: quantity(m, "dAg", spatial::dccrba(model, data, q, v).map(rows))?,
+        kinetic_energy: quantity(m, "kinetic_energy", spatial::kinetic_energy(model, data, q, v))?,
+        potential_energy: quantity(
+            m,
+            "potential_energy",
+            spatial::potential_energy(model, data, q),
+        )?,
+        mass_inverse: quantity(
+            m,
+            "Minv",
+            spatial::crba(model, data, q)
+                .map(|_| ())
+                .and_then(|()| spatial::mass_matrix_inverse(model, data).map(rows)),
+        )?,
+        integrate: quantity(
+            m,
+            "integrate",
+            spatial::integrate(model, q, v, &mut integrate).map(|()| integrate.clone()),
+        )?,
+        difference: quantity(
+            m,
+            "difference",
+            spatial::difference(model, &neutral, q, &mut difference).map(|()| difference.clone()),
+        )?,
+        frames: evaluate_frames(model, data, frames, s)?,
+        errors: e,
+    })
+}
 
-    spatial::compute_joint_jacobians(model, data, q)?;
-    spatial::forward_kinematics_acceleration(model, data, q, v, a)?;
+/// A quantity's value, or `None` with the reason in `errors` when the model's inertias do not
+/// allow it (ABA or the mass matrix's factorisation on an inertia that is not physical). Any
+/// other error is the input's, and fails the state.
+fn quantity<T>(
+    errors: &mut BTreeMap<String, String>,
+    name: &str,
+    computed: spatial::Result<T>,
+) -> spatial::Result<Option<T>> {
+    match computed {
+        Ok(value) => Ok(Some(value)),
+        Err(e @ (Error::SingularInertia { .. } | Error::NotPositiveDefinite { .. })) => {
+            errors.insert(name.to_string(), e.to_string());
+            Ok(None)
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// The frames' placements, Jacobians, velocities and classical accelerations at `s`.
+fn evaluate_frames(
+    model: &Model,
+    data: &mut Data,
+    frames: &[(&str, usize)],
+    s: &State,
+) -> spatial::Result<BTreeMap<String, FrameResult>> {
+    spatial::compute_joint_jacobians(model, data, &s.q)?;
+    spatial::forward_kinematics_acceleration(model, data, &s.q, &s.v, &s.a)?;
     spatial::update_frame_placements(model, data)?;
     let mut jacobian = nalgebra::Matrix6xX::zeros(model.nv());
     let mut frame_results = BTreeMap::new();
@@ -121,39 +174,23 @@ fn evaluate_state(
             j_world: jacobian_in(ReferenceFrame::World)?,
             j_local: jacobian_in(ReferenceFrame::Local)?,
             j_local_world_aligned: jacobian_in(lwa)?,
-            velocity_local_world_aligned: spatial::frame_velocity(model, data, index, lwa)?
-                .to_vector()
-                .as_slice()
-                .to_vec(),
-            classical_acceleration_local_world_aligned: spatial::frame_classical_acceleration(
-                model, data, index, lwa,
-            )?
-            .to_vector()
-            .as_slice()
-            .to_vec(),
+            velocity_local_world_aligned: list(
+                &spatial::frame_velocity(model, data, index, lwa)?.to_vector(),
+            ),
+            classical_acceleration_local_world_aligned: list(
+                &spatial::frame_classical_acceleration(model, data, index, lwa)?.to_vector(),
+            ),
         };
         frame_results.insert(name.to_string(), result);
     }
-    Ok(StateResult {
-        mass_matrix,
-        nle,
-        gravity,
-        rnea,
-        aba,
-        com,
-        vcom,
-        jcom,
-        ag,
-        hg,
-        dag_v,
-        dag,
-        kinetic_energy,
-        potential_energy,
-        mass_inverse,
-        integrate,
-        difference,
-        frames: frame_results,
-    })
+    Ok(frame_results)
+}
+
+/// A vector as a list.
+fn list<R: nalgebra::Dim, S: nalgebra::RawStorage<f64, R>>(
+    x: &nalgebra::Matrix<f64, R, nalgebra::U1, S>,
+) -> Vec<f64> {
+    x.iter().copied().collect()
 }
 
 /// A matrix as a list of rows.

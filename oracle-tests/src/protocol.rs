@@ -55,55 +55,79 @@ pub struct Response {
     pub total_mass: f64,
     /// The joints in order, without the world.
     pub joint_names: Vec<String>,
+    /// What the model accepted but doubts ([`spatial::Model::warnings`]), one sentence each.
+    #[serde(default)]
+    pub warnings: Vec<String>,
     /// One result per state, in order.
     pub results: Vec<StateResult>,
 }
 
-/// Every quantity at one state.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Every quantity at one state. A quantity that could not be computed at this state (ABA on an
+/// inertia it cannot invert, say) is absent, and `errors` says why.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct StateResult {
     /// Mass matrix, nv x nv.
     #[serde(rename = "M")]
-    pub mass_matrix: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_matrix: Option<Vec<Vec<f64>>>,
     /// Nonlinear effects `C v + g`.
-    pub nle: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nle: Option<Vec<f64>>,
     /// Generalized gravity.
-    pub gravity: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<Vec<f64>>,
     /// Inverse dynamics at `(q, v, a)`.
-    pub rnea: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rnea: Option<Vec<f64>>,
     /// Forward dynamics at `(q, v, tau)`.
-    pub aba: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aba: Option<Vec<f64>>,
     /// Centre of mass.
-    pub com: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com: Option<Vec<f64>>,
     /// Centre-of-mass velocity.
-    pub vcom: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vcom: Option<Vec<f64>>,
     /// Centre-of-mass Jacobian, 3 x nv.
     #[serde(rename = "Jcom")]
-    pub jcom: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub jcom: Option<Vec<Vec<f64>>>,
     /// Centroidal momentum matrix, 6 x nv.
     #[serde(rename = "Ag")]
-    pub ag: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ag: Option<Vec<Vec<f64>>>,
     /// Centroidal momentum.
-    pub hg: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hg: Option<Vec<f64>>,
     /// `dAg v`.
     #[serde(rename = "dAg_v")]
-    pub dag_v: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dag_v: Option<Vec<f64>>,
     /// `dAg`, 6 x nv.
     #[serde(rename = "dAg")]
-    pub dag: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dag: Option<Vec<Vec<f64>>>,
     /// Kinetic energy.
-    pub kinetic_energy: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kinetic_energy: Option<f64>,
     /// Potential energy.
-    pub potential_energy: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub potential_energy: Option<f64>,
     /// Inverse mass matrix, nv x nv.
     #[serde(rename = "Minv")]
-    pub mass_inverse: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_inverse: Option<Vec<Vec<f64>>>,
     /// The configuration reached from q after a unit time at v (nq).
-    pub integrate: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub integrate: Option<Vec<f64>>,
     /// The velocity that takes the neutral configuration to q in a unit time (nv).
-    pub difference: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub difference: Option<Vec<f64>>,
     /// Per requested frame.
     pub frames: BTreeMap<String, FrameResult>,
+    /// The quantities left out, each with the reason, keyed by the quantity's name.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub errors: BTreeMap<String, String>,
 }
 
 /// The quantities of one frame.
@@ -124,4 +148,34 @@ pub struct FrameResult {
     pub velocity_local_world_aligned: Vec<f64>,
     /// Classical acceleration in LOCAL_WORLD_ALIGNED at `(q, v, a)`.
     pub classical_acceleration_local_world_aligned: Vec<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Numbers are read exactly as written: a configuration of 1e15 rad (a URDF's "unbounded"
+    /// rotor limits) one ulp off is 0.125 rad off, and an ill-conditioned M magnifies any ulp.
+    #[test]
+    fn a_request_reads_every_number_to_the_nearest_double() {
+        let mut bits: u64 = 0x9E37_79B9_7F4A_7C15;
+        let q: Vec<f64> = (0..2000)
+            .map(|k| {
+                bits ^= bits << 13;
+                bits ^= bits >> 7;
+                bits ^= bits << 17;
+                let unit = (bits >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                if k % 2 == 0 { unit * 1e16 } else { unit * 10.0 }
+            })
+            .collect();
+        let numbers: Vec<String> = q.iter().map(|x| format!("{x}")).collect();
+        let text = format!(
+            r#"{{"urdf": "r.urdf", "root": "fixed", "states": [{{"q": [{}], "v": [], "a": [], "tau": []}}]}}"#,
+            numbers.join(", ")
+        );
+        let request: Request = serde_json::from_str(&text).expect("the request parses");
+        let misread =
+            q.iter().zip(&request.states[0].q).filter(|(a, b)| a.to_bits() != b.to_bits());
+        assert_eq!(misread.count(), 0);
+    }
 }

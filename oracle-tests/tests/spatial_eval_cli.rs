@@ -267,3 +267,50 @@ fn an_empty_list_of_states_is_answered_with_no_results() {
     assert_eq!(answer["results"], json!([]));
     assert_eq!(answer["nv"], 6);
 }
+
+#[test]
+fn a_model_with_a_nonphysical_inertia_is_answered_with_warnings_and_per_quantity_errors() {
+    // The joint turns about x, where the link's moment is -1: M = [-1], so neither ABA nor M⁻¹
+    // exists, while every other quantity does.
+    let urdf = Path::new(env!("CARGO_TARGET_TMPDIR")).join("nonphysical.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="r"><link name="base"/>
+             <link name="wobbly"><inertial><mass value="1"/>
+               <inertia ixx="-1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+             <joint name="roll" type="revolute"><parent link="base"/><child link="wobbly"/>
+               <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+           </robot>"#,
+    )
+    .expect("the URDF is written");
+    let request = json!({
+        "urdf": urdf, "root": "fixed", "frames": ["wobbly"],
+        "states": [{"q": [0.3], "v": [0.5], "a": [2.0], "tau": [1.0]}],
+    });
+    let out = run(&request.to_string());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let answer: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    let warnings = answer["warnings"].as_array().expect("warnings is a list");
+    assert_eq!(warnings.len(), 1);
+    let warning = warnings[0].as_str().expect("a warning is a string");
+    assert!(warning.contains("'wobbly'") && warning.contains("eigenvalue -1"), "{warning}");
+    let state = &answer["results"][0];
+    assert_eq!(state["M"], json!([[-1.0]]));
+    assert_eq!(state["rnea"], json!([-2.0]));
+    assert!(state["frames"]["wobbly"]["placement"].is_array());
+    for missing in ["aba", "Minv"] {
+        assert!(state.get(missing).is_none(), "{missing} is in the answer: {state}");
+    }
+    let errors = state["errors"].as_object().expect("errors is an object");
+    assert_eq!(errors.len(), 2, "{errors:?}");
+    assert!(errors["aba"].as_str().unwrap().contains("joint 'roll'"), "{errors:?}");
+    assert!(errors["Minv"].as_str().unwrap().contains("not positive definite"), "{errors:?}");
+}
+
+#[test]
+fn a_model_whose_inertias_are_physical_answers_no_errors_and_no_warnings() {
+    let out = run(&ur5_request().to_string());
+    let answer: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    assert_eq!(answer["warnings"], json!([]));
+    assert!(answer["results"][0].get("errors").is_none());
+}

@@ -39,6 +39,6 @@ pub use algorithms::*;
 pub use data::Data;
 pub use error::{Error, Result};
 pub use model::{
-    Frame, FrameKind, Geometry, GeometryRole, Joint, JointKind, JointLimits, Model, ModelBuilder,
-    Shape,
+    Frame, FrameKind, Geometry, GeometryRole, InertiaCheck, Joint, JointKind, JointLimits, Model,
+    ModelBuilder, ModelWarning, Shape,
 };

@@ -8,8 +8,8 @@ use rand::SeedableRng;
 use rand::rngs::SmallRng;
 use spatial::urdf::{self, Root};
 use spatial::{
-    Data, Error, Inertia, JointKind, JointLimits, Matrix3, Model, ModelBuilder, ReferenceFrame,
-    SE3, Vector3,
+    Data, Error, Inertia, InertiaCheck, JointKind, JointLimits, Matrix3, Model, ModelBuilder,
+    ModelWarning, ReferenceFrame, SE3, Vector3,
 };
 
 // ------------------------------------------------------------------------------------------
@@ -64,7 +64,12 @@ fn load_err(xml: &str, root: Root) -> Error {
 /// The message of `e` names every one of `parts`.
 #[track_caller]
 fn assert_names(e: &Error, parts: &[&str]) {
-    let message = e.to_string();
+    assert_names_str(&e.to_string(), parts);
+}
+
+/// `message` names every one of `parts`.
+#[track_caller]
+fn assert_names_str(message: &str, parts: &[&str]) {
     for part in parts {
         assert!(message.contains(part), "the message {message:?} does not name {part:?}");
     }
@@ -400,24 +405,106 @@ fn a_vector_attribute_needs_three_finite_numbers() {
     assert_urdf_error(&bad_limit, Root::Fixed, &["joint 'j'", "<limit lower=\"low\">"]);
 }
 
+/// The warnings of loading `xml` leniently, which must load, and the `Error::Model` of loading
+/// it strictly, which must fail with the message of the first warning.
+#[track_caller]
+fn warnings_and_strict_error(xml: &str, root: Root) -> (Vec<ModelWarning>, String) {
+    let model = urdf::from_str(xml, root).expect("a non-physical inertia loads with a warning");
+    let warnings = model.warnings().to_vec();
+    assert!(!warnings.is_empty(), "no warning for:\n{xml}");
+    let e = urdf::from_str_with(xml, root, InertiaCheck::Strict)
+        .expect_err("the strict check refuses a non-physical inertia");
+    assert!(matches!(e, Error::Model(_)), "expected Error::Model, got {e:?}");
+    assert_eq!(e.to_string(), format!("invalid model: {}", warnings[0]));
+    (warnings, e.to_string())
+}
+
 #[test]
-fn an_inertia_that_is_not_positive_semi_definite_names_the_link() {
+fn an_inertia_that_is_not_positive_semi_definite_loads_with_a_warning_naming_the_link() {
     let bad = link_with_inertial(
         "wobbly",
         r#"<mass value="1"/><inertia ixx="-1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
     );
     let xml = robot(&format!("{}{bad}{}", link("base"), revolute("j", "base", "wobbly")));
-    assert_model_error(&xml, Root::Fixed, &["body 'wobbly'", "not positive semi-definite"]);
-    // Positive diagonal, but an off-diagonal term too large.
+    let (warnings, strict) = warnings_and_strict_error(&xml, Root::Fixed);
+    assert_eq!(
+        warnings,
+        [ModelWarning::NotPositiveSemiDefinite { body: "wobbly".into(), eigenvalue: -1.0 }]
+    );
+    assert_names_str(
+        &strict,
+        &["body 'wobbly'", "eigenvalue -1.0000e0", "not positive semi-definite"],
+    );
+    // Positive diagonal, but an off-diagonal term too large: eigenvalues -1, 1, 3.
     let off = link_with_inertial(
         "wobbly",
         r#"<mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="2" ixz="0" iyz="0"/>"#,
     );
-    assert_model_error(&robot(&off), Root::Fixed, &["body 'wobbly'", "not positive semi-definite"]);
+    let (warnings, _) = warnings_and_strict_error(&robot(&off), Root::Fixed);
+    let [ModelWarning::NotPositiveSemiDefinite { body, eigenvalue }] = &warnings[..] else {
+        panic!("{warnings:?}")
+    };
+    assert_eq!(body, "wobbly");
+    assert!((eigenvalue + 1.0).abs() < 1e-12, "{eigenvalue}");
 }
 
 #[test]
-fn an_indefinite_inertia_with_huge_entries_is_refused() {
+fn principal_moments_that_break_the_triangle_inequality_load_with_a_warning() {
+    // 1 + 1 < 3: positive definite, but no body has these moments.
+    let bad = link_with_inertial(
+        "flat",
+        r#"<mass value="2"/><inertia ixx="1" iyy="3" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    );
+    let xml = robot(&format!("{}{bad}{}", link("base"), revolute("j", "base", "flat")));
+    let (warnings, strict) = warnings_and_strict_error(&xml, Root::Fixed);
+    assert_eq!(
+        warnings,
+        [ModelWarning::TriangleInequality { body: "flat".into(), moments: [1.0, 1.0, 3.0] }]
+    );
+    assert_names_str(
+        &strict,
+        &["body 'flat'", "1.0000e0, 1.0000e0, 3.0000e0", "triangle inequality"],
+    );
+    // A thin rod (0, 1, 1) and a flat plate (1, 1, 2) sit on the bound and are physical.
+    for inertia in [r#"ixx="0" iyy="1" izz="1""#, r#"ixx="1" iyy="1" izz="2""#] {
+        let ok = link_with_inertial(
+            "edge",
+            &format!(r#"<mass value="2"/><inertia {inertia} ixy="0" ixz="0" iyz="0"/>"#),
+        );
+        let xml = robot(&format!("{}{ok}{}", link("base"), revolute("j", "base", "edge")));
+        let model = urdf::from_str_with(&xml, Root::Fixed, InertiaCheck::Strict).unwrap();
+        assert!(model.warnings().is_empty(), "{:?}", model.warnings());
+    }
+}
+
+#[test]
+fn aba_on_an_inertia_it_cannot_invert_fails_naming_the_joint() {
+    // The joint turns about x, where the body's moment is -1: the articulated inertia the
+    // joint sees is negative, and ABA says so rather than returning NaN or garbage.
+    let bad = link_with_inertial(
+        "wobbly",
+        r#"<mass value="1"/><inertia ixx="-1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    );
+    let about_x = joint(
+        "roll",
+        "revolute",
+        "base",
+        "wobbly",
+        r#"<axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#,
+    );
+    let model =
+        urdf::from_str(&robot(&format!("{}{bad}{about_x}", link("base"))), Root::Fixed).unwrap();
+    assert_eq!(model.warnings().len(), 1);
+    let mut data = Data::new(&model);
+    let e = spatial::aba(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap_err();
+    assert_eq!(e, Error::SingularInertia { joint: "roll".into() });
+    // The algorithms that need no inverse still work on it.
+    let tau = spatial::rnea(&model, &mut data, &[0.0], &[0.0], &[1.0]).unwrap();
+    assert_eq!(tau[0], -1.0);
+}
+
+#[test]
+fn an_indefinite_inertia_with_huge_entries_is_found() {
     // The eigenvalues of [[1, 1, 1], [1, 1, -1], [1, -1, 1]] are -1, 2, 2: scaled by 1e308,
     // the largest overflows to infinity. This used to overflow the relative tolerance as well
     // and let the negative eigenvalue through.
@@ -428,15 +515,17 @@ fn an_indefinite_inertia_with_huge_entries_is_refused() {
             r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="{v}" ixz="{v}" iyz="-{v}"/>"#
         ),
     );
-    assert_model_error(&robot(&bad), Root::Fixed, &["body 'huge'", "not positive semi-definite"]);
-    // And a huge but positive definite one is accepted.
+    let (_, strict) = warnings_and_strict_error(&robot(&bad), Root::Fixed);
+    assert_names_str(&strict, &["body 'huge'", "not positive semi-definite"]);
+    // And a huge but positive definite one is accepted without a word.
     let fine = link_with_inertial(
         "huge",
         &format!(
             r#"<mass value="1"/><inertia ixx="{v}" iyy="{v}" izz="{v}" ixy="0" ixz="0" iyz="0"/>"#
         ),
     );
-    assert!(urdf::from_str(&robot(&fine), Root::Fixed).is_ok());
+    let model = urdf::from_str_with(&robot(&fine), Root::Fixed, InertiaCheck::Strict).unwrap();
+    assert!(model.warnings().is_empty());
 }
 
 #[test]
@@ -1050,12 +1139,17 @@ fn builder_refuses_bad_axes_placements_inertias_and_dynamics() {
         Inertia::new(-1.0, Vector3::zeros(), Matrix3::identity()),
         Inertia::new(f64::NAN, Vector3::zeros(), Matrix3::identity()),
         Inertia::new(1.0, Vector3::new(f64::INFINITY, 0.0, 0.0), Matrix3::identity()),
-        Inertia::new(1.0, Vector3::zeros(), -Matrix3::identity()),
     ] {
         let e = b.add_body(Some(j), "odd", SE3::identity(), inertia).unwrap_err();
         assert!(matches!(e, Error::Model(_)), "{e:?}");
         assert_names(&e, &["body 'odd'"]);
     }
+    // A negative rotational inertia is a warning, or with the strict check an error.
+    let negative = Inertia::new(1.0, Vector3::zeros(), -Matrix3::identity());
+    b.add_body(Some(j), "odd", SE3::identity(), negative).unwrap();
+    b.inertia_check(InertiaCheck::Strict);
+    let e = b.add_body(Some(j), "odder", SE3::identity(), negative).unwrap_err();
+    assert_names(&e, &["body 'odder'", "eigenvalue -1.0000e0", "not positive semi-definite"]);
     for (damping, friction) in [(-1.0, 0.0), (0.0, -1.0), (f64::NAN, 0.0), (0.0, f64::INFINITY)] {
         let e = b.set_joint_dynamics(j, damping, friction).unwrap_err();
         assert_names(&e, &["joint 'ok'", "damping", "friction"]);

@@ -1,12 +1,11 @@
 //! Building a [`Model`] joint by joint.
 
-use super::{Frame, FrameKind, Geometry, Joint, JointKind, JointLimits, Model};
+use super::inertia_check::check_inertia;
+use super::{
+    Frame, FrameKind, Geometry, InertiaCheck, Joint, JointKind, JointLimits, Model, ModelWarning,
+};
 use crate::algebra::{Inertia, SE3, Vector3};
 use crate::{Error, Result};
-
-/// Relative tolerance on the eigenvalues of a rotational inertia: a slightly negative one from
-/// rounding in a URDF is accepted.
-const INERTIA_EIGEN_TOLERANCE: f64 = 1e-9;
 
 /// Builds a [`Model`]: add joints parent first, then the bodies and frames they carry.
 ///
@@ -30,6 +29,8 @@ pub struct ModelBuilder {
     geometries: Vec<Geometry>,
     world_inertia: Inertia,
     gravity: Vector3,
+    inertia_check: InertiaCheck,
+    warnings: Vec<ModelWarning>,
 }
 
 impl ModelBuilder {
@@ -42,6 +43,8 @@ impl ModelBuilder {
             geometries: Vec::new(),
             world_inertia: Inertia::zero(),
             gravity: Vector3::new(0.0, 0.0, -9.81),
+            inertia_check: InertiaCheck::default(),
+            warnings: Vec::new(),
         }
     }
 
@@ -117,6 +120,10 @@ impl ModelBuilder {
     /// Attaches a body called `name` to the joint `parent` (`None`: the world) at `placement`
     /// in the joint's frame: its inertia (given in the body's own frame) is added to the
     /// joint's, and a [`FrameKind::Body`] frame is added. Returns the frame's index.
+    ///
+    /// A negative or non-finite mass is refused; a rotational inertia that is not physical is
+    /// recorded in [`Model::warnings`] or refused, as [`inertia_check`](Self::inertia_check)
+    /// says.
     pub fn add_body(
         &mut self,
         parent: Option<usize>,
@@ -126,7 +133,7 @@ impl ModelBuilder {
     ) -> Result<usize> {
         self.check_parent(parent, name)?;
         check_finite_placement(&placement, &format!("body '{name}'"))?;
-        check_inertia(&inertia, name)?;
+        self.warnings.extend(check_inertia(&inertia, name, self.inertia_check)?);
         let in_joint_frame = placement.act_inertia(&inertia);
         match parent {
             Some(j) => self.joints[j].inertia += in_joint_frame,
@@ -160,6 +167,13 @@ impl ModelBuilder {
         }
         self.geometries.push(geometry);
         Ok(())
+    }
+
+    /// Sets what [`add_body`](Self::add_body) does with an inertia that is not physical: warn
+    /// (the default) or refuse.
+    pub fn inertia_check(&mut self, check: InertiaCheck) -> &mut Self {
+        self.inertia_check = check;
+        self
     }
 
     /// Sets the gravity acceleration.
@@ -199,6 +213,7 @@ impl ModelBuilder {
             world_inertia: self.world_inertia,
             gravity: self.gravity,
             dof_parent,
+            warnings: self.warnings,
         })
     }
 
@@ -258,34 +273,4 @@ fn normalized_axis(kind: JointKind, joint: &str) -> Result<JointKind> {
         JointKind::Prismatic { axis } => JointKind::Prismatic { axis: unit(axis)? },
         JointKind::FreeFlyer => JointKind::FreeFlyer,
     })
-}
-
-/// A body's mass must be finite and non-negative and its rotational inertia about the centre
-/// of mass positive semi-definite.
-pub(crate) fn check_inertia(inertia: &Inertia, body: &str) -> Result<()> {
-    let m = inertia.mass();
-    if !m.is_finite() || m < 0.0 {
-        return Err(Error::Model(format!(
-            "body '{body}' has mass {m}, which must be finite and non-negative"
-        )));
-    }
-    let rotational = inertia.rotational_at_com();
-    if !rotational.iter().chain(inertia.first_moment().iter()).all(|x| x.is_finite()) {
-        return Err(Error::Model(format!("body '{body}' has an inertia that is not finite")));
-    }
-    // Rounding: the inertia about the centre of mass is recovered from the one about the
-    // origin by adding m [c]x^2, so it is known only to about eps m |c|^2; the tolerance is
-    // relative to that size too. The eigenvalues are those of the inertia scaled to unit size,
-    // since at full size entries near f64::MAX overflow them (and the tolerance) to infinity.
-    let c = inertia.com();
-    let size = rotational.amax().max(m * c.amax() * c.amax());
-    let eigen =
-        if size > 0.0 { (rotational / size).symmetric_eigenvalues() } else { Vector3::zeros() };
-    if eigen.min() < -INERTIA_EIGEN_TOLERANCE {
-        return Err(Error::Model(format!(
-            "body '{body}' has a rotational inertia with eigenvalue {}, which is not positive semi-definite",
-            eigen.min() * size
-        )));
-    }
-    Ok(())
 }

@@ -4,11 +4,13 @@
 mod builder;
 mod frame;
 mod geometry;
+mod inertia_check;
 mod joint;
 
 pub use builder::ModelBuilder;
 pub use frame::{Frame, FrameKind};
 pub use geometry::{Geometry, GeometryRole, Shape};
+pub use inertia_check::{InertiaCheck, ModelWarning};
 pub use joint::JointKind;
 
 use crate::algebra::{Inertia, Motion, SE3, Vector3};
@@ -97,12 +99,20 @@ pub struct Model {
     /// For each joint, the number of velocity coordinates of its subtree (itself included):
     /// they follow its own, since joints are added depth first.
     subtree_nv: Vec<usize>,
+    /// What was accepted but is physically doubtful.
+    warnings: Vec<ModelWarning>,
 }
 
 impl Model {
     /// The model's name (the URDF robot name).
     pub fn name(&self) -> &str {
         &self.name
+    }
+
+    /// The bodies that were accepted with an inertia that is not physical (see
+    /// [`InertiaCheck`]); empty for a model whose bodies are all physical.
+    pub fn warnings(&self) -> &[ModelWarning] {
+        &self.warnings
     }
 
     /// Size of the configuration vector q.

@@ -18,7 +18,7 @@ use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 use crate::algebra::SE3;
-use crate::model::{FrameKind, Geometry, JointKind, JointLimits, ModelBuilder};
+use crate::model::{FrameKind, Geometry, InertiaCheck, JointKind, JointLimits, ModelBuilder};
 use crate::{Error, Model, Result};
 use parse::{JointSpec, JointType, LinkSpec, RobotSpec};
 
@@ -31,22 +31,40 @@ pub enum Root {
     FreeFlyer,
 }
 
-/// Reads a model from URDF text.
+/// Reads a model from URDF text. A link whose inertia is not physical loads, and is named in
+/// [`Model::warnings`], as Pinocchio loads it; [`from_str_with`] can refuse it instead.
 pub fn from_str(xml: &str, root: Root) -> Result<Model> {
-    let robot = parse::robot(xml)?;
-    build(&robot, root)
+    from_str_with(xml, root, InertiaCheck::Warn)
 }
 
-/// Reads a model from a URDF file.
+/// Reads a model from URDF text, with a choice of what to do with a link whose inertia is not
+/// physical.
+pub fn from_str_with(xml: &str, root: Root, inertia_check: InertiaCheck) -> Result<Model> {
+    let robot = parse::robot(xml)?;
+    build(&robot, root, inertia_check)
+}
+
+/// Reads a model from a URDF file, warning of links whose inertia is not physical (see
+/// [`from_str`]).
 pub fn from_path(path: impl AsRef<Path>, root: Root) -> Result<Model> {
+    from_path_with(path, root, InertiaCheck::Warn)
+}
+
+/// Reads a model from a URDF file, with a choice of what to do with a link whose inertia is
+/// not physical.
+pub fn from_path_with(
+    path: impl AsRef<Path>,
+    root: Root,
+    inertia_check: InertiaCheck,
+) -> Result<Model> {
     let path = path.as_ref();
     let xml = std::fs::read_to_string(path)
         .map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
-    from_str(&xml, root)
+    from_str_with(&xml, root, inertia_check)
 }
 
 /// The tree walk that turns parsed links and joints into a model.
-fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
+fn build(robot: &RobotSpec, root: Root, inertia_check: InertiaCheck) -> Result<Model> {
     let links: HashMap<&str, &LinkSpec> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     let mut children: HashMap<&str, Vec<&JointSpec>> = HashMap::new();
@@ -89,6 +107,7 @@ fn build(robot: &RobotSpec, root: Root) -> Result<Model> {
     };
 
     let mut builder = ModelBuilder::new(&robot.name);
+    builder.inertia_check(inertia_check);
     let root_joint = match root {
         Root::FreeFlyer => Some(builder.add_joint(
             None,
