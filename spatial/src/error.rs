@@ -71,6 +71,16 @@ pub enum Error {
     /// A URDF document could not be turned into a model.
     #[error("URDF: {0}")]
     Urdf(String),
+    /// A matrix given as a rigid transform is not one: its 3x3 block scales, shears or
+    /// reflects, or the last row of a 4x4 matrix is not `[0, 0, 0, 1]` (from the `glam`
+    /// feature's conversions).
+    #[error("{what} is not a rigid transform: {reason}")]
+    NotRigid {
+        /// Which input (`"DAffine3"`, `"DMat4"`).
+        what: &'static str,
+        /// What is wrong, with the values found.
+        reason: String,
+    },
 }
 
 /// The library's result type.

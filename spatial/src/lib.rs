@@ -31,6 +31,8 @@ pub mod algebra;
 mod algorithms;
 mod data;
 mod error;
+#[cfg(feature = "glam")]
+pub mod glam_interop;
 pub mod model;
 pub mod urdf;
 
@@ -38,6 +40,9 @@ pub use algebra::{Force, Inertia, Matrix3, Matrix6, Motion, SE3, Vector3, Vector
 pub use algorithms::*;
 pub use data::Data;
 pub use error::{Error, Result};
+/// glam, the version whose types [`glam_interop`] converts to and from.
+#[cfg(feature = "glam")]
+pub use glam;
 pub use model::{
     Frame, FrameKind, Geometry, GeometryRole, InertiaCheck, Joint, JointKind, JointLimits, Model,
     ModelBuilder, ModelWarning, Shape,
