@@ -1,4 +1,7 @@
-"""Sets spatial's criterion medians beside the Pinocchio harness's and writes target/bench/compare.json.
+"""Sets spatial's criterion medians beside the Pinocchio harness's and writes OUT_JSON.
+
+scripts/bench-compare passes $CARGO_TARGET_DIR/bench/pinocchio.json, $CARGO_TARGET_DIR/criterion
+and $CARGO_TARGET_DIR/bench/compare.json (target/ when CARGO_TARGET_DIR is unset).
 
     python bench/merge.py PINOCCHIO_JSON CRITERION_DIR OUT_JSON
 

@@ -10,8 +10,8 @@ mod states;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (i, (robot, _)) in states::ROBOTS.iter().enumerate() {
-        states::write(i)?;
-        println!("{robot}: {} states in target/bench/states/{robot}.txt", states::COUNT);
+        let path = states::write(i)?;
+        println!("{robot}: {} states in {}", states::COUNT, path.display());
     }
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! The benchmark states shared with the Pinocchio harness (bench/pinocchio/harness.cpp).
 //!
-//! `target/bench/states/<robot>.txt`: a first line `<urdf path> <nq> <nv> <count>` (the path
+//! `target/bench/states/<robot>.txt` (under `CARGO_TARGET_DIR` when set): a first line `<urdf path> <nq> <nv> <count>` (the path
 //! relative to the repository root), then one line per state holding q, v, a and tau, separated
 //! by spaces. q comes from `spatial::random_configuration` and v, a, tau are uniform in [-1, 1],
 //! all from a fixed seed, so the file is the same on every run and every machine.
@@ -39,8 +39,17 @@ pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
+/// Cargo's target directory: `CARGO_TARGET_DIR` when set (a relative one taken from the
+/// repository root; scripts/bench-compare exports an absolute one), else the workspace's `target/`.
+pub fn target_dir() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) if !dir.is_empty() => repo_root().join(dir),
+        _ => repo_root().join("target"),
+    }
+}
+
 pub fn states_path(robot: &str) -> PathBuf {
-    repo_root().join("target/bench/states").join(format!("{robot}.txt"))
+    target_dir().join("bench/states").join(format!("{robot}.txt"))
 }
 
 /// Draws the states of one robot and writes its file.
