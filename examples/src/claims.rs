@@ -86,6 +86,66 @@ impl Claim {
     }
 }
 
+/// A CD+SMC run and a VMC run of one experiment. The only way to make one is [`Pair::new`],
+/// which checks each run's controller, so the claims cannot be handed the two runs swapped.
+#[derive(Clone, Copy, Debug)]
+pub struct Pair<'a> {
+    cd_smc: &'a RunResult,
+    vmc: &'a RunResult,
+}
+
+impl<'a> Pair<'a> {
+    /// The pair, or an error naming the run whose controller is not the one of its place.
+    pub fn new(cd_smc: &'a RunResult, vmc: &'a RunResult) -> Result<Self, PairError> {
+        for (run, expected) in [(cd_smc, ControllerKind::CentroidalSmc), (vmc, ControllerKind::Vmc)]
+        {
+            if run.spec.controller != expected {
+                return Err(PairError {
+                    run: run.spec.name.clone(),
+                    expected,
+                    found: run.spec.controller,
+                });
+            }
+        }
+        Ok(Pair { cd_smc, vmc })
+    }
+
+    /// The CD+SMC run.
+    pub fn cd_smc(&self) -> &'a RunResult {
+        self.cd_smc
+    }
+
+    /// The VMC run.
+    pub fn vmc(&self) -> &'a RunResult {
+        self.vmc
+    }
+}
+
+/// A run given in the place of the other controller's run.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PairError {
+    /// The run's name.
+    pub run: String,
+    /// The controller its place asks for.
+    pub expected: ControllerKind,
+    /// Its controller.
+    pub found: ControllerKind,
+}
+
+impl fmt::Display for PairError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "run {} is a {} run, given where a {} run belongs",
+            self.run,
+            self.found.label(),
+            self.expected.label()
+        )
+    }
+}
+
+impl std::error::Error for PairError {}
+
 fn not_measurable(figure: &'static str, statement: &str, why: String) -> Claim {
     Claim { figure, statement: statement.into(), measured: why, verdict: Verdict::NotMeasurable }
 }
@@ -118,7 +178,8 @@ fn sag(trace: &[Sample], from: f64, to: f64) -> Option<f64> {
 }
 
 /// Section 6.3, figure 10(a): VMC's height sags under the load, CD+SMC's does not.
-pub fn height_under_load(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn height_under_load(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement = "VMC's height sags under the load and CD+SMC's does not";
     let Some((mass, t0, t1)) = first_load(cd) else {
         return not_measurable("fig. 10a", statement, "the flat run has no load".into());
@@ -231,7 +292,8 @@ fn run_errors(r: &RunResult) -> Option<Errors> {
 }
 
 /// Section 6.3, figure 11(c, d): CD+SMC's mean forward and lateral speed errors are smaller.
-pub fn speed_errors(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn speed_errors(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement = "CD+SMC's mean forward and lateral speed errors are smaller than VMC's";
     if let Some(why) = unusable(cd, cd.spec.duration).or_else(|| unusable(vmc, vmc.spec.duration)) {
         return not_measurable("fig. 11c-d", statement, why);
@@ -263,7 +325,8 @@ pub fn slope_speed(r: &RunResult) -> Option<(f64, f64, f64, f64)> {
 
 /// Section 6.4, figure 13(b): on the slope VMC runs about 33 % slower than commanded, while
 /// CD+SMC stays near the command.
-pub fn slope_speeds(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn slope_speeds(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement = "on the slope VMC runs about 33 % slower than commanded while CD+SMC stays near the command";
     let fell = |r: &RunResult| match &r.ending {
         Ending::Completed => None,
@@ -313,7 +376,8 @@ pub fn slope_speeds(cd: &RunResult, vmc: &RunResult) -> Claim {
 
 /// Section 6.4, figure 13(a): on the slope VMC's height deviates, CD+SMC's stays near the
 /// target.
-pub fn slope_height(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn slope_height(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement =
         "on the slope VMC's height deviates from the desired one while CD+SMC's stays near it";
     let window = |r: &RunResult| slope_speed(r).map(|(_, _, a, b)| (a, b));
@@ -345,7 +409,8 @@ pub fn slope_height(cd: &RunResult, vmc: &RunResult) -> Claim {
 }
 
 /// Section 6.3, figure 11(a, b): the load-torso forces are greater with CD+SMC.
-pub fn load_forces(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn load_forces(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement = "the forces between load and torso are greater with CD+SMC than with VMC";
     let Some((_, t0, t1)) = first_load(cd) else {
         return not_measurable("fig. 11a-b", statement, "the flat run has no load".into());
@@ -370,7 +435,8 @@ pub fn load_forces(cd: &RunResult, vmc: &RunResult) -> Claim {
 }
 
 /// Section 6.4, figure 13(d): on the slope VMC's lateral speed error is greater.
-pub fn slope_lateral(cd: &RunResult, vmc: &RunResult) -> Claim {
+pub fn slope_lateral(runs: Pair<'_>) -> Claim {
+    let (cd, vmc) = (runs.cd_smc(), runs.vmc());
     let statement = "on the slope VMC's mean lateral speed error is greater than CD+SMC's";
     if let Some(why) = unusable(cd, cd.spec.duration).or_else(|| unusable(vmc, vmc.spec.duration)) {
         return not_measurable("fig. 13d", statement, why);
@@ -473,20 +539,16 @@ pub fn sweep_trend(
 }
 
 /// Every claim of sections 6.3 and 6.4, from the flat pair and the slope pair.
-pub fn all(flat: (&RunResult, &RunResult), slope: (&RunResult, &RunResult)) -> Vec<Claim> {
-    debug_assert!(
-        flat.0.spec.controller == ControllerKind::CentroidalSmc
-            && flat.1.spec.controller == ControllerKind::Vmc
-    );
+pub fn all(flat: Pair<'_>, slope: Pair<'_>) -> Vec<Claim> {
     vec![
-        height_under_load(flat.0, flat.1),
-        estimate_follows(flat.0),
-        estimate_above_torso_and_load(flat.0),
-        speed_errors(flat.0, flat.1),
-        load_forces(flat.0, flat.1),
-        slope_speeds(slope.0, slope.1),
-        slope_height(slope.0, slope.1),
-        slope_lateral(slope.0, slope.1),
-        slope_estimate(slope.0),
+        height_under_load(flat),
+        estimate_follows(flat.cd_smc()),
+        estimate_above_torso_and_load(flat.cd_smc()),
+        speed_errors(flat),
+        load_forces(flat),
+        slope_speeds(slope),
+        slope_height(slope),
+        slope_lateral(slope),
+        slope_estimate(slope.cd_smc()),
     ]
 }

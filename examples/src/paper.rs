@@ -172,6 +172,8 @@ pub enum PaperError {
     Setup(String),
     /// A figure could not be drawn.
     Plot(String),
+    /// A run was found in the place of the other controller's run.
+    Pair(claims::PairError),
 }
 
 impl std::fmt::Display for PaperError {
@@ -180,11 +182,18 @@ impl std::fmt::Display for PaperError {
             PaperError::Output(e) => e.fmt(f),
             PaperError::Setup(e) => write!(f, "a run could not be set up: {e}"),
             PaperError::Plot(e) => write!(f, "a figure could not be drawn: {e}"),
+            PaperError::Pair(e) => e.fmt(f),
         }
     }
 }
 
 impl std::error::Error for PaperError {}
+
+impl From<claims::PairError> for PaperError {
+    fn from(e: claims::PairError) -> Self {
+        PaperError::Pair(e)
+    }
+}
 
 impl From<OutputError> for PaperError {
     fn from(e: OutputError) -> Self {
@@ -260,13 +269,14 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
         let (section, falls) = SWEEP_TRENDS[k];
         sweep_claims.push(claims::sweep_trend(section, symbol, falls, &sweep));
     }
-    let (flat_cd, flat_vmc) = (find("flat_cd-smc"), find("flat_vmc"));
-    let (slope_cd, slope_vmc) = (find("slope_cd-smc"), find("slope_vmc"));
-    figures::fig10(&dir.join("fig10_flat.png"), flat_cd, flat_vmc).map_err(plot_err)?;
-    figures::fig11(&dir.join("fig11_flat_speed.png"), flat_cd, flat_vmc).map_err(plot_err)?;
-    figures::fig13(&dir.join("fig13_slope.png"), slope_cd, slope_vmc, SLOPE_DEG)
+    let flat = claims::Pair::new(find("flat_cd-smc"), find("flat_vmc"))?;
+    let slope = claims::Pair::new(find("slope_cd-smc"), find("slope_vmc"))?;
+    figures::fig10(&dir.join("fig10_flat.png"), flat.cd_smc(), flat.vmc()).map_err(plot_err)?;
+    figures::fig11(&dir.join("fig11_flat_speed.png"), flat.cd_smc(), flat.vmc())
         .map_err(plot_err)?;
-    let mut claims = claims::all((flat_cd, flat_vmc), (slope_cd, slope_vmc));
+    figures::fig13(&dir.join("fig13_slope.png"), slope.cd_smc(), slope.vmc(), SLOPE_DEG)
+        .map_err(plot_err)?;
+    let mut claims = claims::all(flat, slope);
     claims.extend(sweep_claims);
     let total_s = start.elapsed().as_secs_f64();
     let report = report(&runs, &claims, runs_s, total_s, threads);

@@ -49,6 +49,11 @@ fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
     }
 }
 
+/// The pair of a CD+SMC run and a VMC run, in that order.
+fn pair<'a>(cd_smc: &'a RunResult, vmc: &'a RunResult) -> claims::Pair<'a> {
+    claims::Pair::new(cd_smc, vmc).expect("a CD+SMC run, then a VMC run")
+}
+
 /// CD+SMC on flat ground as the paper describes it: height held, estimate on the true mass
 /// plus 5 %, small speed errors, larger load forces.
 fn flat_cd() -> RunResult {
@@ -96,7 +101,7 @@ fn the_paper_s_behaviour_makes_every_claim_hold() {
         slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01),
         slope(ControllerKind::Vmc, 0.67, 0.02, 0.05),
     );
-    let all = claims::all((&cd, &vmc), (&scd, &svmc));
+    let all = claims::all(pair(&cd, &vmc), pair(&scd, &svmc));
     for c in &all {
         assert_eq!(c.verdict, Verdict::Holds, "{}", c.line());
     }
@@ -119,15 +124,15 @@ fn the_paper_s_behaviour_makes_every_claim_hold() {
 #[test]
 fn a_vmc_that_holds_its_height_breaks_the_sag_claim() {
     let vmc_holds = run(flat_spec(ControllerKind::Vmc), |s| s.z -= 0.002);
-    assert_eq!(claims::height_under_load(&flat_cd(), &vmc_holds).verdict, Verdict::Partly);
+    assert_eq!(claims::height_under_load(pair(&flat_cd(), &vmc_holds)).verdict, Verdict::Partly);
     // A CD+SMC that sags too, beside a VMC that does not: it fails on both counts.
     let cd_sags = run(flat_spec(ControllerKind::CentroidalSmc), |s| {
         if s.load_on {
             s.z -= 0.02;
         }
     });
-    assert_eq!(claims::height_under_load(&cd_sags, &vmc_holds).verdict, Verdict::DoesNotHold);
-    assert_eq!(claims::height_under_load(&cd_sags, &flat_vmc()).verdict, Verdict::Partly);
+    assert_eq!(claims::height_under_load(pair(&cd_sags, &vmc_holds)).verdict, Verdict::DoesNotHold);
+    assert_eq!(claims::height_under_load(pair(&cd_sags, &flat_vmc())).verdict, Verdict::Partly);
 }
 
 #[test]
@@ -154,7 +159,7 @@ fn speed_errors_are_compared_forward_and_lateral_separately() {
         s.vx -= 0.05;
         s.vy += 0.2;
     });
-    let c = claims::speed_errors(&cd, &flat_vmc());
+    let c = claims::speed_errors(pair(&cd, &flat_vmc()));
     assert_eq!(c.verdict, Verdict::Partly, "{}", c.line());
     assert!(c.measured.contains("CD+SMC 0.050 m/s, VMC 0.100 m/s"), "{}", c.line());
 }
@@ -163,18 +168,18 @@ fn speed_errors_are_compared_forward_and_lateral_separately() {
 fn the_slope_claim_needs_vmc_about_a_third_slower_and_cd_smc_near_the_command() {
     let cd = slope(ControllerKind::CentroidalSmc, 0.98, 0.0, 0.01);
     assert_eq!(
-        claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.67, 0.0, 0.05)).verdict,
+        claims::slope_speeds(pair(&cd, &slope(ControllerKind::Vmc, 0.67, 0.0, 0.05))).verdict,
         Verdict::Holds
     );
     assert_eq!(
-        claims::slope_speeds(&cd, &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)).verdict,
+        claims::slope_speeds(pair(&cd, &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05))).verdict,
         Verdict::Partly
     );
     assert_eq!(
-        claims::slope_speeds(
+        claims::slope_speeds(pair(
             &slope(ControllerKind::CentroidalSmc, 0.8, 0.0, 0.01),
             &slope(ControllerKind::Vmc, 0.95, 0.0, 0.05)
-        )
+        ))
         .verdict,
         Verdict::DoesNotHold
     );
@@ -185,13 +190,14 @@ fn a_run_that_fell_cannot_be_measured() {
     let mut vmc = flat_vmc();
     vmc.trace.truncate(6000);
     vmc.ending = Ending::Fell { time: 6.0, reason: "the torso touched the ground".into() };
-    let c = claims::height_under_load(&flat_cd(), &vmc);
+    let c = claims::height_under_load(pair(&flat_cd(), &vmc));
     assert_eq!(c.verdict, Verdict::NotMeasurable);
     assert!(c.measured.contains("VMC fell at t = 6.00 s"), "{}", c.line());
     // A slope run that never reaches the slope cannot be measured either.
     let stuck = run(slope_spec(ControllerKind::Vmc), |s| s.x = 0.5);
     assert_eq!(
-        claims::slope_speeds(&slope(ControllerKind::CentroidalSmc, 1.0, 0.0, 0.01), &stuck).verdict,
+        claims::slope_speeds(pair(&slope(ControllerKind::CentroidalSmc, 1.0, 0.0, 0.01), &stuck))
+            .verdict,
         Verdict::NotMeasurable
     );
 }
@@ -208,4 +214,21 @@ fn sweep_trends_are_judged_step_by_step() {
     assert_eq!(bumpy.verdict, Verdict::Partly, "{}", bumpy.line());
     let rising = claims::sweep_trend("6.1.3", "D", false, &[(3.0, &a), (30.0, &b)]);
     assert_eq!(rising.verdict, Verdict::DoesNotHold, "{}", rising.line());
+}
+
+#[test]
+fn a_pair_refuses_the_runs_swapped() {
+    let (cd, vmc) = (flat_cd(), flat_vmc());
+    let e = claims::Pair::new(&vmc, &cd).unwrap_err();
+    assert_eq!(
+        (e.run.as_str(), e.expected, e.found),
+        ("flat_vmc", ControllerKind::CentroidalSmc, ControllerKind::Vmc)
+    );
+    assert_eq!(e.to_string(), "run flat_vmc is a VMC run, given where a CD+SMC run belongs");
+    // Two runs of one controller are refused too, naming the one out of place.
+    let e = claims::Pair::new(&cd, &cd).unwrap_err();
+    assert_eq!((e.run.as_str(), e.expected), ("flat_cd-smc", ControllerKind::Vmc));
+    let p = claims::Pair::new(&cd, &vmc).unwrap();
+    assert_eq!(p.cd_smc().spec.controller, ControllerKind::CentroidalSmc);
+    assert_eq!(p.vmc().spec.controller, ControllerKind::Vmc);
 }
