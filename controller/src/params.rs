@@ -1,6 +1,6 @@
 //! Every gain and setting of both controllers, in one serde struct. The paper's values where
-//! it gives them (section 6: sliding-mode parameters, gait period, height); ours, and why,
-//! everywhere else.
+//! it gives them (section 6: sliding-mode parameters, gait period, height); ours everywhere
+//! else, with the reasons for them in `docs/tuning.md`.
 
 use centroidal::QpSettings;
 use serde::{Deserialize, Serialize};
@@ -47,19 +47,16 @@ impl Params {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct GaitParams {
-    /// Gait period (s). The paper's 0.5.
+    /// Gait period (s). Default 0.5, the paper's.
     pub period: f64,
-    /// Fraction of the period a foot is in stance. 0.5: a pure trot, one diagonal pair on the
-    /// ground at a time; above 0.5 all four feet share short double-support phases.
+    /// Fraction of the period a foot is in stance. Default 0.5, a pure trot (above 0.5 the
+    /// diagonal pairs share double-support phases).
     pub duty: f64,
-    /// Phase offset of each leg (FL, FR, RL, RR), in periods. `[0, 0.5, 0.5, 0]` pairs FL with
-    /// RR and FR with RL; FL and RR swing first.
+    /// Phase offset of each leg (FL, FR, RL, RR), in periods. Default `[0, 0.5, 0.5, 0]`: FL
+    /// with RR, FR with RL, FL and RR swinging first.
     pub offsets: [f64; LEGS],
-    /// With contact flags, a swing foot reported on the ground after this fraction of its
-    /// swing has touched down early and is given ground force (in stance while it touches).
-    /// 0.5: before mid-swing a contact is the lift-off's; after it, a touchdown. Feet land a
-    /// few milliseconds early as a rule; left to their swing spring they pushed on the ground
-    /// with forces the QP never chose.
+    /// With contact flags: the fraction of its swing after which a foot reported on the ground
+    /// counts as touched down early and is given ground force. Default 0.5 (mid-swing).
     pub early_touchdown: f64,
 }
 
@@ -89,54 +86,38 @@ impl GaitParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SwingParams {
-    /// Apex height of the swing foot above the line from lift-off to touchdown (m). 0.08.
+    /// Apex height of the swing foot above the line from lift-off to touchdown (m). Default
+    /// 0.08.
     pub height: f64,
-    /// Virtual spring stiffness on the foot, x y z world axes (N/m), eq. 17's `k_s`: 10000
-    /// on each axis, a natural frequency of 33 to 88 rad/s for the 1.3 to 9 kg the foot moves
-    /// with. With the earlier 3000 and no feed-forward the foot trailed its target by
-    /// centimetres and struck the ground at about 1 m/s, 10 ms before its touchdown was due
-    /// (tests/closed_loop.rs on sim's paper_flat); with the feed-forward
-    /// ([`Self::feed_forward`]) 3000 tracks on flat ground but lets the feet land off their
-    /// footholds on the 10 degree slope of paper_slope, where the vehicle wobbled and, in one
-    /// run, fell. The price of the stiffer spring is delay: the swing loop stays stable with
-    /// a sensor 5 ms late, not with 10 ms (3000 took 15 ms).
+    /// Eq. 17's virtual spring on the swing foot, per world axis x, y, z (N/m). Default 10000
+    /// on each axis.
     pub stiffness: [f64; 3],
-    /// Virtual damper (N s/m), eq. 17's `k_s'`: 300, a damping ratio of 0.5 (9 kg) to 1.3
-    /// (1.3 kg) with that spring; `b dt / m` stays below 0.25 at the 1 ms control period.
+    /// Eq. 17's virtual damper on the swing foot, per world axis (N s/m). Default 300 on each
+    /// axis.
     pub damping: [f64; 3],
-    /// Gain of the velocity-error term of the foothold rule (s). 0.05.
+    /// Gain of the foothold rule's velocity-error term (s). Default 0.05.
     pub velocity_gain: f64,
     /// Largest horizontal distance of a foothold from the point under the hip at touchdown
-    /// (m). 0.12: the stance leg reaches about 0.10 m fore and aft at the nominal height.
+    /// (m). Default 0.12.
     pub max_step: f64,
     /// Radius of the foot spheres (m): the foot centre touches down this far above the
-    /// ground. 0.03, as models/vehicle.urdf.
+    /// ground. Default 0.03, as in models/vehicle.urdf.
     pub foot_radius: f64,
-    /// Add the leg's own `C(q, v) v + g(q)` to the swing torques (eq. 18 plus compensation).
+    /// Add the leg's own `C(q, v) v + g(q)` to eq. 18's swing torques. Default on.
     pub compensate_dynamics: bool,
-    /// Fraction of the swing by which the foot's travel along the ground is done; the rest
-    /// is the lift profile's descent alone. 0.75: with the travel spread over the whole
-    /// swing the foot still moved forward at 0.5 to 0.7 m/s in the last centimetre above the
-    /// ground, so a touchdown a few milliseconds early (the usual case) was a sliding impact
-    /// that braked the vehicle by about 50 N on average and bounced feet off the slope of
-    /// sim's paper_slope. Done by 75 %, the foot comes down on its foothold at rest along
-    /// the ground.
+    /// Fraction of the swing by which the foot's travel along the ground is done; the rest is
+    /// the lift profile's descent alone. Default 0.75.
     pub travel: f64,
-    /// A foot still in the air when its stance is due (a late touchdown, e.g. a foothold
-    /// planned on the estimated terrain plane above the real ground) reaches down from its
-    /// landing point along the terrain normal at this speed (m/s): 0.3. Without it such a
-    /// foot hovered at its landing point, and the diagonal pair was left with one foot.
+    /// Speed at which a foot still in the air when its stance is due reaches down from its
+    /// landing point along the terrain normal (m/s). Default 0.3.
     pub probe_speed: f64,
-    /// ... to at most this depth below its landing point (m): 0.05.
+    /// Deepest that foot reaches below its landing point (m). Default 0.05.
     pub probe_depth: f64,
     /// Add the leg's inertia times the trajectory's acceleration to the swing torques
-    /// ([`crate::swing::inertial_torques`]): a computed-torque feed-forward to eq. 17's
-    /// spring-damper, which alone must lag a target that accelerates at up to 50 m/s^2 (the
-    /// stride at 0.8 m/s). Default on; off, the vehicle fell 1.4 s after the 60 kg load landed
-    /// on sim's paper_flat (tests/closed_loop.rs' protocol).
+    /// ([`crate::swing::inertial_torques`]), a feed-forward beside eq. 17. Default on.
     pub feed_forward: bool,
     /// Damping of the least squares that turn the foot's acceleration into joint
-    /// accelerations for the feed-forward (m): 0.02.
+    /// accelerations for the feed-forward (m). Default 0.02.
     pub feed_forward_damping: f64,
 }
 
@@ -185,14 +166,8 @@ impl SwingParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StanceParams {
-    /// Add the leg's own `C(q, v) v + g(q)` (the leg rows of eq. 6: `tau_* = H_*1 q1'' +
-    /// H_** q*'' + C_* q' + tau_g* - J_*^T f_c`, without the acceleration terms) to eq. 16's
-    /// `-J^T f`, so that the foot pushes on the ground with the force the QP chose and the
-    /// leg's own weight is carried by its joints. Default on. Off, each stance foot pushes
-    /// with the QP's force plus part of its leg's weight, so the mass estimate settles under
-    /// the whole vehicle's (200 kg for 210 and 258 for 270 on sim's paper_flat, 201 for 240
-    /// on paper_slope; 192 for 210 with the swing defaults before this one), and VMC, whose
-    /// fixed mass is the whole vehicle's, stood 5 to 10 mm high.
+    /// Add the leg's own `C(q, v) v + g(q)` (eq. 6's leg rows without the acceleration terms)
+    /// to eq. 16's `-J^T f`, so that the foot pushes with the QP's force. Default on.
     pub compensate_dynamics: bool,
 }
 
@@ -207,33 +182,21 @@ impl Default for StanceParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TorsoGains {
-    /// Roll `[k_alpha, k_alpha']`: `[1500, 80]`, a 39 rad/s loop damped at 1. Stiff because the
-    /// torso model keeps the nominal roll inertia (2.3 kg m^2) while a 60 kg load on top about
-    /// triples it and raises the centre of mass: with `[150, 25]` the vehicle rolled over when
-    /// the load of sim's paper_flat scenario landed.
+    /// Roll `[k_alpha, k_alpha']` (1/s^2, 1/s). Default `[1500, 80]`.
     pub roll: [f64; 2],
-    /// Pitch `[k_beta, k_beta']`: `[600, 50]`, a 24 rad/s loop damped at 1.
+    /// Pitch `[k_beta, k_beta']` (1/s^2, 1/s). Default `[600, 50]`.
     pub pitch: [f64; 2],
-    /// Yaw rate `k_psi`: 10.
+    /// Yaw rate `k_psi` (1/s). Default 10.
     pub yaw_rate: f64,
-    /// Forward speed `k_x`: 20 (a 0.05 s time constant). Eq. 13 is proportional only, so the
-    /// mean speed settles where the force asked, times the share of it the QP delivers,
-    /// balances what the touchdowns take. The share is low: a diagonal pair cannot make a
-    /// moment about its diagonal, a horizontal force at the feet has one through the torso's
-    /// height, and the weights `S` trade about 40 % of a forward force and 70 % of a lateral
-    /// one away. The gain does little for the mean speeds (0.78 of 0.8 m/s on sim's
-    /// paper_flat with 10, 20 or 40); it steadies the torso on the 10 degree slope of
-    /// paper_slope, where with 10 the height wandered by up to 12 mm (2.6 mm with 20).
+    /// Forward speed `k_x` (1/s). Default 20 (a 0.05 s time constant).
     pub forward: f64,
-    /// Lateral speed `k_y`: 20 (see `forward`): -0.18 of -0.2 m/s on sim's paper_flat.
+    /// Lateral speed `k_y` (1/s). Default 20.
     pub lateral: f64,
-    /// Largest acceleration along the ground the speed loops ask for (m/s^2): 3, below the
-    /// 4.2 m/s^2 the friction pyramid allows (`mu / sqrt(2) g` with the QP's `mu` = 0.6). A
-    /// speed command stepped from 0 to 0.5 m/s otherwise asks 10 m/s^2 of the speed loops:
-    /// the QP clips it at the pyramids and the torso pitches by 0.05 rad.
+    /// Largest acceleration along the ground the speed loops ask for (m/s^2). Default 3, below
+    /// the `mu / sqrt(2) g` the QP's friction pyramid allows.
     pub max_acceleration: f64,
-    /// Height `[k_z, k_z']`: `[200, 30]`. Used only when the sliding-mode height controller is
-    /// off ([`SmcParams::enabled`]); with it on, eq. 38's force replaces this row.
+    /// Height `[k_z, k_z']` (1/s^2, 1/s), used only with [`SmcParams::enabled`] off (eq. 38
+    /// replaces this row otherwise). Default `[200, 30]`.
     pub height: [f64; 2],
 }
 
@@ -255,21 +218,21 @@ impl Default for TorsoGains {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SmcParams {
-    /// Use it (CD+SMC, the paper's method). `false` gives centroidal dynamics with eq. 13's
-    /// height PD and a fixed mass, an ablation.
+    /// Use it (CD+SMC, the paper's method); `false` gives eq. 13's height PD and a fixed mass,
+    /// an ablation. Default on.
     pub enabled: bool,
-    /// `lambda` (1/s), the sliding surface's slope: 30.
+    /// `lambda`, the sliding surface's slope (1/s). Default 30.
     pub lambda: f64,
-    /// `eta` (N s/m), the switching gain: 1500.
+    /// `eta`, the switching gain (N s/m). Default 1500.
     pub eta: f64,
-    /// `D` (N), the bound of the height disturbance: 30. The boundary layer is `phi = D / eta`.
+    /// `D`, the bound of the height disturbance (N); the boundary layer is `phi = D / eta`.
+    /// Default 30.
     pub disturbance_bound: f64,
-    /// `gamma_1`, the adaptation gain: 150.
+    /// `gamma_1`, the adaptation gain (kg s^2/m^2, so that eq. 39 gives kg/s). Default 150.
     pub gamma: f64,
-    /// The mass estimate at start and after a reset (kg): the torso's nominal 150.
+    /// The mass estimate at start and after a reset (kg). Default 150, the torso's.
     pub initial_mass: f64,
-    /// The estimate is clamped to `[min, max]` (kg): `[20, 600]`. It can never go negative or
-    /// run away, and the range holds the vehicle with any of the paper's loads.
+    /// The range `[min, max]` the estimate is clamped to (kg). Default `[20, 600]`.
     pub mass_range: [f64; 2],
 }
 
@@ -310,22 +273,20 @@ impl SmcParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct VmcParams {
-    /// The fixed mass whose weight is compensated (kg). 210: the whole unloaded vehicle of
-    /// models/vehicle.urdf, so that VMC stands at its height without a load and sags with one.
+    /// The fixed mass whose weight is compensated (kg). Default 210, the whole unloaded
+    /// vehicle of models/vehicle.urdf.
     pub nominal_mass: f64,
-    /// Height spring and damper `[N/m, N s/m]`: `[20000, 3000]` (damping ratio about 0.7 for
-    /// 210 kg; a 60 kg load sags it by about 3 cm).
+    /// Height spring and damper `[N/m, N s/m]`. Default `[20000, 3000]`.
     pub height: [f64; 2],
-    /// Roll spring and damper `[N m/rad, N m s/rad]`: `[3500, 185]`, the stiffness and damping
-    /// CD+SMC's roll loop has through the torso's nominal inertia (2.31 x `[1500, 80]`).
+    /// Roll spring and damper `[N m/rad, N m s/rad]`. Default `[3500, 185]`.
     pub roll: [f64; 2],
-    /// Pitch spring and damper: `[9500, 800]` (15.9 x `[600, 50]`).
+    /// Pitch spring and damper `[N m/rad, N m s/rad]`. Default `[9500, 800]`.
     pub pitch: [f64; 2],
-    /// Yaw-rate damper (N m s/rad): 200.
+    /// Yaw-rate damper (N m s/rad). Default 200.
     pub yaw_rate: f64,
-    /// Forward-speed damper (N s/m): 1000.
+    /// Forward-speed damper (N s/m). Default 1000.
     pub forward: f64,
-    /// Lateral-speed damper (N s/m): 1000.
+    /// Lateral-speed damper (N s/m). Default 1000.
     pub lateral: f64,
 }
 
@@ -347,20 +308,22 @@ impl Default for VmcParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotParams {
-    /// Leg name prefixes in the controller's order: `["FL", "FR", "RL", "RR"]`.
+    /// Leg name prefixes in the controller's order. Default `["FL", "FR", "RL", "RR"]`.
     pub legs: [String; LEGS],
-    /// Joint names after `<leg>_`, from the torso down: `["hip_roll", "hip_pitch", "knee"]`.
+    /// Joint names after `<leg>_`, from the torso down. Default
+    /// `["hip_roll", "hip_pitch", "knee"]`.
     pub joints: [String; 3],
-    /// Foot frame name after `<leg>_`: `"foot"`.
+    /// Foot frame name after `<leg>_`. Default `"foot"`.
     pub foot: String,
     /// The standing posture of a leg (hip roll, hip pitch, knee; rad), which also defines the
-    /// foothold under each hip: `[0, 0.371267, -0.755545]`, the foot centres 0.657 m below
-    /// the torso, i.e. the torso 0.687 m above the ground through 0.03 m feet.
+    /// foothold under each hip. Default [`models::vehicle::LEG_STANDING`], about
+    /// `[0, 0.371267, -0.755545]`: the torso 0.687 m above flat ground.
     pub nominal_posture: [f64; 3],
-    /// Clamp torques to the model's effort limits.
+    /// Clamp torques to the model's effort limits (an infinite limit is none, 0 holds the
+    /// torque at 0). Default on.
     pub clamp_torques: bool,
-    /// Longest time step the sliding-mode adaptation integrates at once (s): 0.02. A longer
-    /// gap between ticks (a stall) is integrated as this much.
+    /// Longest time step the sliding-mode adaptation integrates at once (s); a longer gap
+    /// between ticks is integrated as this much. Default 0.02.
     pub max_dt: f64,
 }
 
@@ -370,7 +333,7 @@ impl Default for RobotParams {
             legs: ["FL", "FR", "RL", "RR"].map(String::from),
             joints: ["hip_roll", "hip_pitch", "knee"].map(String::from),
             foot: "foot".to_string(),
-            nominal_posture: [0.0, 0.371267, -0.755545],
+            nominal_posture: models::vehicle::LEG_STANDING,
             clamp_torques: true,
             max_dt: 0.02,
         }
