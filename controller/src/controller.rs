@@ -459,12 +459,14 @@ impl Controller {
         }
     }
 
-    /// Clamps to the model's effort limits (a zero or missing limit means none).
+    /// Clamps to the model's effort limits, as `spatial` reads them and the plant applies
+    /// them: an infinite limit (a URDF `<limit>` without `effort`, or no `<limit>`) means
+    /// none, and a limit of 0 holds the torque at 0.
     fn clamp_torques(&mut self) {
         let mut saturated = false;
         if self.params.robot.clamp_torques {
             for (tau, &limit) in self.output.torques.iter_mut().zip(self.robot.effort()) {
-                if limit > 0.0 && tau.abs() > limit {
+                if tau.abs() > limit {
                     *tau = tau.clamp(-limit, limit);
                     saturated = true;
                 }

@@ -116,7 +116,8 @@ impl Robot {
         &self.nominal_feet
     }
 
-    /// Effort limit of each controller joint.
+    /// Effort limit of each controller joint (N m): infinity for none, never negative (the
+    /// model refuses a negative one).
     pub fn effort(&self) -> &[f64; JOINTS] {
         &self.effort
     }

@@ -19,7 +19,9 @@ use crate::terrain::Terrain;
 pub struct Report {
     /// Simulated time at the end of the period (s).
     pub time: f64,
-    /// The torques applied to the actuated joints, after clamping to the effort limits (N m).
+    /// The torques applied to the actuated joints, after clamping to the effort limits (N m):
+    /// an infinite limit (a URDF `<limit>` without `effort`) is none, and a limit of 0 holds
+    /// the joint's torque at 0.
     pub torque: Vec<f64>,
     /// Whether each actuated joint's command was clamped.
     pub saturated: Vec<bool>,
@@ -380,11 +382,6 @@ impl Plant {
     /// The control period (s).
     pub fn control_period(&self) -> f64 {
         self.dt * self.substeps as f64
-    }
-
-    /// The sub-step (s).
-    pub fn substep_length(&self) -> f64 {
-        self.dt
     }
 
     /// The robot's model (with the scenario's gravity).

@@ -2,7 +2,7 @@
 
 mod common;
 
-use sim::{Plant, Scenario, SimError};
+use sim::{Plant, Scenario, SimError, UrdfSource, VEHICLE_STANDING};
 
 fn plant() -> Plant {
     Plant::new(&Scenario::default()).unwrap()
@@ -54,6 +54,60 @@ fn a_torque_beyond_the_effort_limit_is_clamped_and_reported() {
     assert_eq!(report.torque[2], 500.0);
     assert_eq!(report.saturated.iter().filter(|s| **s).count(), 1);
     assert!(report.saturated[2]);
+}
+
+/// The vehicle standing, its URDF text edited by `edit`.
+fn vehicle_with(edit: impl Fn(String) -> String) -> Scenario {
+    let mut scenario = Scenario::default();
+    scenario.model.urdf = UrdfSource::Text(edit(sim::VEHICLE_URDF.to_string()));
+    scenario.initial.joint_positions = Some(VEHICLE_STANDING.to_vec());
+    scenario
+}
+
+/// The FL hip roll's and FL knee's `<limit>` lines (the first of each in the file).
+const FL_HIP_ROLL_LIMIT: &str = r#"<limit lower="-0.6" upper="0.6" effort="250" velocity="20"/>"#;
+const FL_KNEE_LIMIT: &str = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;
+
+#[test]
+fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
+    // The workspace's convention (spatial's, Pinocchio's): a URDF effort of 0 is a limit of
+    // 0; a <limit> without an effort is no limit (infinity).
+    let scenario = vehicle_with(|urdf| {
+        urdf.replacen(
+            FL_KNEE_LIMIT,
+            r#"<limit lower="-2.6" upper="0" effort="0" velocity="20"/>"#,
+            1,
+        )
+        .replacen(
+            FL_HIP_ROLL_LIMIT,
+            r#"<limit lower="-0.6" upper="0.6" velocity="20"/>"#,
+            1,
+        )
+    });
+    let mut plant = Plant::new(&scenario).unwrap();
+    let mut tau = vec![0.0; 12];
+    (tau[0], tau[2], tau[5]) = (900.0, 40.0, -900.0); // FL hip roll, FL knee, FR knee
+    let report = plant.step(&tau).unwrap();
+    println!("asked {tau:?}: applied {:?}, saturated {:?}", report.torque, report.saturated);
+    assert_eq!((report.torque[0], report.saturated[0]), (900.0, false), "no limit");
+    assert_eq!((report.torque[2], report.saturated[2]), (0.0, true), "a limit of 0");
+    assert_eq!((report.torque[5], report.saturated[5]), (-500.0, true), "the FR knee's 500");
+    assert_eq!(report.saturated.iter().filter(|s| **s).count(), 2);
+}
+
+#[test]
+fn a_negative_effort_limit_is_refused_with_the_joint_s_name() {
+    let scenario = vehicle_with(|urdf| {
+        urdf.replacen(
+            FL_KNEE_LIMIT,
+            r#"<limit lower="-2.6" upper="0" effort="-5" velocity="20"/>"#,
+            1,
+        )
+    });
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    assert!(matches!(&err, SimError::Dynamics(spatial::Error::Model(_))), "{err:?}");
+    assert!(err.to_string().contains("joint 'FL_knee' has the effort limit -5"), "{err}");
 }
 
 #[test]

@@ -1108,6 +1108,28 @@ fn builder_refuses_limits_that_are_not_an_interval() {
 }
 
 #[test]
+fn an_effort_limit_is_at_least_0_and_infinity_is_none() {
+    let mut b = ModelBuilder::new("m");
+    for effort in [-5.0, f64::NAN, f64::NEG_INFINITY] {
+        let limits = JointLimits { effort, ..JointLimits::default() };
+        let e = b.add_joint(None, "elbow", hinge(), SE3::identity(), limits).unwrap_err();
+        assert!(matches!(e, Error::Model(_)), "{e:?}");
+        assert_names(&e, &["joint 'elbow'", &format!("effort limit {effort}"), "at least 0"]);
+    }
+    // From URDF: 0 is a limit of 0, and a <limit> without effort is none.
+    for (effort, expected) in [(r#"effort="0""#, 0.0), ("", f64::INFINITY)] {
+        let limit = format!(r#"<axis xyz="0 0 1"/><limit lower="-1" upper="1" {effort}/>"#);
+        let xml = robot(&format!(
+            "{}{}{}",
+            link("base"),
+            link("b"),
+            joint("j", "revolute", "base", "b", &limit)
+        ));
+        assert_eq!(urdf::from_str(&xml, Root::Fixed).unwrap().effort_limit(), [expected]);
+    }
+}
+
+#[test]
 fn builder_refuses_bad_axes_placements_inertias_and_dynamics() {
     let mut b = ModelBuilder::new("m");
     for axis in

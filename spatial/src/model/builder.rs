@@ -75,6 +75,15 @@ impl ModelBuilder {
                 limits.lower, limits.upper
             )));
         }
+        // No limit is infinity and 0 holds the joint at no effort, as Pinocchio reads a URDF;
+        // a negative or NaN limit means nothing.
+        if limits.effort.is_nan() || limits.effort < 0.0 {
+            return Err(Error::Model(format!(
+                "joint '{name}' has the effort limit {}, which is not at least 0 (0 holds its \
+                 torque at 0; leave the limit out for none)",
+                limits.effort
+            )));
+        }
         let kind = normalized_axis(kind, name)?;
         let (idx_q, idx_v) =
             self.joints.last().map_or((0, 0), |j| (j.idx_q + j.nq(), j.idx_v + j.nv()));
