@@ -44,9 +44,14 @@ pub fn virtual_wrench(
 pub fn distribute(problem: &ContactProblem, settings: &QpSettings) -> [Vector3<f64>; FEET] {
     let (mut hessian, rhs) =
         wrench_tracking(&grasp_matrix(problem), &problem.wrench, &settings.wrench_weights);
-    for i in 0..12 {
-        // Swing feet's blocks are zero: their unit diagonal pins their forces at zero.
-        hessian[(i, i)] += if problem.stance[i / 3] { settings.force_weights[i % 3] } else { 1.0 };
+    // One variable per foot and contact-frame axis, as `grasp_matrix` lays them out.
+    let axes = settings.force_weights.len();
+    for (foot, &stance) in problem.stance.iter().enumerate() {
+        for (axis, &weight) in settings.force_weights.iter().enumerate() {
+            let i = axes * foot + axis;
+            // Swing feet's blocks are zero: their unit diagonal pins their forces at zero.
+            hessian[(i, i)] += if stance { weight } else { 1.0 };
+        }
     }
     let local = hessian.cholesky().map_or(SVector::zeros(), |c| c.solve(&rhs));
     std::array::from_fn(|foot| {

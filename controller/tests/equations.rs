@@ -384,6 +384,16 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
         (forces[0].z + forces[3].z - 210.0 * G).abs() < 0.5
             && (forces[0].z - forces[3].z).abs() < 0.5
     );
+    // The other diagonal, whose swing feet include the last (RR): every foot's block is
+    // regularised or pinned, so the system solves and RR is given nothing.
+    let other = ContactProblem { stance: [false, true, true, false], ..problem };
+    let forces = vmc::distribute(&other, &QpSettings::default());
+    assert!(forces[0] == Vector3::zeros() && forces[3] == Vector3::zeros(), "{forces:?}");
+    assert!(
+        (forces[1].z + forces[2].z - 210.0 * G).abs() < 0.5
+            && (forces[1].z - forces[2].z).abs() < 0.5,
+        "{forces:?}"
+    );
     let pull = ContactProblem {
         wrench: Force::new(Vector3::new(0.0, 0.0, -500.0), Vector3::zeros()),
         ..problem
