@@ -9,7 +9,8 @@ use spatial::Model;
 use spatial::urdf::{self, Root};
 
 const G: f64 = 9.81;
-const POSTURE: [f64; 3] = [0.0, 0.371267, -0.755545];
+/// The controller's default standing posture of a leg (`models::vehicle::LEG_STANDING`).
+const POSTURE: [f64; 3] = models::vehicle::LEG_STANDING;
 
 fn vehicle() -> Model {
     urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap()
@@ -53,11 +54,23 @@ fn the_nominal_posture_puts_the_foot_centres_0_657_m_below_the_torso() {
         .unwrap()
         .translation;
         assert!(
-            (p.z + 0.657).abs() < 1e-5
+            (p.z + 0.657).abs() < 1e-12
                 && (p.y.abs() - 0.26).abs() < 1e-12
-                && (p.x.abs() - 0.475).abs() < 1e-5,
+                && (p.x.abs() - 0.475).abs() < 1e-12,
             "{leg}: {p}"
         );
+    }
+}
+
+#[test]
+fn the_controller_and_the_plant_stand_in_one_posture() {
+    // The controller's footholds and the plant's standing start come from one definition,
+    // to the last bit.
+    let posture = Params::default().robot.nominal_posture;
+    assert_eq!(posture, POSTURE);
+    assert_eq!(posture, [0.0, 0.3712672204085335, -0.7555451505893918]);
+    for leg in 0..4 {
+        assert_eq!(sim::VEHICLE_STANDING[3 * leg..3 * leg + 3], posture, "leg {leg}");
     }
 }
 
@@ -291,6 +304,59 @@ fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
         );
     }
     assert!(gravity.rows(6, 12).amax() > 1.0);
+}
+
+/// The vehicle with the FL knee's effort attribute (`effort="500"`, the first in the file)
+/// replaced by `attribute`.
+fn vehicle_with_fl_knee_effort(attribute: &str) -> Model {
+    let knee = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;
+    let text = include_str!("../../models/vehicle.urdf");
+    assert!(text.contains(knee));
+    let edited = text.replacen(
+        knee,
+        &format!(r#"<limit lower="-2.6" upper="0" {attribute} velocity="20"/>"#),
+        1,
+    );
+    urdf::from_str(&edited, Root::FreeFlyer).unwrap()
+}
+
+#[test]
+fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
+    // The workspace's convention (spatial's, the plant's, Pinocchio's): a URDF effort of 0 is
+    // a limit of 0; a <limit> without an effort is no limit (infinity). A negative one is
+    // refused with the joint's name.
+    let tick = |model: Model, clamp: bool| {
+        let mut params = Params::default();
+        params.robot.clamp_torques = clamp;
+        let mut c = Controller::new(model, params, ControllerKind::CentroidalSmc).unwrap();
+        *c.tick(&standing(0.0), &Command::default()).unwrap()
+    };
+    let free = tick(vehicle(), false);
+    assert!(free.torques[2].abs() > 10.0, "the FL knee carries weight: {:?}", free.torques);
+    assert_eq!(tick(vehicle(), true).torques, free.torques, "standing is within the limits");
+
+    let zero = tick(vehicle_with_fl_knee_effort(r#"effort="0""#), true);
+    assert_eq!(zero.torques[2], 0.0);
+    assert!(zero.diagnostics.saturated);
+    for k in (0..12).filter(|&k| k != 2) {
+        assert_eq!(zero.torques[k], free.torques[k], "joint {k}");
+    }
+
+    let unlimited = vehicle_with_fl_knee_effort("");
+    assert_eq!(unlimited.effort_limit()[6 + 2], f64::INFINITY);
+    let none = tick(unlimited, true);
+    assert_eq!(none.torques, free.torques);
+    assert!(!none.diagnostics.saturated);
+
+    // A negative limit never reaches the controller: the model refuses it.
+    let knee = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;
+    let negative = include_str!("../../models/vehicle.urdf").replacen(
+        knee,
+        r#"<limit lower="-2.6" upper="0" effort="-5" velocity="20"/>"#,
+        1,
+    );
+    let err = urdf::from_str(&negative, Root::FreeFlyer).unwrap_err();
+    assert!(err.to_string().contains("joint 'FL_knee' has the effort limit -5"), "{err}");
 }
 
 #[test]

@@ -24,15 +24,13 @@ use crate::error::{Result, SimError, invalid};
 use crate::sensor::SensorModel;
 use crate::terrain::Terrain;
 
-/// The paper's vehicle (models/vehicle.urdf), embedded so that the default needs no file.
-pub const VEHICLE_URDF: &str = include_str!("../../models/vehicle.urdf");
+/// The paper's vehicle, embedded so that the default needs no file: [`models::vehicle::URDF`].
+pub const VEHICLE_URDF: &str = models::vehicle::URDF;
 
 /// The vehicle's standing posture with the torso 0.687 m above flat ground (foot centres
-/// 0.657 m below it; models/README.md): hip roll, hip pitch, knee, for FL, FR, RL, RR.
-pub const VEHICLE_STANDING: [f64; 12] = {
-    let (pitch, knee) = (0.3712672204085335, -0.7555451505893918);
-    [0.0, pitch, knee, 0.0, pitch, knee, 0.0, pitch, knee, 0.0, pitch, knee]
-};
+/// 0.657 m below it; models/README.md): hip roll, hip pitch, knee, for FL, FR, RL, RR. It is
+/// [`models::vehicle::STANDING`], the one definition the controller's default uses too.
+pub const VEHICLE_STANDING: [f64; 12] = models::vehicle::STANDING;
 
 /// The paper's desired torso height above the ground (m).
 pub const VEHICLE_HEIGHT: f64 = 0.687;

@@ -1,5 +1,5 @@
-//! The committed data files: the paper's scenarios load, and the MJCF exports in sim/mujoco/
-//! are what the exporter writes today.
+//! The committed data files: the embedded vehicle is the workspace's, the paper's scenarios
+//! load, and the MJCF exports in sim/mujoco/ are what the exporter writes today.
 
 use sim::{Plant, Scenario, mjcf};
 
