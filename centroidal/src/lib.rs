@@ -18,6 +18,8 @@
 //! `linear` part is the force and whose `angular` part is the moment about the torso's centre
 //! of mass, both in world axes. A ground reaction force is the force the ground applies **on
 //! the robot**.
+//!
+//! [`spatial`] and [`nalgebra`] are re-exported: their types appear in this API.
 
 #![warn(missing_docs)]
 
@@ -33,5 +35,14 @@ pub use grf_qp::{
     grasp_matrix, wrench_tracking,
 };
 pub use model::TorsoModel;
+/// nalgebra, the version whose vectors and matrices this API takes and returns.
+pub use nalgebra;
+/// spatial, whose `Force` and `Model` this API takes and returns.
+pub use spatial;
 pub use torques::stance_leg_torques;
 pub use wrench::{TorsoAcceleration, desired_wrench, set_force_along};
+
+/// The examples of `README.md`, run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -1,5 +1,5 @@
-//! The paper's claims (section 6 of `seed/trotting-control-paper.txt`) on our plant: CD+SMC and
-//! the VMC baseline in the loop with `sim`, with `Params::default()`, on sim's two paper
+//! The paper's claims (section 6; the crate documentation gives its title) on our plant: CD+SMC
+//! and the VMC baseline in the loop with `sim`, with `Params::default()`, on sim's two paper
 //! scenarios. Each test prints the figures it measured and asserts them against the claim.
 //!
 //! Closed-loop runs take well under a second each in release and far longer unoptimised, so

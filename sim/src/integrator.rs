@@ -146,7 +146,7 @@ mod tests {
     /// `J^T f` by the subtree pass equals the frame Jacobian's transpose applied to `f`.
     #[test]
     fn external_forces_map_through_the_jacobian_transpose() {
-        let xml = include_str!("../../models/vehicle.urdf");
+        let xml = crate::VEHICLE_URDF;
         let model = spatial::urdf::from_str(xml, spatial::urdf::Root::FreeFlyer).unwrap();
         let mut q = vec![0.0; model.nq()];
         spatial::neutral(&model, &mut q).unwrap();

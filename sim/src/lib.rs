@@ -12,6 +12,8 @@
 //!   configuration manifold advances the state (`v += dt a`, `q = integrate(q, v dt)`), a few
 //!   sub-steps per control period.
 //!
+//! [`spatial`] and [`nalgebra`] are re-exported: their types appear in this API.
+//!
 //! The core has no threads, no clock and no files (a URDF path aside), so it builds for
 //! `wasm32-unknown-unknown`. The same scenario and torques give bit-identical trajectories on
 //! one platform.
@@ -77,6 +79,8 @@ mod terrain;
 
 pub use contact::{ContactParams, ContactPoint, ContactReport, PointKind};
 pub use error::{Result, SimError};
+/// nalgebra, the version whose `UnitQuaternion` this API returns.
+pub use nalgebra;
 pub use payload::LoadState;
 pub use plant::{Plant, Report};
 pub use scenario::{
@@ -85,4 +89,11 @@ pub use scenario::{
     VEHICLE_KNEE_RADIUS, VEHICLE_STANDING, VEHICLE_URDF,
 };
 pub use sensor::{Noise, Observation, SensorModel};
+/// spatial, whose `Model`, `SE3` and `Vector3` this API takes and returns.
+pub use spatial;
 pub use terrain::Terrain;
+
+/// The examples of `README.md`, run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -24,6 +24,11 @@
 //! let tau = spatial::rnea(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap();
 //! assert!(tau[0].abs() < 1e-12); // the arm hangs straight up: no gravity torque
 //! ```
+//!
+//! The `glam` feature adds conversions to and from glam's types for rendering and games
+//! (module `glam_interop`, and glam re-exported as `spatial::glam`).
+//!
+//! [`nalgebra`] and [`rand`] are re-exported: their types appear in this API.
 
 #![warn(missing_docs)]
 
@@ -47,3 +52,12 @@ pub use model::{
     Frame, FrameKind, Geometry, GeometryRole, InertiaCheck, Joint, JointKind, JointLimits, Model,
     ModelBuilder, ModelWarning, Shape,
 };
+/// nalgebra, the version whose matrices and vectors this API takes and returns.
+pub use nalgebra;
+/// rand, the version whose `Rng` [`random_configuration`] draws from.
+pub use rand;
+
+/// The examples of `README.md`, run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -14,7 +14,7 @@ use crate::{Data, Error, Model, Result};
 /// positive definite (for instance a massless leaf body on a moving joint).
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;

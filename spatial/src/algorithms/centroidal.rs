@@ -10,12 +10,12 @@ use crate::{Data, Model, Result};
 /// The centre of mass of the moving bodies in the world, at `q`.
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;
 /// let com = spatial::center_of_mass(&model, &mut data, &q)?;
-/// assert!(com.z < 0.0); // the legs hang below the torso centre
+/// assert!(com.z < 0.0); // the leg hangs below the torso centre
 /// # Ok::<(), spatial::Error>(())
 /// ```
 pub fn center_of_mass<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d Vector3> {
@@ -60,12 +60,12 @@ pub fn jacobian_center_of_mass<'d>(
 /// world axes) at `q`, and with it `hg = Ag v`, the centre of mass and the centroidal inertia.
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;
 /// let mut v = vec![0.0; model.nv()];
-/// v[0] = 1.0; // the whole vehicle moves forward at 1 m/s
+/// v[0] = 1.0; // the whole hopper moves forward at 1 m/s
 /// spatial::ccrba(&model, &mut data, &q, &v)?;
 /// let hg = data.centroidal_momentum();
 /// assert!((hg.linear.x - model.total_mass()).abs() < 1e-9 && hg.angular.norm() < 1e-9);

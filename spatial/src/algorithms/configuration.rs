@@ -122,7 +122,7 @@ pub fn integrate(model: &Model, q: &[f64], v: &[f64], q_out: &mut [f64]) -> Resu
 /// `integrate(q0, difference(q0, q1)) = q1`.
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;

@@ -8,12 +8,12 @@ use crate::{Data, Model, Result};
 /// The full symmetric joint-space mass matrix `M(q)`.
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;
 /// let m = spatial::crba(&model, &mut data, &q)?;
-/// assert_eq!(m.shape(), (18, 18));
+/// assert_eq!(m.shape(), (8, 8)); // six base coordinates, hip and knee
 /// assert!((m[(0, 0)] - model.total_mass()).abs() < 1e-9); // the base moves all the mass
 /// # Ok::<(), spatial::Error>(())
 /// ```

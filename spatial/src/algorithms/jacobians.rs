@@ -65,12 +65,12 @@ pub fn frame_jacobian(
 /// Computes the joint Jacobians at `q` and then the Jacobian of frame `frame`.
 ///
 /// ```
-/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../models/vehicle.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
 /// let mut data = spatial::Data::new(&model);
 /// let mut q = vec![0.0; model.nq()];
 /// spatial::neutral(&model, &mut q)?;
-/// let foot = model.frame_index("FL_foot")?;
-/// let mut j = nalgebra::Matrix6xX::zeros(model.nv());
+/// let foot = model.frame_index("foot")?;
+/// let mut j = spatial::nalgebra::Matrix6xX::zeros(model.nv());
 /// spatial::compute_frame_jacobian(&model, &mut data, &q, foot, spatial::ReferenceFrame::LocalWorldAligned, &mut j)?;
 /// // Moving the base forward moves the foot forward at the same speed.
 /// assert!((j[(0, 0)] - 1.0).abs() < 1e-12);
