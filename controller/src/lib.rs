@@ -59,6 +59,10 @@ pub mod vmc;
 
 /// centroidal, whose `QpSettings`, `QpStatus` and `TorsoAcceleration` this API uses.
 pub use centroidal;
+/// The force QP's settings ([`Params::qp`]) and the status of its last solve
+/// ([`Diagnostics::qp_status`]), named here so that a user of `Params` and `Diagnostics` needs
+/// no `centroidal` path.
+pub use centroidal::{QpSettings, QpStatus};
 pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
 /// nalgebra, the version whose vectors, matrices and quaternions this API takes and returns.
