@@ -49,13 +49,23 @@ test('the wasm dynamics agree with Pinocchio on every committed fixture robot', 
     input.states.forEach(({ q, v, a, tau }, k) => {
       const r = expected.results[k];
       const at = `${name} state ${k}`;
-      close(model.massMatrix(q), r.M, `${at} M`);
-      close(model.rnea(q, v, a), r.rnea, `${at} rnea`);
-      close(model.nonlinearEffects(q, v), r.nle, `${at} nle`);
-      close(model.aba(q, v, tau), r.aba, `${at} aba`);
-      close(model.centroidalMap(q), r.Ag, `${at} Ag`);
-      close(model.centroidalMomentum(q, v), r.hg, `${at} hg`);
-      close(model.centerOfMass(q), r.com, `${at} com`);
+      // A quantity Pinocchio returned as NaN (ABA on Romeo's inertias) is left out of the
+      // fixture and named in its errors: there the wasm must refuse it, naming the joint.
+      const check = (key, compute) => {
+        if (key in r) {
+          close(compute(), r[key], `${at} ${key}`);
+        } else {
+          assert.ok(r.errors && key in r.errors, `${at}: ${key} is neither given nor explained`);
+          assert.throws(compute, /joint '/, `${at} ${key}`);
+        }
+      };
+      check('M', () => model.massMatrix(q));
+      check('rnea', () => model.rnea(q, v, a));
+      check('nle', () => model.nonlinearEffects(q, v));
+      check('aba', () => model.aba(q, v, tau));
+      check('Ag', () => model.centroidalMap(q));
+      check('hg', () => model.centroidalMomentum(q, v));
+      check('com', () => model.centerOfMass(q));
       const placements = model.framePlacements(q);
       assert.equal(placements.length, 16 * frames.length);
       for (const frame of input.frames) {
