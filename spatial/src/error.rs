@@ -48,10 +48,12 @@ pub enum Error {
         joint: String,
     },
     /// The mass matrix is not positive definite.
-    #[error("the mass matrix is not positive definite at velocity index {index}")]
+    #[error("the mass matrix is not positive definite at velocity index {index} (joint '{joint}')")]
     NotPositiveDefinite {
         /// The velocity index where the factorisation failed.
         index: usize,
+        /// The joint that index belongs to.
+        joint: String,
     },
     /// The `Data` was made for another model (its sizes differ).
     #[error("this Data was not made for model '{model}': create it with Data::new(&model)")]

@@ -599,7 +599,7 @@ fn a_massless_leaf_on_a_revolute_joint_makes_aba_name_the_joint() {
     spatial::crba(&model, &mut data, &[0.0]).unwrap();
     assert_eq!(
         spatial::cholesky_decompose(&model, &mut data),
-        Err(Error::NotPositiveDefinite { index: 0 })
+        Err(Error::NotPositiveDefinite { index: 0, joint: "to_ghost".into() })
     );
 }
 
@@ -999,12 +999,12 @@ fn cholesky_of_a_mass_matrix_never_computed_is_not_positive_definite() {
     // crba never ran: the mass matrix is all zeros; the factorisation starts at the last index.
     let mut data = Data::new(&model);
     let e = spatial::cholesky_decompose(&model, &mut data).unwrap_err();
-    assert_eq!(e, Error::NotPositiveDefinite { index: 7 });
-    assert_names(&e, &["velocity index 7"]);
+    assert_eq!(e, Error::NotPositiveDefinite { index: 7, joint: "elbow".into() });
+    assert_names(&e, &["velocity index 7", "joint 'elbow'"]);
     let mut data = Data::new(&model);
     assert_eq!(
         spatial::mass_matrix_inverse(&model, &mut data).unwrap_err(),
-        Error::NotPositiveDefinite { index: 7 }
+        Error::NotPositiveDefinite { index: 7, joint: "elbow".into() }
     );
     // After crba, both succeed.
     spatial::crba(&model, &mut data, &neutral_q(&model)).unwrap();
@@ -1030,7 +1030,7 @@ fn cholesky_names_the_first_index_where_the_mass_matrix_is_singular() {
     spatial::crba(&model, &mut data, &[0.0; 3]).unwrap();
     assert_eq!(
         spatial::cholesky_decompose(&model, &mut data),
-        Err(Error::NotPositiveDefinite { index: 2 })
+        Err(Error::NotPositiveDefinite { index: 2, joint: "j2".into() })
     );
     assert_eq!(
         spatial::aba(&model, &mut data, &[0.0; 3], &[0.0; 3], &[0.0; 3]),

@@ -13,7 +13,8 @@ pub fn cholesky_decompose(model: &Model, data: &mut Data) -> Result<()> {
     h.copy_from(&data.mass_matrix);
     for k in (0..model.nv()).rev() {
         if h[(k, k)].is_nan() || h[(k, k)] <= 0.0 {
-            return Err(Error::NotPositiveDefinite { index: k });
+            let joint = model.joint_of_dof(k).map_or_else(String::new, |j| j.name.clone());
+            return Err(Error::NotPositiveDefinite { index: k, joint });
         }
         let mut i = parent[k];
         while let Some(ii) = i {

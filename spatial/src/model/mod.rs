@@ -167,6 +167,11 @@ impl Model {
         self.joints.iter().map(|j| j.inertia.mass()).sum()
     }
 
+    /// The joint whose velocity coordinates hold index `dof` of v, if `dof < nv`.
+    pub fn joint_of_dof(&self, dof: usize) -> Option<&Joint> {
+        self.joints.iter().find(|j| (j.idx_v..j.idx_v + j.nv()).contains(&dof))
+    }
+
     /// Index of the joint called `name`.
     pub fn joint_index(&self, name: &str) -> Result<usize> {
         self.joints
