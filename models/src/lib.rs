@@ -1,9 +1,9 @@
 //! # models
 //!
 //! The robot models of this folder and the facts about them that more than one crate needs, kept
-//! here so that each has one source. The simulator (`sim`) and the controller (`controller`) may not depend on
-//! each other, and `spatial` is a general library that knows no particular robot; both depend on
-//! this crate instead.
+//! here so that each has one source. The simulator (`sim`) and the controller (`controller`)
+//! may not depend on each other, and `spatial` is a general library that knows no particular
+//! robot; both depend on this crate instead.
 //!
 //! [`vehicle`]: the paper's load-carrying quadruped, `models/vehicle.urdf` (described, number by
 //! number, in `models/README.md`).

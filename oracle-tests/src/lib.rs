@@ -121,12 +121,12 @@ fn evaluate_state(
         integrate: quantity(
             m,
             "integrate",
-            spatial::integrate(model, q, v, &mut integrate).map(|()| integrate.clone()),
+            spatial::integrate(model, q, v, &mut integrate).map(|()| integrate),
         )?,
         difference: quantity(
             m,
             "difference",
-            spatial::difference(model, &neutral, q, &mut difference).map(|()| difference.clone()),
+            spatial::difference(model, &neutral, q, &mut difference).map(|()| difference),
         )?,
         frames: evaluate_frames(model, data, frames, s)?,
         errors: e,

@@ -64,7 +64,7 @@ pub struct Response {
 
 /// Every quantity at one state. A quantity that could not be computed at this state (ABA on an
 /// inertia it cannot invert, say) is absent, and `errors` says why.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StateResult {
     /// Mass matrix, nv x nv.
     #[serde(rename = "M")]

@@ -40,6 +40,7 @@
 
 use glam::{Affine3A, DAffine3, DMat3, DMat4, DQuat, DVec3, Mat4, Quat, Vec3};
 
+use crate::algorithms::input::check_vector;
 use crate::{Error, Force, Matrix3, Motion, Result, SE3, Vector3};
 
 /// How far a matrix may be from rigid and still convert to an [`SE3`]: the largest allowed
@@ -151,7 +152,7 @@ impl TryFrom<DAffine3> for SE3 {
     /// then `translation`); a scale, shear or reflection gives [`Error::NotRigid`]. The entries
     /// are taken as they are, not re-orthonormalised.
     fn try_from(a: DAffine3) -> Result<SE3> {
-        check_finite("DAffine3", &a.to_cols_array())?;
+        check_vector("DAffine3", 12, &a.to_cols_array())?;
         check_rotation("DAffine3", &a.matrix3)?;
         Ok(SE3::new(matrix_from_dmat3(&a.matrix3), vector_from_dvec3(a.translation)))
     }
@@ -166,7 +167,7 @@ impl TryFrom<DMat4> for SE3 {
     /// shears or reflects gives [`Error::NotRigid`]. The entries are taken as they are, not
     /// re-orthonormalised.
     fn try_from(m: DMat4) -> Result<SE3> {
-        check_finite("DMat4", &m.to_cols_array())?;
+        check_vector("DMat4", 16, &m.to_cols_array())?;
         let last_row = m.row(3);
         if (last_row - glam::DVec4::W).abs().max_element() > RIGID_TOLERANCE {
             return Err(Error::NotRigid {
@@ -177,14 +178,6 @@ impl TryFrom<DMat4> for SE3 {
         let rotation = DMat3::from_mat4(m);
         check_rotation("DMat4", &rotation)?;
         Ok(SE3::new(matrix_from_dmat3(&rotation), vector_from_dvec3(m.w_axis.truncate())))
-    }
-}
-
-/// [`Error::NonFinite`] at the first entry of `entries` that is NaN or infinite.
-fn check_finite(what: &'static str, entries: &[f64]) -> Result<()> {
-    match entries.iter().position(|x| !x.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index, value: entries[index] }),
-        None => Ok(()),
     }
 }
 

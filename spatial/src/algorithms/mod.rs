@@ -9,7 +9,7 @@ mod configuration;
 mod crba;
 mod energy;
 mod frames;
-mod input;
+pub(crate) mod input;
 mod jacobians;
 mod kinematics;
 mod rnea;

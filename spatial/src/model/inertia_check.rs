@@ -6,7 +6,7 @@
 //! does this library by default, with a [`ModelWarning`] on the model. [`InertiaCheck::Strict`]
 //! refuses them instead.
 
-use crate::algebra::{Inertia, Vector3};
+use crate::algebra::Inertia;
 use crate::{Error, Result};
 
 /// Relative tolerance on the eigenvalues and the triangle inequality: a slight violation from
@@ -42,17 +42,6 @@ pub enum ModelWarning {
         /// The principal moments, smallest first (kg m^2).
         moments: [f64; 3],
     },
-}
-
-impl ModelWarning {
-    /// The body the warning is about.
-    pub fn body(&self) -> &str {
-        match self {
-            Self::NotPositiveSemiDefinite { body, .. } | Self::TriangleInequality { body, .. } => {
-                body
-            }
-        }
-    }
 }
 
 impl std::fmt::Display for ModelWarning {
@@ -99,20 +88,16 @@ pub(crate) fn check_inertia(
     if size == 0.0 {
         return Ok(None);
     }
-    let mut scaled: Vec<f64> =
-        (rotational / size).symmetric_eigenvalues().iter().copied().collect();
+    let mut scaled: [f64; 3] = (rotational / size).symmetric_eigenvalues().into();
     scaled.sort_by(f64::total_cmp);
-    let moments = Vector3::from_column_slice(&scaled) * size;
+    let moments = scaled.map(|x| x * size);
     let warning = if scaled[0] < -TOLERANCE {
         Some(ModelWarning::NotPositiveSemiDefinite {
             body: body.to_string(),
             eigenvalue: moments[0],
         })
     } else if scaled[2] > scaled[0] + scaled[1] + TOLERANCE {
-        Some(ModelWarning::TriangleInequality {
-            body: body.to_string(),
-            moments: [moments[0], moments[1], moments[2]],
-        })
+        Some(ModelWarning::TriangleInequality { body: body.to_string(), moments })
     } else {
         None
     };
