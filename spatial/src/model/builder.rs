@@ -69,21 +69,7 @@ impl ModelBuilder {
         self.check_parent(parent, name)?;
         self.check_depth_first(parent, name)?;
         check_finite_placement(&placement, &format!("joint '{name}'"))?;
-        if limits.lower.is_nan() || limits.upper.is_nan() || limits.lower > limits.upper {
-            return Err(Error::Model(format!(
-                "joint '{name}': position limits [{}, {}] are not an interval",
-                limits.lower, limits.upper
-            )));
-        }
-        // No limit is infinity and 0 holds the joint at no effort, as Pinocchio reads a URDF;
-        // a negative or NaN limit means nothing.
-        if limits.effort.is_nan() || limits.effort < 0.0 {
-            return Err(Error::Model(format!(
-                "joint '{name}' has the effort limit {}, which is not at least 0 (0 holds its \
-                 torque at 0; leave the limit out for none)",
-                limits.effort
-            )));
-        }
+        limits.check(name)?;
         let kind = normalized_axis(kind, name)?;
         let (idx_q, idx_v) =
             self.joints.last().map_or((0, 0), |j| (j.idx_q + j.nq(), j.idx_v + j.nv()));

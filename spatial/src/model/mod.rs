@@ -41,6 +41,28 @@ impl Default for JointLimits {
     }
 }
 
+impl JointLimits {
+    /// Checks that the limits mean something, naming joint `name`: the position limits an
+    /// interval, the effort at least 0 (infinity is none; 0 holds the joint at no effort, as
+    /// Pinocchio reads a URDF).
+    pub fn check(&self, name: &str) -> Result<()> {
+        if self.lower.is_nan() || self.upper.is_nan() || self.lower > self.upper {
+            return Err(Error::Model(format!(
+                "joint '{name}': position limits [{}, {}] are not an interval",
+                self.lower, self.upper
+            )));
+        }
+        if self.effort.is_nan() || self.effort < 0.0 {
+            return Err(Error::Model(format!(
+                "joint '{name}' has the effort limit {}, which is not at least 0 (0 holds its \
+                 torque at 0; leave the limit out for none)",
+                self.effort
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// One joint of the tree with the body it carries.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -155,6 +177,15 @@ impl Model {
     pub fn with_gravity(mut self, gravity: Vector3) -> Self {
         self.gravity = gravity;
         self
+    }
+
+    /// The same model with joint `name`'s limits replaced by `limits` (checked as
+    /// [`JointLimits::check`] does).
+    pub fn with_joint_limits(mut self, name: &str, limits: JointLimits) -> Result<Self> {
+        limits.check(name)?;
+        let index = self.joint_index(name)?;
+        self.joints[index].limits = limits;
+        Ok(self)
     }
 
     /// The spatial acceleration a body must have to hover: minus gravity.
