@@ -1,30 +1,46 @@
 //! # models
 //!
-//! The robot models of this folder and the facts about them that more than one crate needs, kept
-//! here so that each has one source. The simulator (`sim`) and the controller (`controller`)
-//! may not depend on each other, and `spatial` is a general library that knows no particular
-//! robot; both depend on this crate instead.
+//! Quadrupeds as a legged-robot loop needs to know them. A [`Description`] says, for one robot,
+//! which URDF it is, which joints make its four legs and where its feet are, how it stands,
+//! where a load lands on its torso, and the contact geometry its URDF lacks. It is data (JSON),
+//! and it can be derived from a bare URDF ([`Description::derive`]) for a user to check and
+//! edit. The simulator (`sim`) and the controller (`controller`) may not depend on each other,
+//! and `spatial` is a general library that knows no particular robot: both take their robot
+//! from here.
 //!
-//! [`vehicle`]: the paper's load-carrying quadruped, `models/vehicle.urdf` (described, number by
-//! number, in `models/README.md`).
+//! Built in ([`BUILTIN`]): the paper's vehicle, `models/vehicle.urdf` (described, number by
+//! number, in `models/README.md`), and five quadrupeds of example-robot-data 6.0.0 whose URDFs
+//! are in `models/urdf/`.
+//!
+//! ```
+//! let go1 = models::Description::builtin("go1")?;
+//! let model = go1.model()?;
+//! assert_eq!(model.nv(), 18);
+//! assert_eq!(go1.legs.map(|l| l.name), ["FL", "FR", "RL", "RR"]);
+//! # Ok::<(), models::Error>(())
+//! ```
 
 #![warn(missing_docs)]
-#![no_std]
+
+mod derive;
+mod description;
+mod error;
+
+pub use derive::{MAX_STANDING_REACH, STANDING_EFFORT, STANDING_REACH};
+pub use description::{
+    BUILTIN, Description, LEG_NAMES, Leg, Sphere, TopFace, TorsoModel, UrdfSource, builtin_urdf,
+};
+pub use error::{Error, Result};
+/// spatial, whose `Model` this API returns.
+pub use spatial;
 
 /// The paper's vehicle, `models/vehicle.urdf`.
 pub mod vehicle {
     /// The vehicle's URDF, embedded so that a crate can load it without a file.
     pub const URDF: &str = include_str!("../vehicle.urdf");
-
-    /// The standing posture of one leg (hip roll, hip pitch, knee; rad) that puts the foot
-    /// centre directly below the hip-pitch axis and 0.657 m below the torso centre, i.e. the
-    /// torso 0.687 m above flat ground through 0.03 m foot spheres (models/README.md derives
-    /// it). The same for every leg.
-    pub const LEG_STANDING: [f64; 3] = [0.0, 0.3712672204085335, -0.7555451505893918];
-
-    /// [`LEG_STANDING`] for the four legs in Pinocchio's joint order, FL, FR, RL, RR.
-    pub const STANDING: [f64; 12] = {
-        let [roll, pitch, knee] = LEG_STANDING;
-        [roll, pitch, knee, roll, pitch, knee, roll, pitch, knee, roll, pitch, knee]
-    };
 }
+
+/// The examples of `README.md`, run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
