@@ -34,55 +34,60 @@ const MAX_VARS: usize = 3 * FEET;
 /// Constraint rows per stance foot: four pyramid faces and two normal-force bounds.
 const ROWS_PER_FOOT: usize = 6;
 
-/// The weights and limits of the force QP. Defaults are ours (the paper gives none): see the
-/// field docs.
+/// The weights and limits of the force QP, ours (the paper gives none):
+/// [`QpSettings::for_weight`] gives them for a robot, as the field docs say.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(deny_unknown_fields)]
 pub struct QpSettings {
     /// Diagonal of `S`, linear rows first (force in N, then moment about the centre of mass in
-    /// N m). Default `[1, 1, 1, 10, 10, 10]`: a moment error of 1 N m costs as much as a force
-    /// error of about 3 N, which matches lever arms of about 0.3 m.
+    /// N m). The paper's vehicle: `[1, 1, 1, 10, 10, 10]`, a moment error of 1 N m costing as
+    /// much as a force error of about 3 N, which matches lever arms of about 0.3 m.
     pub wrench_weights: [f64; 6],
     /// Diagonal of `W` per contact-frame axis (tangential, tangential, normal), per foot.
-    /// Default `1e-4` on each: just enough to make the problem strictly convex when the
+    /// `1e-4` on each: just enough to make the problem strictly convex when the
     /// stance feet cannot produce every wrench (two diagonal feet cannot produce a moment
     /// about the diagonal), small enough that feasible wrenches are reproduced to about
     /// 0.01 %.
     pub force_weights: [f64; 3],
-    /// The friction coefficient `mu` the controller assumes. Default 0.6.
+    /// The friction coefficient `mu` the controller assumes: 0.6.
     pub friction: f64,
-    /// Minimum normal force of a stance foot (N), so that no stance foot unloads. Default 10.
+    /// Minimum normal force of a stance foot (N), so that no stance foot unloads: 0.5 % of the
+    /// weight (the paper's vehicle: 10).
     pub min_normal_force: f64,
-    /// Maximum normal force of a stance foot (N). Default 2500: about twice the static load of
-    /// one foot when a diagonal pair carries the 270 kg loaded vehicle (1324 N).
+    /// Maximum normal force of a stance foot (N): 1.5 times the weight, more than twice a
+    /// trotting foot's static load with a load of 30 % of the robot's mass (the paper's
+    /// vehicle: 2500, about twice a foot's 1324 N when a diagonal pair carries it with 60 kg).
     pub max_normal_force: f64,
-    /// clarabel's absolute and relative gap and feasibility tolerances. Default 1e-6.
+    /// clarabel's absolute and relative gap and feasibility tolerances: 1e-6.
     pub tolerance: f64,
-    /// clarabel's iteration limit. Default 50 (the problems here take 4 to 15).
+    /// clarabel's iteration limit: 50 (the problems here take 4 to 15).
     pub max_iterations: u32,
-    /// clarabel's iterative refinement of each KKT solve. Default off: with the forces scaled
+    /// clarabel's iterative refinement of each KKT solve: off, with the forces scaled
     /// to units of `max_normal_force` these 6- to 12-variable systems are well conditioned,
     /// the answers agree to the tolerance either way, and refinement costs a quarter of the
     /// solve time.
     pub iterative_refinement: bool,
 }
 
-impl Default for QpSettings {
-    fn default() -> Self {
+impl QpSettings {
+    /// The settings for a robot of weight `weight` (N) whose torso model has `moment_weight`
+    /// as its mass over its moment of inertia about the pitch axis (1/m^2): stance feet
+    /// between 0.5 % and 1.5 times the weight, `S = [1, 1, 1, s, s, s]` with
+    /// `s = moment_weight` (a moment error then costs what the force error of the same angular
+    /// acceleration does), and the other fields as their documentation gives.
+    pub fn for_weight(weight: f64, moment_weight: f64) -> Self {
         Self {
-            wrench_weights: [1.0, 1.0, 1.0, 10.0, 10.0, 10.0],
+            wrench_weights: [1.0, 1.0, 1.0, moment_weight, moment_weight, moment_weight],
             force_weights: [1e-4; 3],
             friction: 0.6,
-            min_normal_force: 10.0,
-            max_normal_force: 2500.0,
+            min_normal_force: 0.005 * weight,
+            max_normal_force: 1.5 * weight,
             tolerance: 1e-6,
             max_iterations: 50,
             iterative_refinement: false,
         }
     }
-}
 
-impl QpSettings {
     /// Checks that every weight is positive and the limits are consistent.
     pub fn validate(&self) -> Result<()> {
         let positive = |what: &'static str, value: f64| {

@@ -38,6 +38,26 @@ impl TorsoModel {
         Self::new(body.mass(), body.com(), body.rotational_at_com())
     }
 
+    /// The whole robot as one rigid body at configuration `q` (the standing posture): its
+    /// total mass, its centre of mass in the base frame, and its composite rotational inertia
+    /// about that centre in base axes (`spatial::ccrba`'s `Ig`, rotated into the base frame).
+    /// On robots whose legs are heavy, this is the body whose balance the stance forces
+    /// decide: the base alone puts the centre of mass where it is not.
+    pub fn whole_body(model: &Model, q: &[f64]) -> Result<Self> {
+        if !model.has_floating_base() {
+            return Err(Error::NoFloatingBase);
+        }
+        let mut data = spatial::Data::new(model);
+        let v = vec![0.0; model.nv()];
+        spatial::ccrba(model, &mut data, q, &v)?;
+        let base = data.joint_placements()[0];
+        let rotation = base.rotation;
+        let ig = data.centroidal_inertia();
+        let com = base.inverse().act_point(data.com());
+        let inertia = rotation.transpose() * ig.rotational_at_com() * rotation;
+        Self::new(ig.mass(), com, inertia)
+    }
+
     /// The mass used in the dynamics (kg): the nominal one, or the last identified one.
     pub fn mass(&self) -> f64 {
         self.mass

@@ -24,6 +24,16 @@ fn problem(wrench: Force, stance: [bool; FEET]) -> ContactProblem {
     }
 }
 
+/// The paper's vehicle's settings: stance feet between 10 N and 2500 N and moment weights 10,
+/// the other fields as `QpSettings::for_weight` gives them.
+fn vehicle_settings() -> QpSettings {
+    QpSettings {
+        min_normal_force: 10.0,
+        max_normal_force: 2500.0,
+        ..QpSettings::for_weight(1.0, 10.0)
+    }
+}
+
 const ALL: [bool; FEET] = [true; FEET];
 const TROT_A: [bool; FEET] = [true, false, false, true];
 const TROT_B: [bool; FEET] = [false, true, true, false];
@@ -74,7 +84,7 @@ fn relative_error(a: &Force, b: &Force) -> f64 {
 
 #[test]
 fn feasible_wrenches_are_reproduced_on_four_and_on_two_feet() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let mut rng = SmallRng::seed_from_u64(7);
     let mut worst: f64 = 0.0;
     for stance in [ALL, TROT_A, TROT_B, [true, true, true, false]] {
@@ -93,7 +103,7 @@ fn feasible_wrenches_are_reproduced_on_four_and_on_two_feet() {
 
 #[test]
 fn the_weight_is_shared_by_the_stance_feet() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let weight = Force::new(Vector3::new(0.0, 0.0, 210.0 * 9.81), Vector3::zeros());
     let s = *qp.solve(&problem(weight, ALL));
     for f in &s.forces {
@@ -105,7 +115,7 @@ fn the_weight_is_shared_by_the_stance_feet() {
 
 #[test]
 fn constraints_hold_for_any_wrench_even_unreachable_ones() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let mut rng = SmallRng::seed_from_u64(11);
     let mut iterations = Vec::new();
     for trial in 0..400 {
@@ -138,7 +148,7 @@ fn constraints_hold_for_any_wrench_even_unreachable_ones() {
 
 #[test]
 fn an_upward_pull_gets_the_minimum_force_not_a_negative_one() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let pull = Force::new(Vector3::new(0.0, 0.0, -1000.0), Vector3::zeros());
     let s = *qp.solve(&problem(pull, TROT_B));
     assert!(
@@ -150,7 +160,7 @@ fn an_upward_pull_gets_the_minimum_force_not_a_negative_one() {
 
 #[test]
 fn non_finite_input_falls_back_to_the_safe_distribution() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let mut p = problem(Force::new(Vector3::new(100.0, 0.0, 2000.0), Vector3::zeros()), TROT_A);
     p.feet[0].x = f64::NAN;
     let s = *qp.solve(&p);
@@ -170,7 +180,7 @@ fn non_finite_input_falls_back_to_the_safe_distribution() {
 
 #[test]
 fn no_stance_foot_means_no_force() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let s = *qp.solve(&problem(
         Force::new(Vector3::new(0.0, 0.0, 2000.0), Vector3::zeros()),
         [false; FEET],
@@ -188,10 +198,18 @@ fn bad_settings_are_refused() {
         |s| s.tolerance = f64::NAN,
     ];
     for change in cases {
-        let mut s = QpSettings::default();
+        let mut s = vehicle_settings();
         change(&mut s);
         assert!(GrfQp::new(s).is_err());
     }
+}
+
+#[test]
+fn the_settings_for_a_weight_scale_the_normal_force_bounds_with_it() {
+    let s = QpSettings::for_weight(2000.0, 7.5);
+    assert_eq!((s.min_normal_force, s.max_normal_force), (10.0, 3000.0));
+    assert_eq!(s.wrench_weights, [1.0, 1.0, 1.0, 7.5, 7.5, 7.5]);
+    assert!(s.validate().is_ok());
 }
 
 #[test]

@@ -10,9 +10,18 @@ use spatial::Force;
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;
 
+/// The paper's vehicle's settings: stance feet between 10 N and 2500 N and moment weights 10.
+fn vehicle_settings() -> QpSettings {
+    QpSettings {
+        min_normal_force: 10.0,
+        max_normal_force: 2500.0,
+        ..QpSettings::for_weight(1.0, 10.0)
+    }
+}
+
 #[test]
 fn a_reused_solve_allocates_nothing() {
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    let mut qp = GrfQp::new(vehicle_settings()).unwrap();
     let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
         .map(|(x, y)| Vector3::new(x, y, -0.657));
     let mut p = ContactProblem {
