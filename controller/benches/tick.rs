@@ -3,24 +3,22 @@
 
 use std::hint::black_box;
 
-use controller::{Command, Controller, ControllerKind, Params, Terrain};
+use controller::{Command, ControllerKind, Terrain};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
-use spatial::urdf::{self, Root};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
-use support::trotting_state;
+use support::{trotting_state, vehicle_controller};
 
 fn ticks(c: &mut Criterion) {
-    let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
     let command =
-        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::default() };
+        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::standing(0.687) };
     for (name, kind) in [
         ("tick CD+SMC trot", ControllerKind::CentroidalSmc),
         ("tick VMC trot", ControllerKind::Vmc),
     ] {
-        let mut controller = Controller::new(model.clone(), Params::default(), kind).unwrap();
+        let mut controller = vehicle_controller(kind);
         let mut s = trotting_state(0.0, Terrain::default());
         // 1 kHz control: the gait cycles through both diagonal pairs as the benchmark runs.
         c.bench_function(name, |b| {
@@ -33,8 +31,10 @@ fn ticks(c: &mut Criterion) {
 }
 
 fn qp(c: &mut Criterion) {
-    use centroidal::{ContactProblem, GrfQp, QpSettings};
-    let mut qp = GrfQp::new(QpSettings::default()).unwrap();
+    use centroidal::{ContactProblem, GrfQp};
+    // The vehicle's settings, as its description gives them.
+    let settings = vehicle_controller(ControllerKind::CentroidalSmc).params().qp.clone();
+    let mut qp = GrfQp::new(settings).unwrap();
     let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
         .map(|(x, y)| Vector3::new(x, y, -0.687));
     let mut problem = ContactProblem {

@@ -7,6 +7,7 @@ use centroidal::{
     ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along,
     stance_leg_torques,
 };
+use models::Description;
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 use spatial::{Force, Model};
@@ -101,7 +102,8 @@ pub struct Diagnostics {
 /// A tick's result.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Output {
-    /// Joint torques (N m): FL, FR, RL, RR, each hip roll, hip pitch, knee.
+    /// Joint torques (N m), in the model's joint order (that of `v[6..]`), whatever the legs
+    /// are called.
     pub torques: [f64; JOINTS],
     /// What went into them.
     pub diagnostics: Diagnostics,
@@ -138,13 +140,25 @@ impl std::fmt::Debug for Controller {
 }
 
 impl Controller {
-    /// A controller of `kind` for `model` (a free-flyer quadruped whose legs `params.robot`
-    /// names), standing.
-    pub fn new(model: Model, params: Params, kind: ControllerKind) -> Result<Self> {
+    /// A controller of `kind` for the quadruped `robot` (its model is `robot.model()`),
+    /// standing. [`Params::for_robot`] gives parameters for it.
+    pub fn new(robot: &Description, params: Params, kind: ControllerKind) -> Result<Self> {
+        let model = robot.model().map_err(|e| Error::Model(e.to_string()))?;
+        Self::with_model(robot, model, params, kind)
+    }
+
+    /// [`Controller::new`] with the model given: `robot`'s, built or changed in code (its
+    /// joints and frames are found by the names `robot` gives).
+    pub fn with_model(
+        robot: &Description,
+        model: Model,
+        params: Params,
+        kind: ControllerKind,
+    ) -> Result<Self> {
         params.validate()?;
-        let mut torso = TorsoModel::from_model(&model)?;
+        let mut torso = torso_model(robot, &model)?;
         torso.set_mass(params.smc.initial_mass)?;
-        let robot = Robot::new(model, &params.robot)?;
+        let robot = Robot::new(model, robot)?;
         let output = initial_output(kind, &params);
         Ok(Self {
             kind,
@@ -330,11 +344,8 @@ impl Controller {
             } else {
                 Vector3::zeros()
             };
-            set_leg(
-                &mut self.output.torques,
-                leg,
-                swing_torques(&kin.jacobian, &force) + compensation + inertial,
-            );
+            let torques = swing_torques(&kin.jacobian, &force) + compensation + inertial;
+            set_leg(&mut self.output.torques, &self.robot.joint_v()[leg], torques);
             self.output.diagnostics.foot_targets[leg] = target;
         }
     }
@@ -360,7 +371,7 @@ impl Controller {
             time_to_touchdown,
             stance_duration: self.gait.stance_duration(),
         };
-        frame.above_ground(&foothold(&inputs, &self.params.swing), self.params.swing.foot_radius)
+        frame.above_ground(&foothold(&inputs, &self.params.swing), self.robot.foot_radius()[leg])
     }
 
     /// The wrench the ground should apply on the torso, by the controller's method.
@@ -421,11 +432,11 @@ impl Controller {
         stance: &[bool; LEGS],
     ) {
         let legs = *self.robot.legs();
-        let contact_offset = frame.normal() * self.params.swing.foot_radius;
+        let radius = *self.robot.foot_radius();
         let problem = ContactProblem {
             wrench,
             com: self.torso.com_in_world(&state.base_position, rotation),
-            feet: legs.map(|l| l.position - contact_offset),
+            feet: std::array::from_fn(|leg| legs[leg].position - frame.normal() * radius[leg]),
             stance: *stance,
             frame: frame.axes,
         };
@@ -451,11 +462,8 @@ impl Controller {
             } else {
                 Vector3::zeros()
             };
-            set_leg(
-                &mut self.output.torques,
-                leg,
-                stance_leg_torques(&legs[leg].jacobian, &force) + compensation,
-            );
+            let torques = stance_leg_torques(&legs[leg].jacobian, &force) + compensation;
+            set_leg(&mut self.output.torques, &self.robot.joint_v()[leg], torques);
         }
     }
 
@@ -476,9 +484,24 @@ impl Controller {
     }
 }
 
-/// Writes one leg's three torques.
-fn set_leg(torques: &mut [f64; JOINTS], leg: usize, value: Vector3<f64>) {
-    torques[3 * leg..3 * leg + 3].copy_from_slice(value.as_slice());
+/// Writes one leg's three torques at its joints' places in model order (`joint_v`, the
+/// joints' v indices).
+fn set_leg(torques: &mut [f64; JOINTS], joint_v: &[usize; 3], value: Vector3<f64>) {
+    for (&iv, tau) in joint_v.iter().zip(value.iter()) {
+        torques[iv - 6] = *tau;
+    }
+}
+
+/// The controller's torso model: the base body alone or the whole body at its standing
+/// posture, as the description says.
+pub(crate) fn torso_model(robot: &Description, model: &Model) -> Result<TorsoModel> {
+    Ok(match robot.torso_model {
+        models::TorsoModel::Base => TorsoModel::from_model(model)?,
+        models::TorsoModel::WholeBody => {
+            let q = robot.standing_configuration(model).map_err(|e| Error::Model(e.to_string()))?;
+            TorsoModel::whole_body(model, &q)?
+        }
+    })
 }
 
 /// The output before the first tick: no torque, standing, the initial or fixed mass.

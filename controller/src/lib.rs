@@ -15,30 +15,35 @@
 //! - [`smc`]: the adaptive sliding-mode height controller and the mass identification
 //!   (eqs. 21-39).
 //! - [`vmc`]: the baseline: virtual spring-dampers on the torso with a fixed nominal mass.
-//! - [`Params`]: every gain and setting, one serde struct with the paper's values where it
-//!   gives them.
+//! - [`Params`]: every gain and setting, one serde struct; [`Params::for_robot`] derives them
+//!   from a robot's description by the rules of [`rules`] (dynamic similarity), and the paper's
+//!   vehicle's description sets the paper's values where it gives them.
 //!
 //! `docs/equations.md` (in the repository) summarises the paper's equations that the code
 //! implements, by the paper's numbers; `docs/tuning.md` records why the gains the paper does
 //! not give have the values they have.
 //!
-//! The controller never sees the simulator: drive it from any plant or robot that reports the
-//! base pose and twist and the joint positions and velocities.
+//! The robot is a [`models::Description`]: its legs are found in the model by the joint and
+//! frame names it gives, and joint arrays (positions, rates, torques) are in the model's order,
+//! whatever the URDF calls its legs. The controller never sees the simulator: drive it from
+//! any plant or robot that reports the base pose and twist and the joint positions and
+//! velocities.
 //!
 //! [`centroidal`], [`spatial`] and [`nalgebra`] are re-exported: their types appear in this API.
 //!
 //! ```
+//! use controller::models::Description;
 //! use controller::{Command, Controller, ControllerKind, Params, RobotState};
 //!
-//! // The paper's vehicle, as the `sim` crate embeds it.
-//! let model = spatial::urdf::from_str(sim::VEHICLE_URDF, spatial::urdf::Root::FreeFlyer)?;
-//! let mut controller = Controller::new(model, Params::default(), ControllerKind::CentroidalSmc)?;
-//! // Standing in the nominal posture, torso 0.687 m above flat ground (Pinocchio layout).
-//! let mut q = [0.0; 19];
-//! (q[2], q[6]) = (0.687, 1.0);
-//! q[7..].copy_from_slice(&sim::VEHICLE_STANDING);
+//! // The paper's vehicle, one of the built-in robots of `models`.
+//! let robot = Description::builtin("vehicle")?;
+//! let model = robot.model()?;
+//! let params = Params::for_robot(&robot, &model)?;
+//! let mut controller = Controller::new(&robot, params, ControllerKind::CentroidalSmc)?;
+//! // Standing in its posture on flat ground (Pinocchio layout, joints in model order).
+//! let q = robot.standing_configuration(&model)?;
 //! let state = RobotState::from_generalized(0.0, &q, &[0.0; 18])?;
-//! let out = controller.tick(&state, &Command::default())?;
+//! let out = controller.tick(&state, &Command::standing(robot.standing_height))?;
 //! // It asks the ground for the estimated weight: the torso's 150 kg at start.
 //! assert!((out.diagnostics.desired_wrench.linear.z - 150.0 * 9.81).abs() < 1e-6);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -51,6 +56,7 @@ mod error;
 pub mod gait;
 mod params;
 mod robot;
+pub mod rules;
 pub mod smc;
 pub mod stance;
 mod state;
@@ -65,6 +71,8 @@ pub use centroidal;
 pub use centroidal::{QpSettings, QpStatus};
 pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
+/// models, whose `Description` says which robot a controller drives.
+pub use models;
 /// nalgebra, the version whose vectors, matrices and quaternions this API takes and returns.
 pub use nalgebra;
 pub use params::{

@@ -1,16 +1,17 @@
-//! Every gain and setting of both controllers, in one serde struct. The paper's values where
-//! it gives them (section 6: sliding-mode parameters, gait period, height); ours everywhere
-//! else, with the reasons for them in `docs/tuning.md`.
+//! Every gain and setting of both controllers, in one serde struct. [`Params::for_robot`]
+//! (module `rules`) gives them for a robot from its description; the paper's vehicle's
+//! description sets the paper's values where it gives them (section 6: sliding-mode
+//! parameters, gait period) and the tuned ones elsewhere, whose reasons `docs/tuning.md` keeps.
 
 use centroidal::QpSettings;
 use serde::{Deserialize, Serialize};
 
 use crate::{Error, LEGS, Result};
 
-/// All parameters. `Params::default()` is the configuration the README documents; any field
-/// may be omitted from a JSON file and takes its default.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+/// All parameters. [`Params::for_robot`] gives them for a robot; a description's
+/// `controller` section, in this struct's JSON layout, replaces any of them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Params {
     /// The trot schedule.
     pub gait: GaitParams,
@@ -45,28 +46,28 @@ impl Params {
 
 /// The trot schedule: diagonal pairs alternate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(deny_unknown_fields)]
 pub struct GaitParams {
-    /// Gait period (s). Default 0.5, the paper's.
+    /// Gait period (s). By rule `2 sqrt(l / g)` for legs of length `l`; the paper's vehicle:
+    /// 0.5, the paper's.
     pub period: f64,
-    /// Fraction of the period a foot is in stance. Default 0.5, a pure trot (above 0.5 the
-    /// diagonal pairs share double-support phases).
+    /// Fraction of the period a foot is in stance. 0.5, a pure trot (above 0.5 the diagonal
+    /// pairs share double-support phases).
     pub duty: f64,
-    /// Phase offset of each leg (FL, FR, RL, RR), in periods. Default `[0, 0.5, 0.5, 0]`: FL
-    /// with RR, FR with RL, FL and RR swinging first.
+    /// Phase offset of each leg (FL, FR, RL, RR), in periods. `[0, 0.5, 0.5, 0]`: FL with RR,
+    /// FR with RL, FL and RR swinging first.
     pub offsets: [f64; LEGS],
     /// With contact flags: the fraction of its swing after which a foot reported on the ground
-    /// counts as touched down early and is given ground force. Default 0.5 (mid-swing).
+    /// counts as touched down early and is given ground force. 0.5 (mid-swing).
     pub early_touchdown: f64,
 }
 
-impl Default for GaitParams {
-    fn default() -> Self {
-        Self { period: 0.5, duty: 0.5, offsets: [0.0, 0.5, 0.5, 0.0], early_touchdown: 0.5 }
-    }
-}
-
 impl GaitParams {
+    /// A pure trot of `period` seconds (the other fields as documented).
+    pub fn with_period(period: f64) -> Self {
+        Self { period, duty: 0.5, offsets: [0.0, 0.5, 0.5, 0.0], early_touchdown: 0.5 }
+    }
+
     fn validate(&self) -> Result<()> {
         positive("gait.period", self.period)?;
         if !(self.duty > 0.0 && self.duty < 1.0) {
@@ -82,69 +83,49 @@ impl GaitParams {
     }
 }
 
-/// Swing-foot trajectory and swing-leg virtual model.
+/// Swing-foot trajectory and swing-leg virtual model. "By rule" values scale with the leg
+/// length `l`, the leg's mass `m_leg` and the swing's duration `T_sw` ([`Params::for_robot`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(deny_unknown_fields)]
 pub struct SwingParams {
-    /// Apex height of the swing foot above the line from lift-off to touchdown (m). Default
-    /// 0.08.
+    /// Apex height of the swing foot above the line from lift-off to touchdown (m). By rule
+    /// `l / 7`; the vehicle: 0.08.
     pub height: f64,
-    /// Eq. 17's virtual spring on the swing foot, per world axis x, y, z (N/m). Default 10000
-    /// on each axis.
+    /// Eq. 17's virtual spring on the swing foot, per world axis x, y, z (N/m). By rule
+    /// `125 m_leg / (3 T_sw^2)`: 10000 for the vehicle.
     pub stiffness: [f64; 3],
-    /// Eq. 17's virtual damper on the swing foot, per world axis (N s/m). Default 300 on each
-    /// axis.
+    /// Eq. 17's virtual damper on the swing foot, per world axis (N s/m). By rule
+    /// `5 m_leg / T_sw`: 300 for the vehicle.
     pub damping: [f64; 3],
-    /// Gain of the foothold rule's velocity-error term (s). Default 0.05.
+    /// Gain of the foothold rule's velocity-error term (s). By rule a tenth of the gait
+    /// period.
     pub velocity_gain: f64,
     /// Largest horizontal distance of a foothold from the point under the hip at touchdown
-    /// (m). Default 0.12.
+    /// (m). By rule `0.2 l`; the vehicle: 0.12.
     pub max_step: f64,
-    /// Radius of the foot spheres (m): the foot centre touches down this far above the
-    /// ground. Default 0.03, as in models/vehicle.urdf.
-    pub foot_radius: f64,
-    /// Add the leg's own `C(q, v) v + g(q)` to eq. 18's swing torques. Default on.
+    /// Add the leg's own `C(q, v) v + g(q)` to eq. 18's swing torques. On.
     pub compensate_dynamics: bool,
     /// Fraction of the swing by which the foot's travel along the ground is done; the rest is
-    /// the lift profile's descent alone. Default 0.75.
+    /// the lift profile's descent alone. 0.75.
     pub travel: f64,
     /// Speed at which a foot still in the air when its stance is due reaches down from its
-    /// landing point along the terrain normal (m/s). Default 0.3.
+    /// landing point along the terrain normal (m/s). By rule `0.25 l / T`; the vehicle: 0.3.
     pub probe_speed: f64,
-    /// Deepest that foot reaches below its landing point (m). Default 0.05.
+    /// Deepest that foot reaches below its landing point (m). By rule `l / 10`; the vehicle:
+    /// 0.05.
     pub probe_depth: f64,
     /// Add the leg's inertia times the trajectory's acceleration to the swing torques
-    /// ([`crate::swing::inertial_torques`]), a feed-forward beside eq. 17. Default on.
+    /// ([`crate::swing::inertial_torques`]), a feed-forward beside eq. 17. On.
     pub feed_forward: bool,
     /// Damping of the least squares that turn the foot's acceleration into joint
-    /// accelerations for the feed-forward (m). Default 0.02.
+    /// accelerations for the feed-forward (m). By rule `l / 28`; the vehicle: 0.02.
     pub feed_forward_damping: f64,
-}
-
-impl Default for SwingParams {
-    fn default() -> Self {
-        Self {
-            height: 0.08,
-            stiffness: [10000.0; 3],
-            damping: [300.0; 3],
-            velocity_gain: 0.05,
-            max_step: 0.12,
-            foot_radius: 0.03,
-            compensate_dynamics: true,
-            travel: 0.75,
-            probe_speed: 0.3,
-            probe_depth: 0.05,
-            feed_forward: true,
-            feed_forward_damping: 0.02,
-        }
-    }
 }
 
 impl SwingParams {
     fn validate(&self) -> Result<()> {
         non_negative("swing.height", self.height)?;
         non_negative("swing.max_step", self.max_step)?;
-        non_negative("swing.foot_radius", self.foot_radius)?;
         for (&k, &d) in self.stiffness.iter().zip(&self.damping) {
             non_negative("swing.stiffness", k)?;
             non_negative("swing.damping", d)?;
@@ -214,40 +195,31 @@ impl Default for TorsoGains {
     }
 }
 
-/// The adaptive sliding-mode height controller (eqs. 35-39). Defaults: section 6.2.
+/// The adaptive sliding-mode height controller (eqs. 35-39). "By rule" values scale with the
+/// robot's mass `m`, weight `W` and time scale `tau = sqrt(l / g)`; the paper's vehicle takes
+/// section 6.2's.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(deny_unknown_fields)]
 pub struct SmcParams {
     /// Use it (CD+SMC, the paper's method); `false` gives eq. 13's height PD and a fixed mass,
-    /// an ablation. Default on.
+    /// an ablation. On.
     pub enabled: bool,
-    /// `lambda`, the sliding surface's slope (1/s). Default 30.
+    /// `lambda`, the sliding surface's slope (1/s). By rule `7.2 / tau`; the paper: 30.
     pub lambda: f64,
-    /// `eta`, the switching gain (N s/m). Default 1500.
+    /// `eta`, the switching gain (N s/m). By rule `1.72 m / tau`; the paper: 1500.
     pub eta: f64,
     /// `D`, the bound of the height disturbance (N); the boundary layer is `phi = D / eta`.
-    /// Default 30.
+    /// By rule `0.0146 W`; the paper: 30.
     pub disturbance_bound: f64,
-    /// `gamma_1`, the adaptation gain (kg s^2/m^2, so that eq. 39 gives kg/s). Default 150.
+    /// `gamma_1`, the adaptation gain (kg s^2/m^2, so that eq. 39 gives kg/s). By rule
+    /// `0.23 m / l^2`; the paper: 150.
     pub gamma: f64,
-    /// The mass estimate at start and after a reset (kg). Default 150, the torso's.
+    /// The mass estimate at start and after a reset (kg): the torso model's mass (the base
+    /// body's for the paper's vehicle, 150 kg).
     pub initial_mass: f64,
-    /// The range `[min, max]` the estimate is clamped to (kg). Default `[20, 600]`.
+    /// The range `[min, max]` the estimate is clamped to (kg). By rule `[m / 10, 3 m]`; the
+    /// vehicle: `[20, 600]`.
     pub mass_range: [f64; 2],
-}
-
-impl Default for SmcParams {
-    fn default() -> Self {
-        Self {
-            enabled: true,
-            lambda: 30.0,
-            eta: 1500.0,
-            disturbance_bound: 30.0,
-            gamma: 150.0,
-            initial_mass: 150.0,
-            mass_range: [20.0, 600.0],
-        }
-    }
 }
 
 impl SmcParams {
@@ -269,56 +241,34 @@ impl SmcParams {
 }
 
 /// The VMC baseline: virtual spring-dampers on the torso, in the terrain-heading frame, and
-/// gravity compensation with a fixed mass.
+/// gravity compensation with a fixed mass. "By rule" values scale with the robot's mass `m`,
+/// leg length `l` and `tau = sqrt(l / g)` by the vehicle's tuning (`README.md`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(deny_unknown_fields)]
 pub struct VmcParams {
-    /// The fixed mass whose weight is compensated (kg). Default 210, the whole unloaded
-    /// vehicle of models/vehicle.urdf.
+    /// The fixed mass whose weight is compensated (kg): the whole unloaded robot's.
     pub nominal_mass: f64,
-    /// Height spring and damper `[N/m, N s/m]`. Default `[20000, 3000]`.
+    /// Height spring and damper `[N/m, N s/m]`. By rule `[5.5 m / tau^2, 3.43 m / tau]`; the
+    /// vehicle: `[20000, 3000]`.
     pub height: [f64; 2],
-    /// Roll spring and damper `[N m/rad, N m s/rad]`. Default `[3500, 185]`.
+    /// Roll spring and damper `[N m/rad, N m s/rad]`. By rule
+    /// `[3.0 m l^2 / tau^2, 0.66 m l^2 / tau]`; the vehicle: `[3500, 185]`.
     pub roll: [f64; 2],
-    /// Pitch spring and damper `[N m/rad, N m s/rad]`. Default `[9500, 800]`.
+    /// Pitch spring and damper `[N m/rad, N m s/rad]`. By rule
+    /// `[8.13 m l^2 / tau^2, 2.85 m l^2 / tau]`; the vehicle: `[9500, 800]`.
     pub pitch: [f64; 2],
-    /// Yaw-rate damper (N m s/rad). Default 200.
+    /// Yaw-rate damper (N m s/rad). By rule `0.71 m l^2 / tau`; the vehicle: 200.
     pub yaw_rate: f64,
-    /// Forward-speed damper (N s/m). Default 1000.
+    /// Forward-speed damper (N s/m). By rule `1.14 m / tau`; the vehicle: 1000.
     pub forward: f64,
-    /// Lateral-speed damper (N s/m). Default 1000.
+    /// Lateral-speed damper (N s/m). By rule `1.14 m / tau`; the vehicle: 1000.
     pub lateral: f64,
 }
 
-impl Default for VmcParams {
-    fn default() -> Self {
-        Self {
-            nominal_mass: 210.0,
-            height: [20000.0, 3000.0],
-            roll: [3500.0, 185.0],
-            pitch: [9500.0, 800.0],
-            yaw_rate: 200.0,
-            forward: 1000.0,
-            lateral: 1000.0,
-        }
-    }
-}
-
-/// How the controller finds the robot in the model, and its limits.
+/// The robot's limits as the controller keeps them.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotParams {
-    /// Leg name prefixes in the controller's order. Default `["FL", "FR", "RL", "RR"]`.
-    pub legs: [String; LEGS],
-    /// Joint names after `<leg>_`, from the torso down. Default
-    /// `["hip_roll", "hip_pitch", "knee"]`.
-    pub joints: [String; 3],
-    /// Foot frame name after `<leg>_`. Default `"foot"`.
-    pub foot: String,
-    /// The standing posture of a leg (hip roll, hip pitch, knee; rad), which also defines the
-    /// foothold under each hip. Default [`models::vehicle::LEG_STANDING`], about
-    /// `[0, 0.371267, -0.755545]`: the torso 0.687 m above flat ground.
-    pub nominal_posture: [f64; 3],
     /// Clamp torques to the model's effort limits (an infinite limit is none, 0 holds the
     /// torque at 0). Default on.
     pub clamp_torques: bool,
@@ -329,14 +279,7 @@ pub struct RobotParams {
 
 impl Default for RobotParams {
     fn default() -> Self {
-        Self {
-            legs: ["FL", "FR", "RL", "RR"].map(String::from),
-            joints: ["hip_roll", "hip_pitch", "knee"].map(String::from),
-            foot: "foot".to_string(),
-            nominal_posture: models::vehicle::LEG_STANDING,
-            clamp_torques: true,
-            max_dt: 0.02,
-        }
+        Self { clamp_torques: true, max_dt: 0.02 }
     }
 }
 

@@ -5,7 +5,8 @@
 use nalgebra::{Matrix3, Matrix6xX, UnitQuaternion, Vector3};
 use spatial::{Data, Model, ReferenceFrame};
 
-use crate::params::RobotParams;
+use models::Description;
+
 use crate::state::{JOINTS, LEGS, RobotState};
 use crate::{Error, Result};
 
@@ -34,45 +35,44 @@ pub(crate) struct Robot {
     v: Vec<f64>,
     jacobian: Matrix6xX<f64>,
     feet: [usize; LEGS],
-    /// q index of each controller joint (legs in order, three joints each).
-    joint_q: [usize; JOINTS],
-    /// v index of each controller joint.
-    joint_v: [usize; JOINTS],
-    /// Foot centres in the torso frame at the nominal posture.
+    /// Foot sphere radii (m).
+    foot_radius: [f64; LEGS],
+    /// q index of each leg's three joints, legs in [`models::LEG_NAMES`] order.
+    joint_q: [[usize; 3]; LEGS],
+    /// v index of each leg's three joints.
+    joint_v: [[usize; 3]; LEGS],
+    /// Foot centres in the torso frame at the standing posture.
     nominal_feet: [Vector3<f64>; LEGS],
+    /// Effort limit of each actuated joint, in model order.
     effort: [f64; JOINTS],
     legs: [LegKinematics; LEGS],
 }
 
 impl Robot {
-    /// Finds the legs of `params` in `model` and computes the nominal foot positions.
-    pub fn new(model: Model, params: &RobotParams) -> Result<Self> {
+    /// Finds the legs of `description` in `model` by name and computes the standing foot
+    /// positions. The model's moving joints must be the free-flyer and the twelve leg joints.
+    pub fn new(model: Model, description: &Description) -> Result<Self> {
         if !model.has_floating_base() {
             return Err(Error::Model("the first joint must be a free-flyer".into()));
         }
-        let mut joint_q = [0; JOINTS];
-        let mut joint_v = [0; JOINTS];
-        let mut effort = [0.0; JOINTS];
-        for (k, (leg, joint)) in
-            params.legs.iter().flat_map(|l| params.joints.iter().map(move |j| (l, j))).enumerate()
-        {
-            let name = format!("{leg}_{joint}");
-            let j = &model.joints()[model
-                .joint_index(&name)
-                .map_err(|_| Error::Model(format!("no joint named '{name}'")))?];
-            if j.nv() != 1 || j.nq() != 1 {
-                return Err(Error::Model(format!(
-                    "joint '{name}' is not a revolute or prismatic joint"
-                )));
-            }
-            (joint_q[k], joint_v[k], effort[k]) = (j.idx_q, j.idx_v, j.limits.effort);
+        if model.nv() != 6 + JOINTS || model.nq() != 7 + JOINTS {
+            return Err(Error::Model(format!(
+                "the model has nq = {} and nv = {}; a quadruped of twelve one-coordinate joints \
+                 has nq = 19 and nv = 18",
+                model.nq(),
+                model.nv()
+            )));
         }
+        let indices = description.leg_joints(&model).map_err(|e| Error::Model(e.to_string()))?;
+        let joint = |leg: usize, k: usize| &model.joints()[indices[leg][k]];
+        let joint_q = std::array::from_fn(|leg| std::array::from_fn(|k| joint(leg, k).idx_q));
+        let joint_v = std::array::from_fn(|leg| std::array::from_fn(|k| joint(leg, k).idx_v));
+        let effort = std::array::from_fn(|k| model.effort_limit()[6 + k]);
         let mut feet = [0; LEGS];
-        for (leg, foot) in params.legs.iter().zip(&mut feet) {
-            let name = format!("{leg}_{}", params.foot);
+        for (leg, foot) in description.legs.iter().zip(&mut feet) {
             *foot = model
-                .frame_index(&name)
-                .map_err(|_| Error::Model(format!("no frame named '{name}'")))?;
+                .frame_index(&leg.foot)
+                .map_err(|_| Error::Model(format!("no frame named '{}'", leg.foot)))?;
         }
         let (nq, nv) = (model.nq(), model.nv());
         let mut robot = Self {
@@ -82,21 +82,25 @@ impl Robot {
             jacobian: Matrix6xX::zeros(nv),
             model,
             feet,
+            foot_radius: description.legs.each_ref().map(|l| l.foot_radius),
             joint_q,
             joint_v,
             nominal_feet: [Vector3::zeros(); LEGS],
             effort,
             legs: [LegKinematics::default(); LEGS],
         };
-        robot.nominal_feet = robot.feet_at_posture(&params.nominal_posture)?;
+        let posture = description.legs.each_ref().map(|l| l.standing);
+        robot.nominal_feet = robot.feet_at_posture(&posture)?;
         Ok(robot)
     }
 
-    /// Foot centres in the torso frame with every leg at `posture`.
-    fn feet_at_posture(&mut self, posture: &[f64; 3]) -> Result<[Vector3<f64>; LEGS]> {
+    /// Foot centres in the torso frame with each leg at its `posture`.
+    fn feet_at_posture(&mut self, posture: &[[f64; 3]; LEGS]) -> Result<[Vector3<f64>; LEGS]> {
         spatial::neutral(&self.model, &mut self.q)?;
-        for (k, &iq) in self.joint_q.iter().enumerate() {
-            self.q[iq] = posture[k % 3];
+        for (joints, values) in self.joint_q.iter().zip(posture) {
+            for (&iq, &value) in joints.iter().zip(values) {
+                self.q[iq] = value;
+            }
         }
         spatial::forward_kinematics(&self.model, &mut self.data, &self.q)?;
         let mut out = [Vector3::zeros(); LEGS];
@@ -116,8 +120,13 @@ impl Robot {
         &self.nominal_feet
     }
 
-    /// Effort limit of each controller joint (N m): infinity for none, never negative (the
-    /// model refuses a negative one).
+    /// Foot sphere radii (m), per leg.
+    pub fn foot_radius(&self) -> &[f64; LEGS] {
+        &self.foot_radius
+    }
+
+    /// Effort limit of each actuated joint in model order (N m): infinity for none, never
+    /// negative (the model refuses a negative one).
     pub fn effort(&self) -> &[f64; JOINTS] {
         &self.effort
     }
@@ -146,7 +155,7 @@ impl Robot {
         }
         spatial::crba(&self.model, &mut self.data, &self.q)?;
         for leg in 0..LEGS {
-            let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
+            let columns = self.joint_v[leg];
             let m = self.data.mass_matrix();
             self.legs[leg].inertia = Matrix3::from_fn(|r, c| m[(columns[r], columns[c])]);
         }
@@ -163,7 +172,7 @@ impl Robot {
             let position =
                 spatial::frame_placement(&self.model, &self.data, self.feet[leg])?.translation;
             let linear = self.jacobian.fixed_rows::<3>(0);
-            let columns: [usize; 3] = std::array::from_fn(|k| self.joint_v[3 * leg + k]);
+            let columns = self.joint_v[leg];
             let bias = self.data.nle();
             let kin = &mut self.legs[leg];
             kin.position = position;
@@ -174,7 +183,13 @@ impl Robot {
         Ok(())
     }
 
-    /// Fills Pinocchio-layout `q` and `v` (base twist in the base frame) from `state`.
+    /// The v index of each leg's three joints: where its torques go in model order, less 6.
+    pub fn joint_v(&self) -> &[[usize; 3]; LEGS] {
+        &self.joint_v
+    }
+
+    /// Fills Pinocchio-layout `q` and `v` (base twist in the base frame) from `state`, whose
+    /// joints are in model order.
     fn write_generalized(&mut self, state: &RobotState) {
         let rotation = state.base_orientation.to_rotation_matrix();
         let (v_base, w_base) = (
@@ -186,9 +201,7 @@ impl Robot {
         self.q[3..7].copy_from_slice(quaternion.coords.as_slice());
         self.v[..3].copy_from_slice(v_base.as_slice());
         self.v[3..6].copy_from_slice(w_base.as_slice());
-        for k in 0..JOINTS {
-            self.q[self.joint_q[k]] = state.joint_positions[k];
-            self.v[self.joint_v[k]] = state.joint_velocities[k];
-        }
+        self.q[7..].copy_from_slice(&state.joint_positions);
+        self.v[6..].copy_from_slice(&state.joint_velocities);
     }
 }

@@ -5,9 +5,10 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use crate::gait::GaitMode;
 use crate::{Error, Result};
 
-/// Legs, in the order of every per-leg array: FL, FR, RL, RR.
+/// Legs, in the order of every per-leg array: [`models::LEG_NAMES`] (FL, FR, RL, RR), whatever
+/// the URDF calls them.
 pub const LEGS: usize = 4;
-/// Actuated joints: three per leg (hip roll, hip pitch, knee), legs in [`LEGS`] order.
+/// Actuated joints: three per leg. Joint arrays are in the model's order (that of `v[6..]`).
 pub const JOINTS: usize = 3 * LEGS;
 
 /// The terrain under the torso, as the robot believes it to be: a plane.
@@ -38,12 +39,12 @@ pub struct RobotState {
     pub base_linear_velocity: Vector3<f64>,
     /// Angular velocity of the torso, world axes (rad/s).
     pub base_angular_velocity: Vector3<f64>,
-    /// Joint positions (rad): FL, FR, RL, RR, each hip roll, hip pitch, knee.
+    /// Joint positions (rad), in the model's order (that of `q[7..]`).
     pub joint_positions: [f64; JOINTS],
-    /// Joint velocities (rad/s), same order.
+    /// Joint velocities (rad/s), in the model's order (that of `v[6..]`).
     pub joint_velocities: [f64; JOINTS],
-    /// Foot contact flags (FL, FR, RL, RR) if the robot senses them; `None` trusts the gait
-    /// schedule.
+    /// Foot contact flags in leg order (FL, FR, RL, RR) if the robot senses them; `None`
+    /// trusts the gait schedule.
     pub contacts: Option<[bool; LEGS]>,
     /// The terrain below the torso.
     pub terrain: Terrain,
@@ -52,8 +53,8 @@ pub struct RobotState {
 impl RobotState {
     /// A state from a free-flyer configuration `q = [x, y, z, qx, qy, qz, qw, 12 joints]` and
     /// velocity `v = [v_base, w_base, 12 joint rates]` with the base twist in the **base**
-    /// frame (Pinocchio's layout, and `spatial`'s), on flat ground at height 0, without
-    /// contact flags. The quaternion is normalised.
+    /// frame and the joints in the model's order (Pinocchio's layout, and `spatial`'s), on
+    /// flat ground at height 0, without contact flags. The quaternion is normalised.
     pub fn from_generalized(time: f64, q: &[f64], v: &[f64]) -> Result<Self> {
         check_length("q", 7 + JOINTS, q.len())?;
         check_length("v", 6 + JOINTS, v.len())?;
@@ -116,14 +117,12 @@ pub struct Command {
     pub trot: bool,
 }
 
-impl Default for Command {
-    /// Stand still at the paper's 0.687 m.
-    fn default() -> Self {
-        Self { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, height: 0.687, trot: false }
-    }
-}
-
 impl Command {
+    /// Stand still with the torso `height` above the terrain (m).
+    pub fn standing(height: f64) -> Self {
+        Self { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, height, trot: false }
+    }
+
     /// The command as the controller follows it in gait `mode`: standing, without the speeds
     /// and the yaw rate (see [`Command`]).
     pub(crate) fn as_followed(&self, mode: GaitMode) -> Command {

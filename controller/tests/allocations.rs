@@ -5,26 +5,19 @@
 mod support;
 
 use alloc_count::{CountingAllocator, count};
-use controller::{Command, Controller, ControllerKind, Params, Terrain};
-use spatial::urdf::{self, Root};
-use support::trotting_state;
+use controller::{Command, ControllerKind, Terrain};
+use support::{trotting_state, vehicle_controller};
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 #[test]
 fn a_tick_allocates_nothing() {
-    let model = urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap();
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
-        let mut c = Controller::new(model.clone(), Params::default(), kind).unwrap();
-        let trot = Command {
-            forward_speed: 0.8,
-            lateral_speed: -0.2,
-            yaw_rate: 0.1,
-            trot: true,
-            ..Command::default()
-        };
-        let stand = Command::default();
+        let mut c = vehicle_controller(kind);
+        let stand = Command::standing(0.687);
+        let trot =
+            Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, trot: true, ..stand };
         // Standing, starting, trotting through both pairs, a foot out of contact, stopping.
         let (mut worst, mut solves) = (0, 0);
         for k in 0..600 {

@@ -1,19 +1,37 @@
 //! The two controllers through their one API, on the paper's vehicle held in given states
-//! (closed-loop tests on the plant come with `sim`).
+//! (the closed-loop tests on the plant are the `closed-loop` crate's).
 
 use centroidal::QpStatus;
 use controller::gait::{GaitMode, LegPhase};
+use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Error, Params, RobotState, Terrain};
 use nalgebra::{UnitQuaternion, Vector3};
 use spatial::Model;
 use spatial::urdf::{self, Root};
 
 const G: f64 = 9.81;
-/// The controller's default standing posture of a leg (`models::vehicle::LEG_STANDING`).
-const POSTURE: [f64; 3] = models::vehicle::LEG_STANDING;
+/// The vehicle's standing posture of a leg (hip roll, hip pitch, knee), every leg's in its
+/// description (`models/robots/vehicle.json`).
+const POSTURE: [f64; 3] = [0.0, 0.3712672204085335, -0.7555451505893918];
 
-fn vehicle() -> Model {
-    urdf::from_str(include_str!("../../models/vehicle.urdf"), Root::FreeFlyer).unwrap()
+/// The paper's vehicle, the built-in description.
+fn vehicle() -> Description {
+    Description::builtin("vehicle").unwrap()
+}
+
+/// The vehicle's model.
+fn model() -> Model {
+    vehicle().model().unwrap()
+}
+
+/// The vehicle's parameters, as its description gives them.
+fn params() -> Params {
+    Params::for_robot(&vehicle(), &model()).unwrap()
+}
+
+/// Stand at the vehicle's 0.687 m.
+fn stand() -> Command {
+    Command::standing(0.687)
 }
 
 /// The vehicle standing still in the nominal posture with its torso 0.687 m above the ground.
@@ -32,12 +50,12 @@ fn standing(time: f64) -> RobotState {
 }
 
 fn controller(kind: ControllerKind) -> Controller {
-    Controller::new(vehicle(), Params::default(), kind).unwrap()
+    Controller::new(&vehicle(), params(), kind).unwrap()
 }
 
 #[test]
 fn the_nominal_posture_puts_the_foot_centres_0_657_m_below_the_torso() {
-    let model = vehicle();
+    let model = model();
     let mut data = spatial::Data::new(&model);
     let mut q = vec![0.0; model.nq()];
     spatial::neutral(&model, &mut q).unwrap();
@@ -63,21 +81,38 @@ fn the_nominal_posture_puts_the_foot_centres_0_657_m_below_the_torso() {
 }
 
 #[test]
-fn the_controller_and_the_plant_stand_in_one_posture() {
-    // The controller's footholds and the plant's standing start come from one definition,
-    // to the last bit.
-    let posture = Params::default().robot.nominal_posture;
-    assert_eq!(posture, POSTURE);
-    assert_eq!(posture, [0.0, 0.3712672204085335, -0.7555451505893918]);
-    for leg in 0..4 {
-        assert_eq!(sim::VEHICLE_STANDING[3 * leg..3 * leg + 3], posture, "leg {leg}");
+fn the_controller_and_the_standing_configuration_stand_in_one_posture() {
+    // The controller's footholds and the standing configuration (the plant's standing start)
+    // come from one definition, the description's, to the last bit.
+    let robot = vehicle();
+    let model = model();
+    let q = robot.standing_configuration(&model).unwrap();
+    assert_eq!(q[2], 0.687);
+    for (k, leg) in robot.legs.iter().enumerate() {
+        assert_eq!(leg.standing, POSTURE, "leg {}", leg.name);
+        assert_eq!(leg.standing, [0.0, 0.3712672204085335, -0.7555451505893918]);
+        assert_eq!(q[7 + 3 * k..10 + 3 * k], POSTURE, "leg {}", leg.name);
+    }
+    // Standing there with no foot on the ground, each foot reaches for the foothold under its
+    // hip, which is where the standing configuration put it.
+    let mut state = RobotState::from_generalized(0.0, &q, &[0.0; 18]).unwrap();
+    assert_eq!(state, standing(0.0));
+    state.contacts = Some([false; 4]);
+    let mut c = controller(ControllerKind::CentroidalSmc);
+    let d = c.tick(&state, &stand()).unwrap().diagnostics;
+    let mut data = spatial::Data::new(&model);
+    spatial::forward_kinematics(&model, &mut data, &q).unwrap();
+    for (leg, target) in robot.legs.iter().zip(&d.foot_targets) {
+        let foot = model.frame_index(&leg.foot).unwrap();
+        let p = spatial::frame_placement(&model, &data, foot).unwrap().translation;
+        assert!((target.position - p).norm() < 1e-12, "{}: {target:?} against {p}", leg.name);
     }
 }
 
 #[test]
 fn standing_still_the_wrench_is_the_estimated_weight_shared_by_four_feet() {
     let mut c = controller(ControllerKind::CentroidalSmc);
-    let out = *c.tick(&standing(0.0), &Command::default()).unwrap();
+    let out = *c.tick(&standing(0.0), &stand()).unwrap();
     let d = &out.diagnostics;
     assert_eq!(d.mode, GaitMode::Standing);
     assert_eq!(d.qp_status, Some(QpStatus::Solved));
@@ -105,7 +140,7 @@ fn standing_still_the_wrench_is_the_estimated_weight_shared_by_four_feet() {
 #[test]
 fn vmc_standing_compensates_its_fixed_mass() {
     let mut c = controller(ControllerKind::Vmc);
-    let d = c.tick(&standing(0.0), &Command::default()).unwrap().diagnostics;
+    let d = c.tick(&standing(0.0), &stand()).unwrap().diagnostics;
     assert!((d.desired_wrench.linear.z - 210.0 * G).abs() < 1e-6);
     assert_eq!(d.qp_status, None);
     assert_eq!(d.mass_estimate, 210.0);
@@ -115,16 +150,11 @@ fn vmc_standing_compensates_its_fixed_mass() {
 #[test]
 fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_them() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
-        let moving = Command {
-            forward_speed: 0.8,
-            lateral_speed: -0.2,
-            yaw_rate: 0.3,
-            ..Command::default()
-        };
+        let moving = Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.3, ..stand() };
         let (mut still, mut asked) = (controller(kind), controller(kind));
         for k in 0..3 {
             let t = 0.01 * k as f64;
-            let a = *still.tick(&standing(t), &Command::default()).unwrap();
+            let a = *still.tick(&standing(t), &stand()).unwrap();
             let b = *asked.tick(&standing(t), &moving).unwrap();
             assert_eq!(b.diagnostics.mode, GaitMode::Standing);
             assert_eq!(a.torques, b.torques, "{kind:?}: standing, the speeds are not followed");
@@ -133,8 +163,7 @@ fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_t
         // Once trotting, the same speeds are: a forward speed error asks a forward force.
         let trot = Command { trot: true, ..moving };
         let out = *asked.tick(&standing(0.03), &trot).unwrap();
-        let still_trot =
-            *still.tick(&standing(0.03), &Command { trot: true, ..Command::default() }).unwrap();
+        let still_trot = *still.tick(&standing(0.03), &Command { trot: true, ..stand() }).unwrap();
         assert_eq!(out.diagnostics.mode, GaitMode::Trotting);
         let push = out.diagnostics.desired_wrench.linear.x
             - still_trot.diagnostics.desired_wrench.linear.x;
@@ -148,8 +177,7 @@ fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
         let mut c = controller(kind);
         // Slow enough that the forces asked (k_x = k_y = 20 times the speed error) stay inside
         // the friction pyramids.
-        let trot =
-            Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..Command::default() };
+        let trot = Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..stand() };
         c.tick(&standing(0.0), &trot).unwrap();
         let out = *c.tick(&standing(0.1), &trot).unwrap();
         let d = &out.diagnostics;
@@ -201,11 +229,11 @@ fn a_low_torso_raises_the_mass_estimate_and_pushes_harder() {
     let mut low = standing(0.0);
     low.base_position.z = 0.667;
     low.joint_positions = std::array::from_fn(|i| [0.0, 0.45, -0.9][i % 3]);
-    c.tick(&low, &Command::default()).unwrap();
+    c.tick(&low, &stand()).unwrap();
     let mut last = 0.0;
     for k in 1..=50 {
         low.time = k as f64 * 0.002;
-        last = c.tick(&low, &Command::default()).unwrap().diagnostics.desired_wrench.linear.z;
+        last = c.tick(&low, &stand()).unwrap().diagnostics.desired_wrench.linear.z;
     }
     let d = c.output().diagnostics;
     assert!(d.mass_estimate > 150.0, "{}", d.mass_estimate);
@@ -217,7 +245,7 @@ fn contact_flags_take_feet_out_of_the_qp() {
     let mut c = controller(ControllerKind::CentroidalSmc);
     let mut s = standing(0.0);
     s.contacts = Some([true, true, false, true]);
-    let d = c.tick(&s, &Command::default()).unwrap().diagnostics;
+    let d = c.tick(&s, &stand()).unwrap().diagnostics;
     assert_eq!(d.stance, [true, true, false, true]);
     assert_eq!(d.forces[2], Vector3::zeros());
     // The foot out of contact reaches for the ground below its hip.
@@ -231,7 +259,7 @@ fn contact_flags_take_feet_out_of_the_qp() {
 #[test]
 fn a_foot_on_the_ground_after_mid_swing_has_touched_down_early_and_gets_ground_force() {
     let mut c = controller(ControllerKind::CentroidalSmc);
-    let trot = Command { trot: true, ..Command::default() };
+    let trot = Command { trot: true, ..stand() };
     let mut s = standing(0.0);
     s.contacts = Some([true; 4]);
     c.tick(&s, &trot).unwrap();
@@ -251,7 +279,7 @@ fn a_foot_on_the_ground_after_mid_swing_has_touched_down_early_and_gets_ground_f
 fn a_foot_still_in_the_air_when_its_stance_is_due_reaches_down_for_the_ground() {
     let mut c = controller(ControllerKind::CentroidalSmc);
     let p = c.params().swing.clone();
-    let trot = Command { trot: true, ..Command::default() };
+    let trot = Command { trot: true, ..stand() };
     let mut s = standing(0.0);
     s.contacts = Some([true; 4]);
     c.tick(&s, &trot).unwrap();
@@ -277,16 +305,16 @@ fn a_foot_still_in_the_air_when_its_stance_is_due_reaches_down_for_the_ground() 
 
 #[test]
 fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
-    let mut p = Params::default();
+    let mut p = params();
     let torques = |p: Params| {
-        let mut c = Controller::new(vehicle(), p, ControllerKind::CentroidalSmc).unwrap();
-        c.tick(&standing(0.0), &Command::default()).unwrap().torques
+        let mut c = Controller::new(&vehicle(), p, ControllerKind::CentroidalSmc).unwrap();
+        c.tick(&standing(0.0), &stand()).unwrap().torques
     };
     let on = torques(p.clone());
     p.stance.compensate_dynamics = false;
     let off = torques(p);
     // Standing still, the difference is the legs' gravity torques g(q).
-    let model = vehicle();
+    let model = model();
     let mut data = spatial::Data::new(&model);
     let mut q = vec![0.0; model.nq()];
     spatial::neutral(&model, &mut q).unwrap();
@@ -310,7 +338,7 @@ fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
 /// replaced by `attribute`.
 fn vehicle_with_fl_knee_effort(attribute: &str) -> Model {
     let knee = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;
-    let text = include_str!("../../models/vehicle.urdf");
+    let text = models::vehicle::URDF;
     assert!(text.contains(knee));
     let edited = text.replacen(
         knee,
@@ -326,14 +354,16 @@ fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
     // a limit of 0; a <limit> without an effort is no limit (infinity). A negative one is
     // refused with the joint's name.
     let tick = |model: Model, clamp: bool| {
-        let mut params = Params::default();
+        let mut params = params();
         params.robot.clamp_torques = clamp;
-        let mut c = Controller::new(model, params, ControllerKind::CentroidalSmc).unwrap();
-        *c.tick(&standing(0.0), &Command::default()).unwrap()
+        let mut c =
+            Controller::with_model(&vehicle(), model, params, ControllerKind::CentroidalSmc)
+                .unwrap();
+        *c.tick(&standing(0.0), &stand()).unwrap()
     };
-    let free = tick(vehicle(), false);
+    let free = tick(model(), false);
     assert!(free.torques[2].abs() > 10.0, "the FL knee carries weight: {:?}", free.torques);
-    assert_eq!(tick(vehicle(), true).torques, free.torques, "standing is within the limits");
+    assert_eq!(tick(model(), true).torques, free.torques, "standing is within the limits");
 
     let zero = tick(vehicle_with_fl_knee_effort(r#"effort="0""#), true);
     assert_eq!(zero.torques[2], 0.0);
@@ -350,7 +380,7 @@ fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
 
     // A negative limit never reaches the controller: the model refuses it.
     let knee = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;
-    let negative = include_str!("../../models/vehicle.urdf").replacen(
+    let negative = models::vehicle::URDF.replacen(
         knee,
         r#"<limit lower="-2.6" upper="0" effort="-5" velocity="20"/>"#,
         1,
@@ -363,18 +393,18 @@ fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
 fn bad_input_is_an_error_not_a_panic() {
     let mut c = controller(ControllerKind::CentroidalSmc);
     let mut s = standing(1.0);
-    c.tick(&s, &Command::default()).unwrap();
+    c.tick(&s, &stand()).unwrap();
     s.time = 0.5;
-    assert!(matches!(c.tick(&s, &Command::default()), Err(Error::TimeWentBackwards { .. })));
+    assert!(matches!(c.tick(&s, &stand()), Err(Error::TimeWentBackwards { .. })));
     s.time = 2.0;
     s.joint_velocities[4] = f64::NAN;
-    assert!(matches!(c.tick(&s, &Command::default()), Err(Error::NonFinite { .. })));
+    assert!(matches!(c.tick(&s, &stand()), Err(Error::NonFinite { .. })));
     s.joint_velocities[4] = 0.0;
-    let command = Command { forward_speed: f64::INFINITY, ..Command::default() };
+    let command = Command { forward_speed: f64::INFINITY, ..stand() };
     assert!(matches!(c.tick(&s, &command), Err(Error::NonFinite { .. })));
     c.reset().unwrap();
     s.time = 0.0;
-    assert!(c.tick(&s, &Command::default()).is_ok(), "after a reset time may start again");
+    assert!(c.tick(&s, &stand()).is_ok(), "after a reset time may start again");
     assert!(RobotState::from_generalized(0.0, &[0.0; 10], &[0.0; 18]).is_err());
 }
 
@@ -396,8 +426,8 @@ fn from_generalized_turns_the_base_twist_into_world_axes() {
 }
 
 #[test]
-fn the_parameters_default_to_the_papers_and_read_from_json() {
-    let p = Params::default();
+fn the_parameters_are_the_papers_and_a_description_replaces_them_from_json() {
+    let p = params();
     assert_eq!(
         (p.smc.lambda, p.smc.eta, p.smc.disturbance_bound, p.smc.gamma),
         (30.0, 1500.0, 30.0, 150.0)
@@ -405,22 +435,34 @@ fn the_parameters_default_to_the_papers_and_read_from_json() {
     assert_eq!((p.gait.period, p.gait.duty, p.smc.initial_mass), (0.5, 0.5, 150.0));
     let json = serde_json::to_string(&p).unwrap();
     assert_eq!(serde_json::from_str::<Params>(&json).unwrap(), p);
-    let partial: Params =
-        serde_json::from_str(r#"{"smc": {"gamma": 50}, "swing": {"height": 0.1}}"#).unwrap();
+    // Values added to the description's `controller` section replace the ones it had and
+    // keep the others.
+    let with_section = |section: &str| {
+        let mut robot = vehicle();
+        let section: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(section).unwrap();
+        for (group, values) in section {
+            let entry = robot.controller.entry(group).or_insert_with(|| serde_json::json!({}));
+            entry.as_object_mut().unwrap().extend(values.as_object().unwrap().clone());
+        }
+        Params::for_robot(&robot, &model())
+    };
+    let partial = with_section(r#"{"smc": {"gamma": 50}, "swing": {"height": 0.1}}"#).unwrap();
     assert_eq!((partial.smc.gamma, partial.smc.lambda, partial.swing.height), (50.0, 30.0, 0.1));
+    assert!(with_section(r#"{"smc": {"gama": 50}}"#).is_err(), "a misspelt field is refused");
     assert!(
         serde_json::from_str::<Params>(r#"{"smc": {"gama": 50}}"#).is_err(),
         "a misspelt field is refused"
     );
     let bad = Params {
-        gait: controller::GaitParams { duty: 1.0, ..Default::default() },
-        ..Params::default()
+        gait: controller::GaitParams { duty: 1.0, ..controller::GaitParams::with_period(0.5) },
+        ..params()
     };
-    assert!(Controller::new(vehicle(), bad, ControllerKind::Vmc).is_err());
-    let mut renamed = Params::default();
-    renamed.robot.foot = "toe".into();
+    assert!(Controller::new(&vehicle(), bad, ControllerKind::Vmc).is_err());
+    let mut renamed = vehicle();
+    renamed.legs[0].foot = "toe".into();
     assert!(matches!(
-        Controller::new(vehicle(), renamed, ControllerKind::Vmc),
+        Controller::new(&renamed, params(), ControllerKind::Vmc),
         Err(Error::Model(_))
     ));
 }

@@ -2,21 +2,42 @@
 //! schedule, the swing profile and foothold rule (eqs. 17-18), the task-space PD (eq. 13),
 //! and the VMC baseline's wrench and distribution.
 
-use centroidal::{ContactProblem, QpSettings};
+use centroidal::ContactProblem;
 use controller::gait::{GaitMode, GaitScheduler, LegPhase};
+use controller::models::Description;
 use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
 use controller::stance::{TorsoFrame, task_space_acceleration};
 use controller::swing::{
     FootholdInputs, foothold, inertial_torques, lift, lift_curvature, smoothstep,
     smoothstep_curvature, swing_target,
 };
-use controller::{
-    Command, GaitParams, SmcParams, SwingParams, Terrain, TorsoGains, VmcParams, vmc,
-};
+use controller::{Command, GaitParams, Params, SmcParams, Terrain, TorsoGains, vmc};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use spatial::Force;
 
 const G: f64 = 9.81;
+
+/// The paper's vehicle's parameters, as its description gives them (the paper's values where
+/// it gives them: `robots.rs` checks them one by one).
+fn vehicle() -> Params {
+    let robot = Description::builtin("vehicle").unwrap();
+    Params::for_robot(&robot, &robot.model().unwrap()).unwrap()
+}
+
+/// The vehicle's sliding-mode parameters.
+fn smc_params() -> SmcParams {
+    vehicle().smc
+}
+
+/// The vehicle's trot.
+fn gait() -> GaitParams {
+    vehicle().gait
+}
+
+/// Stand at the vehicle's 0.687 m.
+fn stand() -> Command {
+    Command::standing(0.687)
+}
 
 #[test]
 fn sat_is_the_identity_inside_and_the_sign_outside() {
@@ -43,7 +64,7 @@ fn tracking(height: f64, rate: f64) -> HeightTracking {
 
 #[test]
 fn a_sinking_vehicle_raises_the_estimate_and_a_rising_one_lowers_it() {
-    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let mut smc = HeightSmc::new(smc_params()).unwrap();
     let step = smc.update(&tracking(0.65, -0.1), 0.0, G, 0.001);
     assert!(step.surface < 0.0 && step.distance < 0.0);
     assert!(step.mass > 150.0, "sinking: {}", step.mass);
@@ -51,13 +72,13 @@ fn a_sinking_vehicle_raises_the_estimate_and_a_rising_one_lowers_it() {
     let s: f64 = -0.1 + 30.0 * (0.65 - 0.687);
     let expected = 150.0 + 0.001 * 150.0 * (30.0 * -0.1 - G) * (s + 0.02);
     assert!((step.mass - expected).abs() < 1e-9, "{} vs {expected}", step.mass);
-    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let mut smc = HeightSmc::new(smc_params()).unwrap();
     assert!(smc.update(&tracking(0.72, 0.1), 0.0, G, 0.001).mass < 150.0, "rising");
 }
 
 #[test]
 fn the_estimate_is_frozen_inside_the_boundary_layer() {
-    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let mut smc = HeightSmc::new(smc_params()).unwrap();
     assert!((smc.boundary_layer() - 0.02).abs() < 1e-15, "phi = D / eta = 30 / 1500");
     // s = z~' + 30 z~ = 0.01 - 0.006 = 0.004, inside |s| < 0.02.
     for _ in 0..1000 {
@@ -69,8 +90,7 @@ fn the_estimate_is_frozen_inside_the_boundary_layer() {
 
 #[test]
 fn at_the_desired_height_the_force_is_the_estimated_weight_along_the_normal() {
-    let mut smc =
-        HeightSmc::new(SmcParams { initial_mass: 200.0, ..SmcParams::default() }).unwrap();
+    let mut smc = HeightSmc::new(SmcParams { initial_mass: 200.0, ..smc_params() }).unwrap();
     let slope: f64 = 0.2;
     let step = smc.update(&tracking(0.687, 0.0), slope, G, 0.001);
     assert!((step.force - 200.0 * G * slope.cos()).abs() < 1e-9);
@@ -83,7 +103,7 @@ fn at_the_desired_height_the_force_is_the_estimated_weight_along_the_normal() {
 
 #[test]
 fn the_estimate_stays_in_its_range() {
-    let params = SmcParams { mass_range: [100.0, 300.0], ..SmcParams::default() };
+    let params = SmcParams { mass_range: [100.0, 300.0], ..smc_params() };
     let mut smc = HeightSmc::new(params).unwrap();
     for _ in 0..100 {
         smc.update(&tracking(0.2, -5.0), 0.0, G, 0.02);
@@ -98,7 +118,7 @@ fn the_estimate_stays_in_its_range() {
         HeightSmc::new(SmcParams {
             initial_mass: 50.0,
             mass_range: [100.0, 300.0],
-            ..SmcParams::default()
+            ..smc_params()
         })
         .is_err()
     );
@@ -110,7 +130,7 @@ fn the_estimate_stays_in_its_range() {
 /// `|m_e - m| <= phi eta / g = D / g`.
 #[test]
 fn on_a_point_mass_the_height_and_the_mass_converge() {
-    let mut smc = HeightSmc::new(SmcParams::default()).unwrap();
+    let mut smc = HeightSmc::new(smc_params()).unwrap();
     let (mass, dt) = (270.0, 0.0005);
     let (mut z, mut dz) = (0.687, 0.0);
     let mut worst_late_error: f64 = 0.0;
@@ -136,7 +156,7 @@ fn on_a_point_mass_the_height_and_the_mass_converge() {
 
 #[test]
 fn the_trot_alternates_diagonal_pairs() {
-    let mut gait = GaitScheduler::new(GaitParams::default());
+    let mut gait = GaitScheduler::new(gait());
     assert!(gait.update(0.0, false).iter().all(LegPhase::is_stance));
     assert_eq!(gait.mode(), GaitMode::Standing);
     let phases = *gait.update(1.0, true); // the cycle starts now: FL and RR lift first
@@ -157,7 +177,7 @@ fn the_trot_alternates_diagonal_pairs() {
 
 #[test]
 fn stopping_finishes_the_swing_in_progress_then_stands() {
-    let mut gait = GaitScheduler::new(GaitParams::default());
+    let mut gait = GaitScheduler::new(gait());
     gait.update(0.0, true);
     gait.update(0.1, true);
     let phases = *gait.update(0.2, false); // FL/RR are 80 % through their swing
@@ -173,7 +193,7 @@ fn stopping_finishes_the_swing_in_progress_then_stands() {
 
 #[test]
 fn a_longer_duty_gives_four_foot_support_phases() {
-    let mut gait = GaitScheduler::new(GaitParams { duty: 0.6, ..GaitParams::default() });
+    let mut gait = GaitScheduler::new(GaitParams { duty: 0.6, ..gait() });
     gait.update(0.0, true);
     let phases = *gait.update(0.22, true); // FL/RR swing for 0.2 s: all four are down
     assert!(phases.iter().all(LegPhase::is_stance), "{phases:?}");
@@ -264,7 +284,7 @@ fn the_inertial_feed_forward_is_the_leg_inertia_times_the_joint_accelerations_as
 
 #[test]
 fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
-    let params = SwingParams::default();
+    let params = vehicle().swing;
     let hip = Vector3::new(1.0, 0.26, 0.0);
     let still = FootholdInputs {
         hip,
@@ -309,8 +329,7 @@ fn level_frame(
 fn the_task_space_pd_pushes_back_on_every_error() {
     let gains = TorsoGains::default();
     // Speeds small enough that the acceleration asked stays under `max_acceleration`.
-    let command =
-        Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..Command::default() };
+    let command = Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..stand() };
     let frame = level_frame(0.05, -0.04, Vector3::zeros(), Vector3::zeros(), 0.687);
     assert!((frame.roll - 0.05).abs() < 1e-12 && (frame.pitch + 0.04).abs() < 1e-12);
     let acc = task_space_acceleration(&gains, &frame, &command);
@@ -324,7 +343,7 @@ fn the_task_space_pd_pushes_back_on_every_error() {
         (local_lin - Vector3::new(gains.forward * 0.1, gains.lateral * -0.05, 0.0)).norm() < 1e-9
     );
     // A large speed error asks at most `max_acceleration` along the ground, in its direction.
-    let fast = Command { forward_speed: 0.8, lateral_speed: -0.2, ..Command::default() };
+    let fast = Command { forward_speed: 0.8, lateral_speed: -0.2, ..stand() };
     let local = frame.axes.transpose() * task_space_acceleration(&gains, &frame, &fast).linear;
     assert!((local.xy().norm() - gains.max_acceleration).abs() < 1e-9, "{local}");
     assert!((local.y / local.x - (gains.lateral * -0.2) / (gains.forward * 0.8)).abs() < 1e-9);
@@ -358,15 +377,15 @@ fn on_a_slope_the_frame_follows_the_ground() {
 
 #[test]
 fn vmc_compensates_a_fixed_weight_and_distributes_it() {
-    let params = VmcParams::default();
+    let params = vehicle().vmc;
     let frame = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.687);
     let gravity = Vector3::new(0.0, 0.0, -G);
-    let w = vmc::virtual_wrench(&params, &frame, &Command::default(), &gravity);
+    let w = vmc::virtual_wrench(&params, &frame, &stand(), &gravity);
     assert!(
         (w.linear - Vector3::new(0.0, 0.0, 210.0 * G)).norm() < 1e-9 && w.angular.norm() < 1e-9
     );
     let sagging = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.657);
-    let w_sag = vmc::virtual_wrench(&params, &sagging, &Command::default(), &gravity);
+    let w_sag = vmc::virtual_wrench(&params, &sagging, &stand(), &gravity);
     assert!((w_sag.linear.z - 210.0 * G - 20000.0 * 0.03).abs() < 1e-6, "the spring adds k dz");
 
     let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
@@ -378,7 +397,8 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
         stance: [true, false, false, true],
         frame: Matrix3::identity(),
     };
-    let forces = vmc::distribute(&problem, &QpSettings::default());
+    let qp = vehicle().qp;
+    let forces = vmc::distribute(&problem, &qp);
     assert!(forces[1] == Vector3::zeros() && forces[2] == Vector3::zeros());
     assert!(
         (forces[0].z + forces[3].z - 210.0 * G).abs() < 0.5
@@ -387,7 +407,7 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
     // The other diagonal, whose swing feet include the last (RR): every foot's block is
     // regularised or pinned, so the system solves and RR is given nothing.
     let other = ContactProblem { stance: [false, true, true, false], ..problem };
-    let forces = vmc::distribute(&other, &QpSettings::default());
+    let forces = vmc::distribute(&other, &qp);
     assert!(forces[0] == Vector3::zeros() && forces[3] == Vector3::zeros(), "{forces:?}");
     assert!(
         (forces[1].z + forces[2].z - 210.0 * G).abs() < 0.5
@@ -399,7 +419,7 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
         ..problem
     };
     assert!(
-        vmc::distribute(&pull, &QpSettings::default()).iter().all(|f| *f == Vector3::zeros()),
+        vmc::distribute(&pull, &qp).iter().all(|f| *f == Vector3::zeros()),
         "the ground cannot pull"
     );
 }

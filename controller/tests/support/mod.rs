@@ -1,11 +1,21 @@
-//! A state of the paper's vehicle for the tests and benchmarks that drive the controller open
-//! loop (no plant): `allocations.rs` and `benches/tick.rs`.
+//! The paper's vehicle and a state of it for the tests and benchmarks that drive the controller
+//! open loop (no plant): `allocations.rs`, `robots.rs` and `benches/tick.rs`.
 
-use controller::{RobotState, Terrain};
+use controller::models::Description;
+use controller::{Controller, ControllerKind, Params, RobotState, Terrain};
 use nalgebra::{UnitQuaternion, Vector3};
 
+/// A controller of `kind` for the paper's vehicle (the built-in description), with the
+/// parameters its description gives.
+pub fn vehicle_controller(kind: ControllerKind) -> Controller {
+    let robot = Description::builtin("vehicle").unwrap();
+    let params = Params::for_robot(&robot, &robot.model().unwrap()).unwrap();
+    Controller::new(&robot, params, kind).unwrap()
+}
+
 /// The vehicle trotting at about (0.8, -0.2) m/s at `time`, a little off its nominal posture
-/// and moving in every joint, on `terrain`.
+/// and moving in every joint, on `terrain`. Joint arrays in the vehicle's model order (FL, FR,
+/// RL, RR, each hip roll, hip pitch, knee).
 pub fn trotting_state(time: f64, terrain: Terrain) -> RobotState {
     let posture = [0.02, 0.371267, -0.755545];
     RobotState {
