@@ -6,11 +6,12 @@
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use sim::{Plant, Scenario, VEHICLE_STANDING};
+use sim::{Plant, Scenario};
 
-/// One control period with the standing PD (the same as sim/mujoco/bench.py's).
-fn step(plant: &mut Plant) {
-    let tau = common::pd(plant, &VEHICLE_STANDING, common::KP, common::KD);
+/// One control period with the PD on the standing posture `standing` (the same as
+/// sim/mujoco/bench.py's).
+fn step(plant: &mut Plant, standing: &[f64]) {
+    let tau = common::pd(plant, standing, common::KP, common::KD);
     plant.step(&tau).unwrap();
 }
 
@@ -19,12 +20,13 @@ fn plant_step(c: &mut Criterion) {
         Scenario::from_json(r#"{"events": [{"type": "load_drop", "time": 0.0, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.0}]}"#)
             .unwrap();
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     // Let the load settle first, so that what is timed is the resting state.
     for _ in 0..1000 {
-        step(&mut plant);
+        step(&mut plant, &standing);
     }
     assert!(plant.report().load_on);
-    c.bench_function("plant_step_1ms", |b| b.iter(|| step(&mut plant)));
+    c.bench_function("plant_step_1ms", |b| b.iter(|| step(&mut plant, &standing)));
 }
 
 criterion_group!(benches, plant_step);

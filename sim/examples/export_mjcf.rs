@@ -15,7 +15,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => Scenario::default(),
     };
     let model = scenario.model.load()?;
-    let load = with_load.then(mjcf::resting_load);
+    let description = scenario.model.description()?;
+    let load = match (with_load, &description) {
+        (false, _) => None,
+        (true, Some(robot)) => Some(mjcf::resting_load(robot)),
+        (true, None) => return Err("--load needs a described robot (its top face)".into()),
+    };
     print!("{}", mjcf::to_mjcf(&model, &scenario, load.as_ref())?);
     Ok(())
 }

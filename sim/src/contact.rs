@@ -88,6 +88,23 @@ const STICK_BOUND: f64 = 1.0;
 const NORMAL_STIFFNESS_BOUND: f64 = 0.5;
 const NORMAL_DAMPING_BOUND: f64 = 1.5;
 
+/// The inverse effective masses (1/kg) a contact law is made stable for: `n^T G n` along the
+/// surface's normal `n` and the largest across it, `G = J M^-1 J^T` at the point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Rates {
+    /// Along the normal.
+    pub normal: f64,
+    /// Across the normal (the stick spring's directions).
+    pub tangential: f64,
+}
+
+impl Rates {
+    /// The same rate in every direction.
+    pub fn uniform(rate: f64) -> Self {
+        Rates { normal: rate, tangential: rate }
+    }
+}
+
 /// A contact law as one body's points use it: the scenario's [`ContactParams`], with the gains
 /// that are too stiff for a light body at the sub-step lowered.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,11 +120,13 @@ pub(crate) struct ContactLaw {
     force_at_linear: f64,
     /// The largest normal damping coefficient `c f_n` used (N s/m).
     max_normal_damping: f64,
+    /// Whether the stick gains are scaled down from the scenario's.
+    stick_scaled: bool,
 }
 
 impl ContactLaw {
-    /// The parameters as they are: for the robot, whose feet are heavy enough for the ground
-    /// defaults at the default sub-step (see the crate documentation).
+    /// The parameters as they are, nothing lowered.
+    #[cfg(test)]
     pub fn new(params: ContactParams) -> Self {
         ContactLaw {
             params,
@@ -117,33 +136,35 @@ impl ContactLaw {
             max_normal_stiffness: f64::INFINITY,
             force_at_linear: f64::INFINITY,
             max_normal_damping: f64::INFINITY,
+            stick_scaled: false,
         }
     }
 
-    /// The parameters for a free body stepped at `dt` whose points that can touch at once
-    /// give `rate`, the largest eigenvalue of `M^-1 sum_p J_p^T J_p` (1/kg; `J_p` maps the
-    /// body's twist to point p's velocity, so `rate` is the inverse of the smallest effective
-    /// mass the points move together).
+    /// The parameters for points stepped at `dt` whose effective masses give `rates` (1/kg):
+    /// along the surface's normal for the normal force, across it for the stick spring.
     ///
-    /// A stiffness `k` and damping `b` at every point give the stiffest mode `a = k rate dt^2`
-    /// and `b rate dt`. Where the stick spring and damper have `a + 2 b` above
-    /// [`STICK_BOUND`], both are scaled down in proportion to meet it. The normal force's
-    /// stiffness `p k d^(p-1)` grows with the depth: from the depth where it reaches
-    /// [`NORMAL_STIFFNESS_BOUND`]` / (rate dt^2)` the force grows linearly at that stiffness.
-    /// The Hunt-Crossley damping `c f_n` is capped at [`NORMAL_DAMPING_BOUND`]` / (rate dt)`.
+    /// A stiffness `k` and damping `b` on a point of rate `r` give the mode `a = k r dt^2` and
+    /// `b r dt`. Where the stick spring and damper have `a + 2 b` above [`STICK_BOUND`] at the
+    /// tangential rate, both are scaled down in proportion to meet it. At the normal rate, the
+    /// normal force's stiffness `p k d^(p-1)` grows with the depth: from the depth where it
+    /// reaches [`NORMAL_STIFFNESS_BOUND`]` / (r dt^2)` the force grows linearly at that
+    /// stiffness; the Hunt-Crossley damping `c f_n` is capped at
+    /// [`NORMAL_DAMPING_BOUND`]` / (r dt)`.
     ///
-    /// Heavy bodies keep the scenario's law. A 0.6 x 0.3 x 0.2 m box on the 3 x 3 grid of its
-    /// bottom face has `rate` = 25.3 / m (its stiffest mode rolls it about its long axis); at
-    /// the 0.5 ms sub-step it keeps the stick gains from 29 kg up (at 1 kg they would make
-    /// `a + 2 b` = 28.5 and diverge); its normal force turns linear at a depth of
-    /// `0.043 m^2` mm (m in kg) and its damping is capped above `c f_n` = 118 m N s/m, neither
-    /// of which a box of 30 kg or more reached in drops from 10 and 50 cm onto the standing
-    /// vehicle (sim/tests/faults.rs drops 10 g to 80 kg).
-    pub fn for_body(params: ContactParams, rate: f64, dt: f64) -> Self {
-        let sum =
-            (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt) * rate;
+    /// A free body (the load) whose points touch at once takes for both rates the largest
+    /// eigenvalue of `M^-1 sum_p J_p^T J_p`, the inverse of the smallest effective mass its
+    /// points move together. A 0.6 x 0.3 x 0.2 m box on the 3 x 3 grid of its bottom face has
+    /// 25.3 / m (its stiffest mode rolls it about its long axis); at the 0.5 ms sub-step it
+    /// keeps the stick gains from 29 kg up (at 1 kg they would make `a + 2 b` = 28.5 and
+    /// diverge); its normal force turns linear at a depth of `0.043 m^2` mm (m in kg) and its
+    /// damping is capped above `c f_n` = 118 m N s/m, neither of which a box of 30 kg or more
+    /// reached in drops from 10 and 50 cm onto the standing vehicle (sim/tests/faults.rs drops
+    /// 10 g to 80 kg). A robot's point takes its own rates (see the crate documentation).
+    pub fn for_body(params: ContactParams, rates: Rates, dt: f64) -> Self {
+        let sum = (params.tangential_stiffness * dt * dt + 2.0 * params.tangential_damping * dt)
+            * rates.tangential;
         let scale = (STICK_BOUND / sum).min(1.0);
-        let max_normal_stiffness = NORMAL_STIFFNESS_BOUND / (rate * dt * dt);
+        let max_normal_stiffness = NORMAL_STIFFNESS_BOUND / (rates.normal * dt * dt);
         let (k, p) = (params.stiffness, params.exponent);
         let linear_from = if p == 1.0 {
             if k <= max_normal_stiffness { f64::INFINITY } else { 0.0 }
@@ -157,8 +178,22 @@ impl ContactLaw {
             linear_from,
             max_normal_stiffness,
             force_at_linear: k * linear_from.powf(p),
-            max_normal_damping: NORMAL_DAMPING_BOUND / (rate * dt),
+            max_normal_damping: NORMAL_DAMPING_BOUND / (rates.normal * dt),
+            stick_scaled: scale < 1.0,
         }
+    }
+
+    /// The depth from which the normal force is linear (m) and the largest normal damping
+    /// coefficient (N s/m).
+    #[cfg(test)]
+    pub fn normal_caps(&self) -> (f64, f64) {
+        (self.linear_from, self.max_normal_damping)
+    }
+
+    /// Whether the stick gains are scaled down from the scenario's.
+    #[cfg(test)]
+    pub fn stick_scaled(&self) -> bool {
+        self.stick_scaled
     }
 
     /// The normal spring force at depth `d`: `k d^p`, linear beyond `linear_from`.
@@ -171,18 +206,21 @@ impl ContactLaw {
         p.stiffness * if p.exponent == 1.5 { d * d.sqrt() } else { d.powf(p.exponent) }
     }
 
-    /// The force on the body at one touching point (world frame). `anchor` is the stick
-    /// point on the surface, `None` at first touch; it is updated when the contact slips.
-    pub(crate) fn force(&self, touch: &Touch, anchor: &mut Option<Vector3>) -> Vector3 {
+    /// The force on the body at one touching point (world frame), and whether a gain lowered
+    /// for the sub-step acted in it (the stick gains scaled, the normal force past its linear
+    /// depth, or the normal damping at its cap). `anchor` is the stick point on the surface,
+    /// `None` at first touch; it is updated when the contact slips.
+    pub(crate) fn force(&self, touch: &Touch, anchor: &mut Option<Vector3>) -> (Vector3, bool) {
         let n = touch.normal;
         let separating = touch.velocity.dot(&n);
         let p = &self.params;
         let spring = self.spring(touch.depth);
+        let capped = p.damping * spring > self.max_normal_damping;
         // Clamped at zero: when the surfaces separate fast enough, damping would pull.
-        let normal = if p.damping * spring <= self.max_normal_damping {
-            spring * (1.0 - p.damping * separating)
-        } else {
+        let normal = if capped {
             spring - self.max_normal_damping * separating
+        } else {
+            spring * (1.0 - p.damping * separating)
         }
         .max(0.0);
         let sliding = touch.velocity - n * separating;
@@ -199,7 +237,8 @@ impl ContactLaw {
             *anchor = Some(touch.point + on_cone / self.stick_stiffness);
             on_cone
         };
-        n * normal + tangential
+        let lowered = capped || touch.depth > self.linear_from || self.stick_scaled;
+        (n * normal + tangential, lowered)
     }
 }
 
@@ -222,8 +261,12 @@ pub(crate) struct Touch {
 pub enum PointKind {
     /// A collision sphere of the model (the feet of the vehicle).
     Sphere,
-    /// A sphere added by the scenario (the knees of the vehicle).
+    /// A sphere added by the scenario or the description's `contact_spheres` (the knees of the
+    /// vehicle).
     ExtraSphere,
+    /// A sphere added at a leg's foot frame with the description's `foot_radius`, where the
+    /// URDF has no collision sphere there (Solo12's feet are meshes).
+    Foot,
     /// A corner of a collision box (the torso).
     BoxCorner,
 }
@@ -231,10 +274,14 @@ pub enum PointKind {
 /// A point of a body that can touch the ground.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContactPoint {
-    /// A name for reports: the link name, with the corner number for box corners.
+    /// A name for reports: the link name, with the corner number for box corners; the foot
+    /// frame's name for a [`PointKind::Foot`].
     pub name: String,
     /// What the point is.
     pub kind: PointKind,
+    /// The leg whose foot it is (index in [`models::LEG_NAMES`]: FL, FR, RL, RR), if it is a
+    /// described robot's foot.
+    pub leg: Option<usize>,
     /// The joint whose body carries it.
     pub joint: usize,
     /// The centre in that joint's frame (m).
@@ -252,34 +299,52 @@ pub struct ContactReport {
     pub name: String,
     /// What the point is.
     pub kind: PointKind,
+    /// The leg whose foot it is, as in [`ContactPoint::leg`].
+    pub leg: Option<usize>,
     /// The ground's force on the body, averaged over the control period's sub-steps (N,
     /// world frame).
     pub force: Vector3,
     /// Whether the point touched the ground at the end of the period.
     pub in_contact: bool,
+    /// Whether a gain lowered for the sub-step acted on the point during the period (its law
+    /// is the scenario's made stable for its effective mass; see the crate documentation).
+    pub lowered: bool,
 }
 
-/// The contact points of one body against the terrain, their law, stick anchors and reports.
+/// The contact points of one body against the terrain, their laws, stick anchors and reports.
 #[derive(Clone, Debug)]
 pub(crate) struct GroundContacts {
     points: Vec<ContactPoint>,
-    law: ContactLaw,
+    laws: Vec<ContactLaw>,
     anchors: Vec<[Option<Vector3>; MAX_PLANES]>,
     reports: Vec<ContactReport>,
+    /// The point with the largest force in the last sub-step, its force squared (N^2) and
+    /// depth (m).
+    strongest: Option<(usize, f64, f64)>,
 }
 
 impl GroundContacts {
-    pub fn new(points: Vec<ContactPoint>, law: ContactLaw) -> Self {
+    /// `laws[k]` is the law of `points[k]`.
+    pub fn new(points: Vec<ContactPoint>, laws: Vec<ContactLaw>) -> Self {
+        debug_assert_eq!(points.len(), laws.len());
         let reports = points
             .iter()
             .map(|p| ContactReport {
                 name: p.name.clone(),
                 kind: p.kind,
+                leg: p.leg,
                 force: Vector3::zeros(),
                 in_contact: false,
+                lowered: false,
             })
             .collect();
-        GroundContacts { anchors: vec![[None; MAX_PLANES]; points.len()], points, law, reports }
+        GroundContacts {
+            anchors: vec![[None; MAX_PLANES]; points.len()],
+            points,
+            laws,
+            reports,
+            strongest: None,
+        }
     }
 
     pub fn points(&self) -> &[ContactPoint] {
@@ -290,10 +355,22 @@ impl GroundContacts {
         &self.reports
     }
 
+    /// The law of point `k`.
+    #[cfg(test)]
+    pub fn law(&self, k: usize) -> &ContactLaw {
+        &self.laws[k]
+    }
+
+    /// The point that pushed hardest in the last sub-step: its name, force (N) and depth (m).
+    pub fn strongest(&self) -> Option<(&str, f64, f64)> {
+        self.strongest.map(|(k, f, d)| (self.points[k].name.as_str(), f.sqrt(), d))
+    }
+
     /// Starts a control period: the averaged forces restart from zero.
     pub fn begin_period(&mut self) {
         for r in &mut self.reports {
             r.force = Vector3::zeros();
+            r.lowered = false;
         }
     }
 
@@ -307,8 +384,14 @@ impl GroundContacts {
         time: f64,
     ) -> Result<()> {
         let planes = terrain.planes();
-        for ((point, anchors), report) in
-            self.points.iter().zip(&mut self.anchors).zip(&mut self.reports)
+        self.strongest = None;
+        for (k, (((point, law), anchors), report)) in self
+            .points
+            .iter()
+            .zip(&self.laws)
+            .zip(&mut self.anchors)
+            .zip(&mut self.reports)
+            .enumerate()
         {
             let center = body.placement(point.joint).act_point(&point.local);
             let depths = terrain.penetrations(&planes, &center, point.radius);
@@ -322,10 +405,15 @@ impl GroundContacts {
                     return Err(too_deep(&point.name, *depth, point.max_depth, time));
                 }
                 let touch = ground_touch(body, point, &center, *depth, plane);
-                let force = self.law.force(&touch, anchor);
+                let (force, lowered) = law.force(&touch, anchor);
                 body.apply_force(point.joint, &touch.point, &force);
                 report.force += force * weight;
                 report.in_contact = true;
+                report.lowered |= lowered;
+                let size = force.norm_squared();
+                if self.strongest.is_none_or(|(_, f, _)| size > f) {
+                    self.strongest = Some((k, size, *depth));
+                }
             }
         }
         Ok(())
@@ -373,9 +461,9 @@ mod tests {
         let law = ContactLaw::new(p);
         let mut anchor = None;
         let f =
-            law.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor);
+            law.force(&touch(1e-3, Vector3::new(0.0, 0.0, 10.0), Vector3::zeros()), &mut anchor).0;
         assert_eq!(f.z, 0.0);
-        let f = law.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), Vector3::zeros()), &mut anchor).0;
         assert!((f.z - p.stiffness * 1e-3f64.powf(1.5)).abs() < 1e-9);
     }
 
@@ -386,9 +474,9 @@ mod tests {
         let mut anchor = Some(Vector3::zeros());
         let normal = p.stiffness * 1e-3f64.powf(1.5);
         let small = Vector3::new(0.1 * p.friction * normal / p.tangential_stiffness, 0.0, 0.0);
-        let f = law.force(&touch(1e-3, Vector3::zeros(), small), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), small), &mut anchor).0;
         assert!((f.x + 0.1 * p.friction * normal).abs() < 1e-9 && anchor == Some(Vector3::zeros()));
-        let f = law.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor);
+        let f = law.force(&touch(1e-3, Vector3::zeros(), small * 100.0), &mut anchor).0;
         assert!((f.x + p.friction * normal).abs() < 1e-9, "{f:?}");
         let moved = anchor.unwrap();
         assert!(
@@ -403,7 +491,7 @@ mod tests {
         for mass in [0.01, 0.1, 1.0, 5.0, 10.0, 28.0, 30.0, 60.0] {
             // The rate of a 0.6 x 0.3 x 0.2 m box on its bottom-face grid (payload.rs).
             let rate = 25.344 / mass;
-            let law = ContactLaw::for_body(params, rate, dt);
+            let law = ContactLaw::for_body(params, Rates::uniform(rate), dt);
             let stick = (law.stick_stiffness * dt * dt + 2.0 * law.stick_damping * dt) * rate;
             assert!(stick <= STICK_BOUND * (1.0 + 1e-12), "{mass} kg: a + 2 b = {stick}");
             assert!(
@@ -424,7 +512,7 @@ mod tests {
     #[test]
     fn beyond_its_stiffness_bound_the_normal_force_grows_linearly_and_continuously() {
         let (params, dt, rate) = (ContactParams::load_default(), 5e-4, 25.344 / 0.1);
-        let law = ContactLaw::for_body(params, rate, dt);
+        let law = ContactLaw::for_body(params, Rates::uniform(rate), dt);
         let d = law.linear_from;
         assert!(d > 0.0 && d < 1e-3, "a 100 g box turns linear at {d} m");
         // At the bound the Hertz stiffness p k d^(p-1) equals the linear one, and the force is
@@ -456,9 +544,10 @@ mod tests {
         let law = ContactLaw { max_normal_damping: 10.0, ..ContactLaw::new(params) };
         let (depth, approach): (f64, _) = (1e-3, Vector3::new(0.0, 0.0, -1.0));
         let spring = params.stiffness * depth.powf(1.5);
-        let f = law.force(&touch(depth, approach, Vector3::zeros()), &mut None);
+        let f = law.force(&touch(depth, approach, Vector3::zeros()), &mut None).0;
         assert!((f.z - (spring + 10.0)).abs() < 1e-9, "{f:?}");
-        let f = ContactLaw::new(params).force(&touch(depth, approach, Vector3::zeros()), &mut None);
+        let f =
+            ContactLaw::new(params).force(&touch(depth, approach, Vector3::zeros()), &mut None).0;
         assert!((f.z - spring * (1.0 + params.damping)).abs() < 1e-9, "{f:?}");
     }
 }

@@ -59,6 +59,11 @@ impl Articulation {
         &self.model
     }
 
+    /// The model, the state and the generalized force, to set the force from the state.
+    pub fn torque_inputs(&mut self) -> (&Model, &[f64], &[f64], &mut [f64]) {
+        (&self.model, &self.q, &self.v, &mut self.tau)
+    }
+
     /// Computes the placement and twist of every body at the current state.
     pub fn forward_kinematics(&mut self) -> Result<()> {
         spatial::forward_kinematics_velocity(&self.model, &mut self.data, &self.q, &self.v)?;
@@ -146,7 +151,7 @@ mod tests {
     /// `J^T f` by the subtree pass equals the frame Jacobian's transpose applied to `f`.
     #[test]
     fn external_forces_map_through_the_jacobian_transpose() {
-        let xml = crate::VEHICLE_URDF;
+        let xml = models::vehicle::URDF;
         let model = spatial::urdf::from_str(xml, spatial::urdf::Root::FreeFlyer).unwrap();
         let mut q = vec![0.0; model.nq()];
         spatial::neutral(&model, &mut q).unwrap();

@@ -17,10 +17,13 @@
 
 use std::fmt::Write;
 
+use models::Description;
 use nalgebra::UnitQuaternion;
 use spatial::{GeometryRole, JointKind, Model, SE3, Shape, Vector3};
 
+use crate::contact::{ContactPoint, PointKind};
 use crate::error::{Result, invalid};
+use crate::robot::RobotSetup;
 use crate::scenario::Scenario;
 use crate::terrain::Terrain;
 
@@ -35,15 +38,16 @@ pub struct LoadBox {
     pub position: Vector3,
 }
 
-/// The paper's 60 kg load (0.6 x 0.3 x 0.2 m) resting centred on the vehicle's top face when
-/// the vehicle stands at its default height.
-pub fn resting_load() -> LoadBox {
-    // The torso box is 0.25 m tall (models/README.md): its top face is 0.125 m above its centre.
+/// The paper's 60 kg load (0.6 x 0.3 x 0.2 m) resting centred on the top face of a robot
+/// standing level at its standing height (for the vehicle, 0.687 m, the face 0.125 m above the
+/// torso's centre).
+pub fn resting_load(robot: &Description) -> LoadBox {
     let size = Vector3::new(0.6, 0.3, 0.2);
+    let [x, y, z] = robot.top_face.center;
     LoadBox {
         mass: 60.0,
         size,
-        position: Vector3::new(0.0, 0.0, crate::VEHICLE_HEIGHT + 0.125 + size.z / 2.0),
+        position: Vector3::new(x, y, robot.standing_height + z + size.z / 2.0),
     }
 }
 
@@ -77,15 +81,9 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
         )
         .unwrap();
     }
-    let spheres: Vec<(usize, SE3, f64, String)> = scenario
-        .extra_spheres()
-        .iter()
-        .enumerate()
-        .map(|(k, s)| {
-            let (joint, placement) = s.on_body(model, k)?;
-            Ok((joint, placement, s.radius, format!("{}_sphere{k}", s.frame)))
-        })
-        .collect::<Result<_>>()?;
+    let description = scenario.model.description()?;
+    let setup = RobotSetup::new(model, scenario, description.as_ref())?;
+    let spheres = added_spheres(&setup.points);
     let geoms = Geoms { model, spheres: &spheres, mu_ground, mu_torso: mu_ground.min(mu_load) };
     geoms.write(&mut xml, None, 2);
     for root in
@@ -98,12 +96,32 @@ pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Re
     }
     writeln!(xml, "  </worldbody>").unwrap();
     write_actuators(&mut xml, model);
-    write_keyframe(&mut xml, model, scenario, load)?;
+    write_keyframe(&mut xml, model, &setup.q, load)?;
     writeln!(xml, "</mujoco>").unwrap();
     Ok(xml)
 }
 
-/// What decides each geom: the model's shapes and the extra spheres by joint.
+/// The spheres the plant adds to the model's collision shapes, each with its joint, placement
+/// in the joint's frame, radius and geom name: the feet added at foot frames
+/// (`<frame>_sphere`) and the extra spheres (`<frame>_sphere<k>`, k counting them).
+fn added_spheres(points: &[ContactPoint]) -> Vec<(usize, SE3, f64, String)> {
+    let mut extra = 0;
+    let mut spheres = Vec::new();
+    for p in points {
+        let name = match p.kind {
+            PointKind::Foot => format!("{}_sphere", p.name),
+            PointKind::ExtraSphere => {
+                extra += 1;
+                format!("{}_sphere{}", p.name, extra - 1)
+            }
+            PointKind::Sphere | PointKind::BoxCorner => continue,
+        };
+        spheres.push((p.joint, SE3::from_translation(p.local), p.radius, name));
+    }
+    spheres
+}
+
+/// What decides each geom: the model's shapes and the added spheres by joint.
 struct Geoms<'a> {
     model: &'a Model,
     /// Extra spheres: joint, placement in its frame, radius, name.
@@ -266,15 +284,14 @@ fn write_actuators(xml: &mut String, model: &Model) {
     writeln!(xml, "  </actuator>").unwrap();
 }
 
-/// The scenario's initial state, and the load at rest where it is placed.
+/// The initial configuration `q`, and the load at rest where it is placed.
 fn write_keyframe(
     xml: &mut String,
     model: &Model,
-    scenario: &Scenario,
+    q: &[f64],
     load: Option<&LoadBox>,
 ) -> Result<()> {
-    let q = crate::plant::initial_configuration(model, scenario)?;
-    let mut qpos = qpos_from_q(model, &q)?;
+    let mut qpos = qpos_from_q(model, q)?;
     if let Some(l) = load {
         qpos.extend_from_slice(&[l.position.x, l.position.y, l.position.z, 1.0, 0.0, 0.0, 0.0]);
     }

@@ -18,7 +18,7 @@ use spatial::{
 };
 
 use crate::contact::{
-    ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind, Touch, too_deep,
+    ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind, Rates, Touch, too_deep,
 };
 use crate::error::{Result, SimError};
 use crate::integrator::Articulation;
@@ -35,12 +35,24 @@ pub(crate) struct TopFace {
     pub placement: SE3,
     /// Half side lengths along the face frame's x and y (m).
     pub half: [f64; 2],
-    /// Half the torso's height: the deepest penetration the face can push back.
+    /// How deep the torso extends below the face: the deepest penetration it can push back.
     pub max_depth: f64,
 }
 
 impl TopFace {
-    /// The +z face of the first collision box on the free-flyer's body, if any.
+    /// A described robot's top face ([`models::TopFace`], in the base frame) on the
+    /// free-flyer's body, if it has one.
+    pub fn described(model: &Model, face: &models::TopFace) -> Option<TopFace> {
+        let base = model.joints().iter().position(|j| j.kind == JointKind::FreeFlyer)?;
+        Some(TopFace {
+            joint: base,
+            placement: SE3::from_translation(Vector3::from(face.center)),
+            half: [face.size[0] / 2.0, face.size[1] / 2.0],
+            max_depth: face.depth,
+        })
+    }
+
+    /// A bare URDF's: the +z face of the first collision box on the free-flyer's body, if any.
     pub fn of(model: &Model) -> Option<TopFace> {
         let base = model.joints().iter().position(|j| j.kind == JointKind::FreeFlyer)?;
         model.geometries().iter().find_map(|g| {
@@ -96,6 +108,9 @@ pub(crate) struct Payload {
     /// The load's force on the torso, averaged over the control period (N, world).
     force_on_torso: Vector3,
     touching: bool,
+    /// The largest force of a face point on the torso in the last sub-step, squared (N^2), and
+    /// its depth (m).
+    peak_on_torso: (f64, f64),
 }
 
 impl Payload {
@@ -137,13 +152,14 @@ impl Payload {
             face_points,
             ground: GroundContacts::new(
                 corner_points("load", 0, &SE3::identity(), &size).collect(),
-                ContactLaw::for_body(contact.ground, corner_rate, dt),
+                vec![ContactLaw::for_body(contact.ground, Rates::uniform(corner_rate), dt); 8],
             ),
-            on_torso: ContactLaw::for_body(contact.load, face_rate, dt),
+            on_torso: ContactLaw::for_body(contact.load, Rates::uniform(face_rate), dt),
             first_touch_depth: FIRST_TOUCH_SPEED * dt,
             lift_until: None,
             force_on_torso: Vector3::zeros(),
             touching: false,
+            peak_on_torso: (0.0, 0.0),
         })
     }
 
@@ -193,6 +209,7 @@ impl Payload {
         let normal = top.rotation * Vector3::z();
         let box_pose = *self.body.placement(0);
         self.touching = false;
+        self.peak_on_torso = (0.0, 0.0);
         for (local, anchor) in self.face_points.iter().zip(&mut self.anchors) {
             let p = box_pose.act_point(local);
             let on_face = top.act_inv_point(&p);
@@ -211,13 +228,16 @@ impl Payload {
             }
             let velocity = self.body.point_velocity(0, &p) - robot.point_velocity(face.joint, &p);
             let mut in_world = anchor.map(|a| top.act_point(&a));
-            let force =
+            let (force, _) =
                 self.on_torso.force(&Touch { depth, normal, point: p, velocity }, &mut in_world);
             *anchor = in_world.map(|a| top.act_inv_point(&a));
             self.body.apply_force(0, &p, &force);
             robot.apply_force(face.joint, &p, &-force);
             self.force_on_torso -= force * weight;
             self.touching = true;
+            if force.norm_squared() > self.peak_on_torso.0 {
+                self.peak_on_torso = (force.norm_squared(), depth);
+            }
         }
         Ok(())
     }
@@ -262,6 +282,14 @@ impl Payload {
     /// The load's averaged force on the torso and whether it touches it now.
     pub fn torso_contact(&self) -> (Vector3, bool) {
         (self.force_on_torso, self.touching)
+    }
+
+    /// The load's contact that pushed hardest in the last sub-step, on the ground or on the
+    /// torso: its name, force (N) and depth (m).
+    pub fn strongest(&self) -> Option<(&str, f64, f64)> {
+        let (squared, depth) = self.peak_on_torso;
+        let torso = (squared > 0.0).then_some(("load on torso", squared.sqrt(), depth));
+        [self.ground.strongest(), torso].into_iter().flatten().max_by(|a, b| a.1.total_cmp(&b.1))
     }
 
     /// The load's ground contacts over the last control period.
@@ -356,6 +384,7 @@ pub(crate) fn corner_points<'a>(
     box_corners(size).enumerate().map(move |(k, corner)| ContactPoint {
         name: format!("{link} corner {k}"),
         kind: PointKind::BoxCorner,
+        leg: None,
         joint,
         local: pose.act_point(&corner),
         radius: 0.0,

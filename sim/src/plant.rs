@@ -1,16 +1,16 @@
 //! The plant: the robot, the ground, the payload and the scripted events, stepped one control
 //! period at a time with the torques a controller gives.
 
-use nalgebra::UnitQuaternion;
-use spatial::{JointKind, Model, Shape, Vector3};
+use models::Description;
+use spatial::{Data, JointKind, Model, Vector3};
 
-use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts, PointKind};
+use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts};
 use crate::error::{Result, SimError, check_finite, invalid};
 use crate::integrator::Articulation;
-use crate::payload::{LoadState, Payload, TopFace, corner_points};
-use crate::scenario::{
-    ContactSpec, Event, ExtraSphere, LoadDrop, LoadRemoval, Push, Scenario, reached,
-};
+use crate::limits::PositionLimits;
+use crate::payload::{LoadState, Payload, TopFace};
+use crate::robot::{RobotSetup, mass_matrix_inverse, point_rates};
+use crate::scenario::{ContactSpec, Event, LoadDrop, LoadRemoval, Push, Scenario, reached};
 use crate::sensor::{Observation, Sensor};
 use crate::terrain::Terrain;
 
@@ -62,6 +62,12 @@ enum LoadEvent {
 #[derive(Clone, Debug)]
 pub struct Plant {
     robot: Articulation,
+    description: Option<Description>,
+    /// Index in the ground contacts of each foot (leg order for a described robot).
+    feet: Vec<usize>,
+    /// Where a load lands, if the robot has such a face.
+    face: Option<TopFace>,
+    limits: PositionLimits,
     /// Index in v of the first actuated coordinate (6 for a floating base, else 0).
     actuated: usize,
     actuated_names: Vec<String>,
@@ -95,12 +101,19 @@ impl LoadEvent {
 impl Plant {
     /// The plant of a scenario, with the model it names.
     pub fn new(scenario: &Scenario) -> Result<Plant> {
-        Plant::with_model(scenario.model.load()?, scenario)
+        let description = scenario.model.description()?;
+        let model = scenario.model.model_of(description.as_ref())?;
+        Plant::build(model, description, scenario)
     }
 
-    /// The plant of a scenario with a model given in code (`scenario.model` then only picks
-    /// the default posture and extra spheres).
+    /// The plant of a scenario with a model given in code: `scenario.model` then only
+    /// supplies the description (feet, standing posture and height, top face, contact
+    /// spheres), whose names the model must have; a bare URDF's supplies nothing.
     pub fn with_model(model: Model, scenario: &Scenario) -> Result<Plant> {
+        Plant::build(model, scenario.model.description()?, scenario)
+    }
+
+    fn build(model: Model, description: Option<Description>, scenario: &Scenario) -> Result<Plant> {
         scenario.validate()?;
         let model = model.with_gravity(Vector3::from(scenario.gravity.0));
         let floating = model.has_floating_base();
@@ -113,25 +126,23 @@ impl Plant {
                 ),
             ));
         }
-        let actuated = if floating { 6 } else { 0 };
-        let q = initial_configuration(&model, scenario)?;
-        let mut robot = Articulation::new(model, q, "v")?;
-        set_initial_velocity(&mut robot, scenario, actuated)?;
-        robot.forward_kinematics()?;
-        let ground = GroundContacts::new(
-            robot_points(robot.model(), &scenario.extra_spheres())?,
-            ContactLaw::new(scenario.contact.ground),
-        );
-        let loads = load_schedule(scenario, TopFace::of(robot.model()))?;
         if let Some(k) =
             scenario.events.iter().position(|e| matches!(e, Event::Push(_))).filter(|_| !floating)
         {
             return Err(invalid(format!("events[{k}]"), "a push needs a floating base"));
         }
+        let setup = RobotSetup::new(&model, scenario, description.as_ref())?;
+        let integration = &scenario.integration;
+        let dt = integration.substep();
+        let ground = ground_contacts(&model, &setup.q, setup.points, scenario)?;
+        let limits = PositionLimits::new(&model, &setup.q, dt, scenario.joints.position_limits)?;
+        let actuated = if floating { 6 } else { 0 };
+        let mut robot = Articulation::new(model, setup.q, "v")?;
+        set_initial_velocity(&mut robot, scenario, actuated)?;
+        robot.forward_kinematics()?;
+        let loads = load_schedule(scenario, setup.face.as_ref())?;
         let (effort, damping, friction) = joint_parameters(robot.model(), scenario, actuated);
         let (nq, nv) = (robot.model().nq(), robot.model().nv());
-        let feet = ground.points().iter().filter(|p| p.kind == PointKind::Sphere).count();
-        let integration = &scenario.integration;
         let mut plant = Plant {
             actuated_names: actuated_names(robot.model()),
             report: Report {
@@ -142,6 +153,11 @@ impl Plant {
                 load_on: false,
             },
             robot,
+            description,
+            sensor: Sensor::new(scenario.sensor, floating, nq, nv, setup.feet.len()),
+            feet: setup.feet,
+            face: setup.face,
+            limits,
             actuated,
             effort,
             damping,
@@ -153,8 +169,7 @@ impl Plant {
             loads,
             payload: None,
             pushes: pushes(scenario),
-            sensor: Sensor::new(scenario.sensor, floating, nq, nv, feet),
-            dt: integration.substep(),
+            dt,
             substeps: integration.substeps,
             divergence_speed: integration.divergence_speed,
             substep_count: 0,
@@ -207,12 +222,7 @@ impl Plant {
             Event::LoadRemoval(removal) => LoadEvent::Removal(removal),
         };
         if self.loads.is_none() {
-            let face = TopFace::of(self.robot.model()).ok_or_else(|| {
-                invalid(
-                    "event",
-                    "the load needs a floating base whose body has a collision box (its top face)",
-                )
-            })?;
+            let face = self.face.clone().ok_or_else(|| invalid("event", NO_FACE))?;
             self.loads = Some(LoadSchedule { face, events: Vec::new(), next: 0 });
         }
         let loads = self.loads.as_mut().expect("just set");
@@ -263,7 +273,7 @@ impl Plant {
         let t = self.time();
         self.robot.forward_kinematics()?;
         self.fire_load_events(t)?;
-        self.set_joint_torques();
+        self.set_joint_torques()?;
         self.ground.apply(&mut self.robot, &self.terrain, weight, t)?;
         if let (Some(payload), Some(loads)) = (&mut self.payload, &self.loads) {
             payload.apply_contacts(&mut self.robot, &loads.face, &self.terrain, weight, t)?;
@@ -310,9 +320,9 @@ impl Plant {
         Ok(())
     }
 
-    /// The command plus joint damping and regularised Coulomb friction, on the actuated joints
-    /// (the base's part of `tau` stays zero).
-    fn set_joint_torques(&mut self) {
+    /// The command plus joint damping, regularised Coulomb friction and the position limits'
+    /// springs, on the actuated joints (the base's part of `tau` stays zero).
+    fn set_joint_torques(&mut self) -> Result<()> {
         let a = self.actuated;
         for k in 0..self.report.torque.len() {
             let rate = self.robot.v[a + k];
@@ -323,6 +333,8 @@ impl Plant {
             };
             self.robot.tau[a + k] = self.report.torque[k] - self.damping[k] * rate - friction;
         }
+        let (model, q, v, tau) = self.robot.torque_inputs();
+        self.limits.add_torques(model, q, v, tau)
     }
 
     /// Stops the run when the kinetic energy exceeds that of everything moving at the
@@ -336,13 +348,31 @@ impl Plant {
         if energy.is_finite() && energy <= bound {
             return Ok(());
         }
+        let culprit = self.strongest_contact();
         Err(SimError::Divergence {
             time: t,
             reason: format!(
-                "kinetic energy {energy:.4e} J exceeds {bound:.4e} J, everything moving at {} m/s",
+                "kinetic energy {energy:.4e} J exceeds {bound:.4e} J, everything moving at {} m/s{culprit}",
                 self.divergence_speed
             ),
         })
+    }
+
+    /// The contact that pushed hardest in the sub-step, robot's or load's, for a divergence
+    /// report.
+    fn strongest_contact(&self) -> String {
+        let strongest =
+            [self.ground.strongest(), self.payload.as_ref().and_then(Payload::strongest)]
+                .into_iter()
+                .flatten()
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+        match strongest {
+            Some((name, force, depth)) => format!(
+                "; the strongest contact is '{name}': {force:.4e} N at a depth of {:.3} mm",
+                depth * 1e3
+            ),
+            None => "; no contact pushes".to_string(),
+        }
     }
 
     fn apply_pushes(&mut self, t: f64) {
@@ -354,12 +384,8 @@ impl Plant {
 
     /// Feeds the sensor with the true state.
     fn measure(&mut self) {
-        let feet = self
-            .ground
-            .reports()
-            .iter()
-            .filter(|r| r.kind == PointKind::Sphere)
-            .map(|r| r.in_contact);
+        let reports = self.ground.reports();
+        let feet = self.feet.iter().map(|&k| reports[k].in_contact);
         let time = self.time();
         self.sensor.measure(time, &self.robot.q, &self.robot.v, feet);
     }
@@ -404,9 +430,23 @@ impl Plant {
         &self.actuated_names
     }
 
-    /// The robot's ground contact points.
+    /// The robot's ground contact points: its collision spheres and box corners (model
+    /// order), the feet added at foot frames, the corners of the box below the description's
+    /// top face when the base has no box, then the extra spheres.
     pub fn contact_points(&self) -> &[ContactPoint] {
         self.ground.points()
+    }
+
+    /// Index in [`Plant::contact_points`] of each foot, the order of the observation's
+    /// `foot_contacts`: the legs FL, FR, RL, RR of a described robot, the collision spheres in
+    /// model order of a bare URDF.
+    pub fn foot_points(&self) -> &[usize] {
+        &self.feet
+    }
+
+    /// The robot's description; `None` for a bare URDF.
+    pub fn description(&self) -> Option<&Description> {
+        self.description.as_ref()
     }
 
     /// The robot's ground contacts over the last control period, in the order of
@@ -418,6 +458,11 @@ impl Plant {
     /// The load's ground contacts over the last control period (empty without load).
     pub fn load_ground_contacts(&self) -> &[ContactReport] {
         self.payload.as_ref().map_or(&[], |p| p.ground_reports())
+    }
+
+    /// The load's mass while there is one (kg); unlike [`Plant::load`], it allocates nothing.
+    pub fn load_mass(&self) -> Option<f64> {
+        self.payload.as_ref().map(Payload::mass)
     }
 
     /// The load, while there is one.
@@ -436,35 +481,6 @@ impl Plant {
         let q = &self.robot.q;
         (self.actuated == 6).then(|| q[2] - self.terrain.height_at(q[0], q[1]))
     }
-}
-
-/// The configuration at t = 0: the base above the terrain (floating base), then the scenario's
-/// posture, the model's default one, or the neutral configuration.
-pub(crate) fn initial_configuration(model: &Model, scenario: &Scenario) -> Result<Vec<f64>> {
-    let mut q = vec![0.0; model.nq()];
-    spatial::neutral(model, &mut q)?;
-    let s = &scenario.initial;
-    let start = if model.has_floating_base() { 7 } else { 0 };
-    if start == 7 {
-        let [x, y] = s.base_xy;
-        let z = scenario.terrain.height_at(x, y) + s.base_height;
-        let r = UnitQuaternion::from_euler_angles(s.base_rpy[0], s.base_rpy[1], s.base_rpy[2]);
-        q[..7].copy_from_slice(&[x, y, z, r.i, r.j, r.k, r.w]);
-    }
-    let posture = s
-        .joint_positions
-        .as_deref()
-        .or_else(|| scenario.model.default_posture().filter(|p| p.len() == q.len() - start));
-    if let Some(posture) = posture {
-        if posture.len() != q.len() - start {
-            return Err(invalid(
-                "initial.joint_positions",
-                format!("has {} values, the model needs {}", posture.len(), q.len() - start),
-            ));
-        }
-        q[start..].copy_from_slice(posture);
-    }
-    Ok(q)
 }
 
 /// The base twist (floating base) and joint rates at t = 0.
@@ -490,44 +506,29 @@ fn set_initial_velocity(
     Ok(())
 }
 
-/// Collision spheres, the corners of collision boxes, and the extra spheres. Cylinders and
-/// meshes are not contact geometry here.
-fn robot_points(model: &Model, extra: &[ExtraSphere]) -> Result<Vec<ContactPoint>> {
-    let mut points = Vec::new();
-    for g in model.geometries().iter().filter(|g| g.role == spatial::GeometryRole::Collision) {
-        let frame = &model.frames()[g.frame];
-        let Some(joint) = frame.parent_joint else { continue };
-        let pose = frame.placement * g.placement;
-        match g.shape {
-            Shape::Sphere { radius } => points.push(ContactPoint {
-                name: g.link.clone(),
-                kind: PointKind::Sphere,
-                joint,
-                local: pose.translation,
-                radius,
-                max_depth: radius,
-            }),
-            Shape::Box { size } => points.extend(corner_points(&g.link, joint, &pose, &size)),
-            Shape::Cylinder { .. } | Shape::Mesh { .. } => {}
-        }
-    }
-    for (k, s) in extra.iter().enumerate() {
-        let (joint, placement) = s.on_body(model, k)?;
-        points.push(ContactPoint {
-            name: s.frame.clone(),
-            kind: PointKind::ExtraSphere,
-            joint,
-            local: placement.translation,
-            radius: s.radius,
-            max_depth: s.radius,
-        });
-    }
-    Ok(points)
+/// The robot's ground contacts at `points`, each with the scenario's ground law made stable at
+/// the sub-step for the effective masses it moves at the initial configuration `q`.
+fn ground_contacts(
+    model: &Model,
+    q: &[f64],
+    points: Vec<ContactPoint>,
+    scenario: &Scenario,
+) -> Result<GroundContacts> {
+    let inverse_mass = mass_matrix_inverse(model, &mut Data::new(model), q)?;
+    let (params, dt) = (scenario.contact.ground, scenario.integration.substep());
+    let laws = point_rates(model, q, &inverse_mass, &points, &scenario.terrain)?
+        .into_iter()
+        .map(|rates| ContactLaw::for_body(params, rates, dt))
+        .collect();
+    Ok(GroundContacts::new(points, laws))
 }
 
-/// The load events in time order, with the face they need: the top of a collision box on the
-/// floating base's body.
-fn load_schedule(scenario: &Scenario, face: Option<TopFace>) -> Result<Option<LoadSchedule>> {
+/// Why a robot takes no load.
+const NO_FACE: &str = "the load needs a floating base with a top face (the description's \
+    `top_face`, or for a bare URDF a collision box on the base body)";
+
+/// The load events in time order, with the face they need.
+fn load_schedule(scenario: &Scenario, face: Option<&TopFace>) -> Result<Option<LoadSchedule>> {
     let mut events = Vec::new();
     for (k, event) in scenario.events_in_order() {
         let load_event = match *event {
@@ -536,14 +537,15 @@ fn load_schedule(scenario: &Scenario, face: Option<TopFace>) -> Result<Option<Lo
             Event::Push(_) => continue,
         };
         if face.is_none() {
-            return Err(invalid(
-                format!("events[{k}]"),
-                "the load needs a floating base whose body has a collision box (its top face)",
-            ));
+            return Err(invalid(format!("events[{k}]"), NO_FACE));
         }
         events.push(load_event);
     }
-    Ok(face.filter(|_| !events.is_empty()).map(|face| LoadSchedule { face, events, next: 0 }))
+    Ok(face.filter(|_| !events.is_empty()).map(|face| LoadSchedule {
+        face: face.clone(),
+        events,
+        next: 0,
+    }))
 }
 
 /// Effort limits, damping and friction of the actuated coordinates.
@@ -583,4 +585,30 @@ fn pushes(scenario: &Scenario) -> Vec<Push> {
         .iter()
         .filter_map(|e| if let Event::Push(p) = e { Some(*p) } else { None })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's vehicle keeps the ground's parameters at every contact point: the stick
+    /// gains as given, the normal force Hertz to beyond the depth its geometry allows (deeper
+    /// stops the run), the damping uncapped up to a spring force of 6 kN (the feet; standing,
+    /// 0.5 kN a foot; stomping with the 60 kg load, peaks of 3.9 kN).
+    #[test]
+    fn the_vehicle_keeps_the_ground_law_at_every_point() {
+        let plant = Plant::new(&Scenario::default()).unwrap();
+        let params = crate::ContactParams::default();
+        for (k, point) in plant.contact_points().iter().enumerate() {
+            let law = plant.ground.law(k);
+            let (linear_from, max_damping) = law.normal_caps();
+            let capped_from = max_damping / params.damping;
+            println!(
+                "{}: stick gains scaled {}, Hertz to {linear_from:.3} m, damping capped from a spring force of {capped_from:.0} N",
+                point.name,
+                law.stick_scaled()
+            );
+            assert!(!law.stick_scaled() && linear_from > point.max_depth && capped_from > 6e3);
+        }
+    }
 }

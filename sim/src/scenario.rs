@@ -1,10 +1,11 @@
-//! Scenarios as data: the model, terrain, contact parameters, initial state, events in time
+//! Scenarios as data: the robot, terrain, contact parameters, initial state, events in time
 //! and the sensor model, read from JSON with serde. Every field has a default (the paper's
 //! vehicle standing on flat ground), unknown fields are refused, and a value the plant
 //! cannot use is refused with the field's path.
 //!
 //! ```
 //! let scenario = sim::Scenario::from_json(r#"{
+//!     "model": {"robot": {"builtin": "go1"}},
 //!     "terrain": {"type": "flat_then_slope", "start": 2.0, "angle": 0.1},
 //!     "events": [
 //!         {"type": "load_drop", "time": 1.0, "mass": 30, "size": [0.6, 0.3, 0.2], "drop_height": 0.2},
@@ -12,10 +13,12 @@
 //!     ]
 //! }"#).unwrap();
 //! assert_eq!(scenario.events.len(), 2);
+//! assert_eq!(scenario.model.robot, sim::Robot::Builtin("go1".into()));
 //! let err = sim::Scenario::from_json(r#"{"terrain": {"type": "flat", "hieght": 1}}"#).unwrap_err();
 //! assert!(err.to_string().contains("hieght"), "{err}");
 //! ```
 
+use models::{Description, UrdfSource};
 use serde::{Deserialize, Serialize};
 use spatial::{Model, SE3, Vector3, urdf};
 
@@ -23,23 +26,6 @@ use crate::contact::ContactParams;
 use crate::error::{Result, SimError, invalid};
 use crate::sensor::SensorModel;
 use crate::terrain::Terrain;
-
-/// The paper's vehicle, embedded so that the default needs no file: [`models::vehicle::URDF`].
-pub const VEHICLE_URDF: &str = models::vehicle::URDF;
-
-/// The vehicle's standing posture with the torso 0.687 m above flat ground (foot centres
-/// 0.657 m below it; models/README.md): hip roll, hip pitch, knee, for FL, FR, RL, RR. It is
-/// [`models::vehicle::STANDING`], the one definition the controller's default uses too.
-pub const VEHICLE_STANDING: [f64; 12] = models::vehicle::STANDING;
-
-/// The paper's desired torso height above the ground (m).
-pub const VEHICLE_HEIGHT: f64 = 0.687;
-
-/// Half the distance between the paper's vehicle's front and rear hips along the torso (m).
-pub const VEHICLE_HIP_HALF_BASE: f64 = 0.475;
-
-/// Radius of the vehicle's knee spheres: the thigh's radius (models/README.md).
-pub const VEHICLE_KNEE_RADIUS: f64 = 0.04;
 
 /// A whole scenario.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -55,7 +41,7 @@ pub struct Scenario {
     pub terrain: Terrain,
     /// Contact parameters and contact geometry.
     pub contact: ContactSpec,
-    /// Joint friction and damping.
+    /// Joint friction, damping and position limits.
     pub joints: JointDynamics,
     /// The state at t = 0.
     pub initial: InitialState,
@@ -76,61 +62,120 @@ impl Default for Gravity {
     }
 }
 
-/// Where the robot comes from.
+/// Where the robot comes from: `{"robot": {"builtin": "go1"}}` (default: the paper's vehicle),
+/// `{"robot": {"description": {...}}}` or `{"robot": {"urdf": {"text": "..."}}}`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ModelSpec {
-    /// The URDF.
-    pub urdf: UrdfSource,
+    /// The robot.
+    pub robot: Robot,
     /// Weld the URDF's root link to the world instead of giving it a free-flyer.
     pub fixed_base: bool,
 }
 
-/// A URDF: the embedded vehicle (`"vehicle"`), a file (`{"path": ...}`, not available on
-/// wasm, where there are no files), or the text itself (`{"text": ...}`).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// A robot: a quadruped with its [`Description`] (built in or given), or a bare URDF.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum UrdfSource {
-    /// models/vehicle.urdf, embedded.
-    #[default]
-    Vehicle,
-    /// A URDF file.
-    Path(String),
-    /// URDF text.
-    Text(String),
+pub enum Robot {
+    /// A built-in robot of [`models::BUILTIN`], by name (`vehicle`, `go1`, ...): its
+    /// [`Description::builtin`].
+    Builtin(String),
+    /// A description given in full (checked as [`Description::from_json`] checks one).
+    Description(Box<Description>),
+    /// A bare URDF: no legs known. Its contact points are its collision spheres and box
+    /// corners, its posture the neutral configuration, and its feet (the observation's
+    /// `foot_contacts`) its collision spheres in model order.
+    Urdf(UrdfSource),
+}
+
+impl Default for Robot {
+    /// The paper's vehicle.
+    fn default() -> Self {
+        Robot::Builtin("vehicle".into())
+    }
 }
 
 impl ModelSpec {
-    /// Reads the model.
-    pub fn load(&self) -> Result<Model> {
-        let root = if self.fixed_base { urdf::Root::Fixed } else { urdf::Root::FreeFlyer };
-        Ok(match &self.urdf {
-            UrdfSource::Vehicle => urdf::from_str(VEHICLE_URDF, root)?,
-            UrdfSource::Path(path) => urdf::from_path(path, root)?,
-            UrdfSource::Text(text) => urdf::from_str(text, root)?,
-        })
-    }
-
-    /// The joint posture used when the scenario gives none: the vehicle's standing posture,
-    /// or `None` (the model's neutral configuration) for another URDF.
-    pub fn default_posture(&self) -> Option<&'static [f64]> {
-        (self.urdf == UrdfSource::Vehicle).then_some(&VEHICLE_STANDING[..])
-    }
-
-    /// The extra contact spheres used when the scenario gives none: the vehicle's knees (at
-    /// each shank's origin, the knee axis), or none for another URDF.
-    pub fn default_extra_spheres(&self) -> Vec<ExtraSphere> {
-        if self.urdf != UrdfSource::Vehicle {
-            return Vec::new();
+    /// The robot's description: the built-in one or the one given; `None` for a bare URDF.
+    pub fn description(&self) -> Result<Option<Description>> {
+        match &self.robot {
+            Robot::Builtin(name) => Description::builtin(name)
+                .map(Some)
+                .map_err(|e| from_models("model.robot.builtin", e)),
+            Robot::Description(d) => Ok(Some(d.as_ref().clone())),
+            Robot::Urdf(_) => Ok(None),
         }
-        ["FL", "FR", "RL", "RR"]
-            .iter()
-            .map(|leg| ExtraSphere {
-                frame: format!("{leg}_shank"),
-                offset: [0.0; 3],
-                radius: VEHICLE_KNEE_RADIUS,
-            })
-            .collect()
+    }
+
+    /// Reads the model: the description's ([`Description::model`], its limits in place of the
+    /// URDF's) or the bare URDF's.
+    pub fn load(&self) -> Result<Model> {
+        self.model_of(self.description()?.as_ref())
+    }
+
+    /// The model of the robot whose description (if any) is `description`.
+    pub(crate) fn model_of(&self, description: Option<&Description>) -> Result<Model> {
+        let root = if self.fixed_base { urdf::Root::Fixed } else { urdf::Root::FreeFlyer };
+        let Some(d) = description else {
+            let Robot::Urdf(source) = &self.robot else {
+                return Err(invalid("model.robot", "a described robot needs its description"));
+            };
+            return Ok(match source {
+                UrdfSource::Path(path) => urdf::from_path(path, root)?,
+                UrdfSource::Text(text) => urdf::from_str(text, root)?,
+                UrdfSource::Builtin(name) => urdf::from_str(
+                    models::builtin_urdf(name).map_err(|e| from_models("model.robot.urdf", e))?,
+                    root,
+                )?,
+            });
+        };
+        let field = self.robot_field();
+        let free = d.model().map_err(|e| from_models(field, e))?;
+        if !self.fixed_base {
+            return Ok(free);
+        }
+        let text = d.urdf_text().map_err(|e| from_models(field, e))?;
+        let mut welded = urdf::from_str(&text, root)?;
+        for joint in free.joints().iter().filter(|j| j.kind != spatial::JointKind::FreeFlyer) {
+            welded = welded.with_joint_limits(&joint.name, joint.limits)?;
+        }
+        Ok(welded)
+    }
+
+    /// The field that names the robot in errors: `model.robot.builtin`, and so on.
+    pub(crate) fn robot_field(&self) -> &'static str {
+        match self.robot {
+            Robot::Builtin(_) => "model.robot.builtin",
+            Robot::Description(_) => "model.robot.description",
+            Robot::Urdf(_) => "model.robot.urdf",
+        }
+    }
+
+    /// Checks what can be checked without reading a URDF: a built-in name, a description's
+    /// values.
+    fn validate(&self) -> Result<()> {
+        match &self.robot {
+            Robot::Builtin(name) if !models::BUILTIN.contains(&name.as_str()) => Err(invalid(
+                "model.robot.builtin",
+                format!(
+                    "no built-in robot is named '{name}' (the built-in robots: {})",
+                    models::BUILTIN.join(", ")
+                ),
+            )),
+            Robot::Description(d) => Description::from_json(&d.to_json())
+                .map(|_| ())
+                .map_err(|e| from_models("model.robot.description", e)),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// A `models` error as the plant's: a URDF's error stays the dynamics library's, the rest is
+/// a fault of the scenario's `field`.
+fn from_models(field: &str, error: models::Error) -> SimError {
+    match error {
+        models::Error::Urdf(e) => SimError::Dynamics(e),
+        e => invalid(field, e.to_string()),
     }
 }
 
@@ -165,12 +210,13 @@ impl Default for Integration {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ContactSpec {
-    /// Robot and load against the ground.
+    /// Robot and load against the ground (each contact point's gains lowered to what the
+    /// sub-step takes for the mass it moves; see the crate documentation).
     pub ground: ContactParams,
-    /// Load against the torso's top face.
+    /// Load against the torso's top face (lowered alike for a light load).
     pub load: ContactParams,
-    /// Spheres added to the collision spheres and box corners of the model; absent: the
-    /// vehicle's knees for the vehicle, none for another URDF.
+    /// Spheres added to the feet, collision spheres and box corners of the model; absent:
+    /// the description's `contact_spheres` (the vehicle's knees), none for a bare URDF.
     pub extra_spheres: Option<Vec<ExtraSphere>>,
     /// Points per side of the grid sampled on the load's bottom and top faces (corners
     /// included) that press on the torso's top face; at least 2.
@@ -188,36 +234,29 @@ impl Default for ContactSpec {
     }
 }
 
-/// A contact sphere on a frame of the model.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExtraSphere {
-    /// The frame (a link or joint name).
-    pub frame: String,
-    /// The centre in the frame (m).
-    #[serde(default)]
-    pub offset: [f64; 3],
-    /// Radius (m).
-    pub radius: f64,
+/// A contact sphere on a frame of the model (`frame`, `offset` in it, `radius`): the
+/// description's [`models::Sphere`].
+pub type ExtraSphere = models::Sphere;
+
+/// The joint whose body carries `sphere`, and its centre's placement in that joint's frame.
+/// An error names `field` (e.g. `contact.extra_spheres[2].frame`) when the frame is unknown or
+/// fixed to the world.
+pub(crate) fn sphere_on_body(
+    sphere: &ExtraSphere,
+    model: &Model,
+    field: &str,
+) -> Result<(usize, SE3)> {
+    let index = model.frame_index(&sphere.frame).map_err(|e| invalid(field, e.to_string()))?;
+    let frame = &model.frames()[index];
+    let joint = frame
+        .parent_joint
+        .ok_or_else(|| invalid(field, format!("'{}' is fixed to the world", sphere.frame)))?;
+    Ok((joint, frame.placement * SE3::from_translation(Vector3::from(sphere.offset))))
 }
 
-impl ExtraSphere {
-    /// The joint whose body carries this sphere, entry `k` of `contact.extra_spheres`, and its
-    /// centre's placement in that joint's frame. An error names the entry when the frame is
-    /// unknown or fixed to the world.
-    pub(crate) fn on_body(&self, model: &Model, k: usize) -> Result<(usize, SE3)> {
-        let field = format!("contact.extra_spheres[{k}].frame");
-        let index = model.frame_index(&self.frame).map_err(|e| invalid(&field, e.to_string()))?;
-        let frame = &model.frames()[index];
-        let joint = frame
-            .parent_joint
-            .ok_or_else(|| invalid(&field, format!("'{}' is fixed to the world", self.frame)))?;
-        Ok((joint, frame.placement * SE3::from_translation(Vector3::from(self.offset))))
-    }
-}
-
-/// Joint damping and Coulomb friction for every joint but the free-flyer; absent: each
-/// joint's `Joint::damping` and `Joint::friction` (the URDF's `<dynamics>`).
+/// Joint damping, Coulomb friction and position limits for every joint but the free-flyer;
+/// damping and friction absent: each joint's `Joint::damping` and `Joint::friction` (the
+/// URDF's `<dynamics>`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct JointDynamics {
@@ -228,45 +267,44 @@ pub struct JointDynamics {
     /// The joint speed over which Coulomb friction rises from 0 to full (`tanh(v / this)`),
     /// the regularisation that keeps it from chattering (rad/s).
     pub friction_velocity: f64,
+    /// Whether the joints' position limits (the model's, the description's `range` in place
+    /// of the URDF's) push back: a stiff, damped spring beyond each finite limit (see the
+    /// crate documentation). Default true.
+    pub position_limits: bool,
 }
 
 impl Default for JointDynamics {
     fn default() -> Self {
-        JointDynamics { damping: None, friction: None, friction_velocity: 0.01 }
+        JointDynamics {
+            damping: None,
+            friction: None,
+            friction_velocity: 0.01,
+            position_limits: true,
+        }
     }
 }
 
 /// The state at t = 0. The base fields apply to a floating base (a fixed base stays at the
 /// world origin).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct InitialState {
     /// Base origin's x and y (m).
     pub base_xy: [f64; 2],
-    /// Base origin's height above the terrain below it (m).
-    pub base_height: f64,
+    /// Base origin's height above the terrain below it (m); absent: the description's
+    /// `standing_height`, or for a bare URDF the height at which its lowest contact point (at
+    /// the initial posture and orientation) just touches the terrain below the base origin.
+    pub base_height: Option<f64>,
     /// Base roll, pitch, yaw (rad, URDF convention `Rz Ry Rx`).
     pub base_rpy: [f64; 3],
     /// Base twist in the base frame, linear first (m/s, rad/s).
     pub base_velocity: [f64; 6],
-    /// The model's configuration after the base (nq - 7 values; nq for a fixed base); absent:
-    /// the vehicle's standing posture, or the neutral configuration of another URDF.
+    /// The model's configuration after the base (nq - 7 values; nq for a fixed base), inside
+    /// the joints' position limits; absent: the description's standing posture, or the
+    /// neutral configuration of a bare URDF.
     pub joint_positions: Option<Vec<f64>>,
     /// Joint rates (nv - 6 values; nv for a fixed base); absent: zero.
     pub joint_velocities: Option<Vec<f64>>,
-}
-
-impl Default for InitialState {
-    fn default() -> Self {
-        InitialState {
-            base_xy: [0.0; 2],
-            base_height: VEHICLE_HEIGHT,
-            base_rpy: [0.0; 3],
-            base_velocity: [0.0; 6],
-            joint_positions: None,
-            joint_velocities: None,
-        }
-    }
 }
 
 /// Something that happens at a time.
@@ -404,9 +442,19 @@ pub(crate) fn reached(t: f64, at: f64, dt: f64) -> bool {
 }
 
 impl Scenario {
-    /// The extra contact spheres: `contact.extra_spheres`, or the model's defaults when absent.
-    pub fn extra_spheres(&self) -> Vec<ExtraSphere> {
-        self.contact.extra_spheres.clone().unwrap_or_else(|| self.model.default_extra_spheres())
+    /// The extra contact spheres, `contact.extra_spheres` or when absent the description's
+    /// `contact_spheres`, with the field that names them in errors.
+    pub(crate) fn extra_spheres<'a>(
+        &'a self,
+        description: Option<&'a Description>,
+    ) -> (&'a [ExtraSphere], String) {
+        match (&self.contact.extra_spheres, description) {
+            (Some(spheres), _) => (spheres, "contact.extra_spheres".into()),
+            (None, Some(d)) => {
+                (&d.contact_spheres, format!("{}.contact_spheres", self.model.robot_field()))
+            }
+            (None, None) => (&[], String::new()),
+        }
     }
 
     /// Reads a scenario from JSON; an error names the field and shows the line it is on.
@@ -429,6 +477,7 @@ impl Scenario {
         if !self.gravity.0.iter().all(|g| g.is_finite()) {
             return Err(invalid("gravity", "must be finite"));
         }
+        self.model.validate()?;
         self.validate_integration()?;
         self.terrain.validate("terrain")?;
         self.contact.ground.validate("contact.ground")?;
@@ -501,7 +550,7 @@ impl Scenario {
             None => Ok(()),
         };
         finite("base_xy", &s.base_xy)?;
-        finite("base_height", &[s.base_height])?;
+        finite("base_height", s.base_height.as_slice())?;
         finite("base_rpy", &s.base_rpy)?;
         finite("base_velocity", &s.base_velocity)?;
         finite("joint_positions", s.joint_positions.as_deref().unwrap_or(&[]))?;

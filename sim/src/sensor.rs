@@ -81,8 +81,9 @@ pub struct Observation {
     /// Velocity: base twist in the base frame (linear first) for a floating base, then the
     /// joint rates.
     pub v: Vec<f64>,
-    /// Whether each foot (collision sphere of the model, in model order) touches the
-    /// ground; empty when the sensor model has no contact flags.
+    /// Whether each foot touches the ground: a described robot's legs in the order FL, FR,
+    /// RL, RR, a bare URDF's collision spheres in model order (`Plant::foot_points`); empty
+    /// when the sensor model has no contact flags.
     pub foot_contacts: Vec<bool>,
 }
 

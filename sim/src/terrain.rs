@@ -162,7 +162,7 @@ impl Terrain {
     /// The plane through the ground `half_base` ahead of and behind `(x, y)` along the heading
     /// `yaw` (rad): its height midway and its slope (rad, positive rising ahead). It is what a
     /// robot that measures the ground below its front and rear hips takes the terrain to be
-    /// (for the vehicle, `half_base` is [`VEHICLE_HIP_HALF_BASE`](crate::VEHICLE_HIP_HALF_BASE)).
+    /// (for the vehicle, whose hips are 0.95 m apart, `half_base` is 0.475 m).
     pub fn plane_between(&self, x: f64, y: f64, yaw: f64, half_base: f64) -> (f64, f64) {
         let (c, s) = (yaw.cos(), yaw.sin());
         let front = self.height_at(x + half_base * c, y + half_base * s);

@@ -2,7 +2,7 @@
 //! builds the load's model once). A counting global allocator, per thread, checks it.
 
 use alloc_count::{CountingAllocator, thread_allocations};
-use sim::{Plant, Scenario, VEHICLE_STANDING};
+use sim::{Plant, Scenario};
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;
@@ -18,11 +18,13 @@ fn a_step_allocates_nothing() {
     )
     .unwrap();
     let mut plant = Plant::new(&scenario).unwrap();
+    let description = plant.description().unwrap();
+    let standing = description.standing_configuration(plant.model()).unwrap()[7..].to_vec();
     let mut tau = [0.0; 12];
     let mut step = |plant: &mut Plant| {
         let obs = plant.observe();
         for (k, t) in tau.iter_mut().enumerate() {
-            *t = 2000.0 * (VEHICLE_STANDING[k] - obs.q[7 + k]) - 50.0 * obs.v[6 + k];
+            *t = 2000.0 * (standing[k] - obs.q[7 + k]) - 50.0 * obs.v[6 + k];
         }
         plant.step(&tau).unwrap();
     };
@@ -36,4 +38,27 @@ fn a_step_allocates_nothing() {
         "1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations"
     );
     assert_eq!(made, 0);
+}
+
+/// A joint beyond its limit costs a mass matrix and its factorisation per sub-step, in buffers
+/// allocated once.
+#[test]
+fn a_step_with_a_joint_at_its_limit_allocates_nothing() {
+    let scenario =
+        Scenario::from_json(r#"{"model": {"fixed_base": true}, "terrain": {"type": "none"}}"#)
+            .unwrap();
+    let mut plant = Plant::new(&scenario).unwrap();
+    let mut tau = [0.0; 12];
+    tau[2] = 500.0; // the FL knee, driven into its straight-leg limit
+    for _ in 0..100 {
+        plant.step(&tau).unwrap();
+    }
+    assert!(plant.q()[2] > 0.0, "the knee is beyond its limit");
+    let before = thread_allocations();
+    for _ in 0..100 {
+        plant.step(&tau).unwrap();
+    }
+    let made = thread_allocations() - before;
+    println!("100 control periods with the FL knee held against its limit: {made} allocations");
+    assert!(plant.q()[2] > 0.0 && made == 0);
 }

@@ -2,7 +2,8 @@
 
 mod common;
 
-use sim::{Plant, Scenario, SimError, UrdfSource, VEHICLE_STANDING};
+use sim::models::UrdfSource;
+use sim::{Plant, Robot, Scenario, SimError};
 
 fn plant() -> Plant {
     Plant::new(&Scenario::default()).unwrap()
@@ -59,8 +60,9 @@ fn a_torque_beyond_the_effort_limit_is_clamped_and_reported() {
 /// The vehicle standing, its URDF text edited by `edit`.
 fn vehicle_with(edit: impl Fn(String) -> String) -> Scenario {
     let mut scenario = Scenario::default();
-    scenario.model.urdf = UrdfSource::Text(edit(sim::VEHICLE_URDF.to_string()));
-    scenario.initial.joint_positions = Some(VEHICLE_STANDING.to_vec());
+    scenario.model.robot =
+        Robot::Urdf(UrdfSource::Text(edit(sim::models::vehicle::URDF.to_string())));
+    scenario.initial.joint_positions = Some(common::vehicle_standing());
     scenario
 }
 
@@ -192,4 +194,59 @@ fn an_extra_sphere_fixed_to_the_world_is_refused_by_the_plant_and_the_export() {
             "{message}"
         );
     }
+}
+
+#[test]
+fn a_robot_that_is_not_there_is_refused_with_its_field() {
+    let err = Scenario::from_json(r#"{"model": {"robot": {"builtin": "spot"}}}"#).unwrap_err();
+    println!("{err}");
+    assert!(err.to_string().contains("model.robot.builtin") && err.to_string().contains("go1"));
+    // A description given in full is checked as models checks one, naming its key.
+    let vehicle = sim::models::Description::builtin("vehicle").unwrap();
+    let mut bad = vehicle.clone();
+    bad.legs[0].foot_radius = -0.03;
+    let scenario = Scenario {
+        model: sim::ModelSpec { robot: Robot::Description(Box::new(bad)), fixed_base: false },
+        ..Scenario::default()
+    };
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    let message = err.to_string();
+    assert!(
+        message.contains("model.robot.description") && message.contains("legs[FL].foot_radius")
+    );
+    // A model given in code must have the names of the scenario's description.
+    let block = spatial::urdf::from_str(
+        r#"<robot name="block"><link name="block"><inertial><mass value="1"/>
+            <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>"#,
+        spatial::urdf::Root::FreeFlyer,
+    )
+    .unwrap();
+    let err = Plant::with_model(block, &Scenario::default()).unwrap_err();
+    println!("{err}");
+    assert!(err.to_string().contains("model.robot.builtin") && err.to_string().contains("FL_foot"));
+}
+
+#[test]
+fn a_posture_outside_the_joint_limits_is_refused_with_the_joint() {
+    // A bare Go1 stands at its neutral configuration, its knees straight: 0 is outside the
+    // knee's limits [-2.818, -0.888].
+    let scenario =
+        Scenario::from_json(r#"{"model": {"robot": {"urdf": {"builtin": "go1"}}}}"#).unwrap();
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    let message = err.to_string();
+    assert!(message.contains("initial.joint_positions[2]") && message.contains("'FL_calf_joint'"));
+    let mut scenario = Scenario::default();
+    scenario.initial.joint_positions =
+        Some(vec![0.0, 0.3, 0.5, 0.0, 0.3, -0.7, 0.0, 0.3, -0.7, 0.0, 0.3, -0.7]);
+    let err = Plant::new(&scenario).unwrap_err();
+    println!("{err}");
+    assert!(
+        err.to_string().contains("initial.joint_positions[2]")
+            && err.to_string().contains("'FL_knee'")
+    );
+    // With the limits off, the same posture runs.
+    scenario.joints.position_limits = false;
+    Plant::new(&scenario).unwrap();
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use sim::{Plant, VEHICLE_STANDING};
+use sim::Plant;
 
 /// Every state and observation of a 2 s run, as bits.
 fn run() -> Vec<u64> {
@@ -18,9 +18,10 @@ fn run() -> Vec<u64> {
                        {"type": "load_removal", "time": 1.5}]}"#,
     );
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     let mut bits = Vec::new();
     for _ in 0..2000 {
-        let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);
+        let tau = common::pd(&plant, &standing, common::KP, common::KD);
         plant.step(&tau).unwrap();
         let obs = plant.observe();
         let load = plant.load().map(|l| l.v).unwrap_or_default();

@@ -4,7 +4,7 @@
 
 mod common;
 
-use sim::{ContactParams, Plant, PointKind, VEHICLE_STANDING};
+use sim::{ContactParams, Plant, PointKind};
 
 #[test]
 fn a_dropped_vehicle_settles_at_the_penetration_its_weight_and_the_stiffness_predict() {
@@ -13,6 +13,7 @@ fn a_dropped_vehicle_settles_at_the_penetration_its_weight_and_the_stiffness_pre
     let scenario =
         common::scenario(r#"{"initial": {"base_height": 0.717}, "joints": {"damping": 100}}"#);
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     let model = plant.model().clone();
     let mut data = spatial::Data::new(&model);
     let weight = model.total_mass() * 9.81;
@@ -27,7 +28,7 @@ fn a_dropped_vehicle_settles_at_the_penetration_its_weight_and_the_stiffness_pre
         (500, [0.0; 4], [0.0; 4], 0.0, [0.0; 4]);
     let mut total = 0.0;
     for tick in 0..3500 {
-        let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);
+        let tau = common::pd(&plant, &standing, common::KP, common::KD);
         plant.step(&tau).unwrap();
         if tick < 3500 - samples {
             continue;

@@ -1,5 +1,6 @@
 //! No damping, no contact, no torques, gravity on: mechanical energy is conserved in
 //! continuous time. Semi-implicit Euler keeps the drift bounded and proportional to the step.
+//! The joints' position limits are off: their dampers dissipate what the legs bring into them.
 
 mod common;
 
@@ -46,6 +47,7 @@ fn a_hanging_vehicle_keeps_its_energy_to_first_order_in_the_step() {
     // The torso welded to the world; four legs released from bent postures swing as triple
     // pendulums.
     let json = r#"{"model": {"fixed_base": true}, "terrain": {"type": "none"}, "integration": {"substeps": SUBSTEPS},
+        "joints": {"position_limits": false},
         "initial": {"joint_positions": [0.3, 0.8, -1.2, -0.2, -0.5, -0.4, 0.1, 1.2, -2.0, -0.4, 0.2, -0.9]}}"#;
     assert_first_order("hanging legs swinging", json, 2.0);
 }
@@ -53,6 +55,7 @@ fn a_hanging_vehicle_keeps_its_energy_to_first_order_in_the_step() {
 #[test]
 fn a_spinning_free_fall_keeps_its_energy_to_first_order_in_the_step() {
     let json = r#"{"terrain": {"type": "none"}, "integration": {"substeps": SUBSTEPS},
+        "joints": {"position_limits": false},
         "initial": {"base_velocity": [0.5, -0.3, 2.0, 3.0, -2.0, 4.0],
                     "joint_velocities": [1, -2, 3, -1, 2, -3, 0.5, 1, -1, 2, -0.5, 1]}}"#;
     assert_first_order("free fall, spinning, legs flailing", json, 1.0);

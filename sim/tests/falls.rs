@@ -3,7 +3,7 @@
 
 mod common;
 
-use sim::{Plant, VEHICLE_STANDING};
+use sim::Plant;
 
 #[test]
 fn a_limp_vehicle_collapses_onto_its_knees_and_torso_and_lies_still() {
@@ -32,7 +32,8 @@ fn a_load_that_misses_the_torso_lies_on_the_ground() {
         r#"{"events": [{"type": "load_drop", "time": 0.1, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.1, "offset": [0, 1.0]}]}"#,
     );
     let mut plant = Plant::new(&scenario).unwrap();
-    common::hold(&mut plant, &VEHICLE_STANDING, 2.0);
+    let standing = common::standing(&plant);
+    common::hold(&mut plant, &standing, 2.0);
     let load = plant.load().unwrap();
     let ground: f64 = plant.load_ground_contacts().iter().map(|c| c.force.z).sum();
     println!(
@@ -53,10 +54,11 @@ fn the_load_lands_rests_and_is_lifted_off_on_schedule() {
                        {"type": "load_removal", "time": 1.5, "lift_speed": 1.0, "lift_duration": 0.5}]}"#,
     );
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     let mut first_touch = None;
     let mut history = Vec::new();
     for _ in 0..2500 {
-        let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);
+        let tau = common::pd(&plant, &standing, common::KP, common::KD);
         let report = plant.step(&tau).unwrap();
         if report.load_on && first_touch.is_none() {
             first_touch = Some(report.time);

@@ -1,6 +1,6 @@
 //! The plant's fault injection and its limits under faults: the sensor model's delay and noise
 //! act on the observation as documented (the controller-in-the-loop fault tests are in
-//! controller/tests/faults.rs), and loads from 1 g to 80 kg land on the vehicle without the
+//! closed-loop/tests/faults.rs), and loads from 1 g to 80 kg land on the vehicle without the
 //! plant diverging.
 //!
 //! Closed-loop runs of several seconds: ignored in debug builds, run in release by
@@ -21,6 +21,7 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
             "joint_position": {noise}, "joint_velocity": {noise}}}}}}}"#
     ));
     let mut plant = Plant::new(&s).unwrap();
+    let standing = common::standing(&plant);
     let mut truth: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
     let (mut sum_sq, mut count) = ([0.0f64; 4], 0usize);
     for tick in 0..400 {
@@ -48,7 +49,7 @@ fn the_sensor_delays_and_noises_the_observation_as_configured() {
             }
             count += 1;
         }
-        let tau: Vec<f64> = pd(&plant, &sim::VEHICLE_STANDING, 0.2 * KP, 0.2 * KD);
+        let tau: Vec<f64> = pd(&plant, &standing, 0.2 * KP, 0.2 * KD);
         plant.step(&tau).unwrap();
     }
     let std: Vec<f64> = sum_sq.iter().map(|s| (s / count as f64).sqrt()).collect();
@@ -75,6 +76,7 @@ fn drop_load(mass: f64, height: f64) -> sim::Result<Landing> {
         r#"{{"events": [{{"type": "load_drop", "time": 0.2, "mass": {mass}, "size": [0.6, 0.3, 0.2], "drop_height": {height}}}]}}"#
     ));
     let mut plant = Plant::new(&s).unwrap();
+    let standing = common::standing(&plant);
     let relative = |plant: &Plant| {
         plant
             .load()
@@ -82,7 +84,7 @@ fn drop_load(mass: f64, height: f64) -> sim::Result<Landing> {
     };
     let (mut rate, mut before_end): (f64, _) = (0.0, None);
     for k in 0..3000 {
-        let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
+        let tau = pd(&plant, &standing, KP, KD);
         plant.step(&tau)?;
         if let Some(load) = plant.load() {
             rate = rate.max(load.v[3..6].iter().fold(0.0, |m, x| m.max(x.abs())));
@@ -141,9 +143,10 @@ fn a_load_tipping_over_the_torso_edge_is_not_launched() {
                 "offset": [0, {offset}], "velocity": [0, {vy}, 0]}}]}}"#
         ));
         let mut plant = Plant::new(&s).unwrap();
+        let standing = common::standing(&plant);
         let (mut rate, mut vertical): (f64, f64) = (0.0, 0.0);
         for _ in 0..2000 {
-            let tau = pd(&plant, &sim::VEHICLE_STANDING, KP, KD);
+            let tau = pd(&plant, &standing, KP, KD);
             plant.step(&tau).unwrap_or_else(|e| panic!("offset {offset}, vy {vy}: {e}"));
             if let Some(load) = plant.load() {
                 vertical = vertical.max(load.v[2].abs());

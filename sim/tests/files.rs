@@ -24,7 +24,9 @@ fn the_committed_mjcf_files_are_current() {
     // Regenerate with: cargo run -p sim --example export_mjcf [-- --load] > sim/mujoco/vehicle[_load].xml
     let scenario = Scenario::default();
     let model = scenario.model.load().unwrap();
-    for (file, load) in [("vehicle.xml", None), ("vehicle_load.xml", Some(mjcf::resting_load()))] {
+    let vehicle = scenario.model.description().unwrap().unwrap();
+    let resting = mjcf::resting_load(&vehicle);
+    for (file, load) in [("vehicle.xml", None), ("vehicle_load.xml", Some(resting))] {
         let committed = std::fs::read_to_string(format!("{DIR}/mujoco/{file}")).unwrap();
         assert_eq!(
             committed,

@@ -17,7 +17,7 @@ fn block(mu: f64) -> Plant {
     // The centre sits h / (2 cos theta) above the surface point below it; 0.1 mm of clearance.
     let height = 0.05 / THETA.cos() + 1e-4;
     let json = serde_json::json!({
-        "model": {"urdf": {"text": urdf}},
+        "model": {"robot": {"urdf": {"text": urdf}}},
         "terrain": {"type": "incline", "angle": THETA},
         "contact": {"ground": {"friction": mu}},
         "initial": {"base_height": height, "base_rpy": [0.0, -THETA, 0.0]},

@@ -3,7 +3,7 @@
 
 mod common;
 
-use sim::{Plant, VEHICLE_STANDING};
+use sim::Plant;
 
 const LOAD: f64 = 60.0;
 const G: f64 = 9.81;
@@ -26,15 +26,16 @@ fn the_ground_carries_robot_and_load_and_the_torso_carries_the_load() {
             "events": [{"type": "load_drop", "time": 0.2, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.1}]}"#,
     );
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     let mut data = spatial::Data::new(plant.model());
     let weight = (plant.model().total_mass() + LOAD) * G;
-    common::hold(&mut plant, &VEHICLE_STANDING, 2.0);
+    common::hold(&mut plant, &standing, 2.0);
     // Averages over the next second; the momentum change over it is the residual motion.
     let p0 = momentum(&plant, &mut data);
     let ticks = 1000;
     let (mut ground, mut on_torso, mut always_on) = (0.0, 0.0, true);
     for _ in 0..ticks {
-        let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);
+        let tau = common::pd(&plant, &standing, common::KP, common::KD);
         let report = plant.step(&tau).unwrap();
         on_torso += report.load_force.z / ticks as f64;
         always_on &= report.load_on;

@@ -1,6 +1,7 @@
 //! Cross-check against MuJoCo: the same vehicle exported as MJCF (sim::mjcf), the same initial
 //! state and the same PD, stepped by MuJoCo's Euler (semi-implicit, like the plant) at the
-//! same step. Ignored by default; scripts/test runs them with the venv's Python:
+//! same step. The export has no joint limits, so the runs that swing the legs far turn the
+//! plant's off. Ignored by default; scripts/test runs them with the venv's Python:
 //!
 //! ```text
 //! SIM_MUJOCO_PYTHON=$PWD/oracle-tests/.venv/bin/python cargo test -p sim --test mujoco -- --ignored --nocapture
@@ -12,7 +13,7 @@ use std::io::Write;
 use std::process::{Command, Stdio};
 
 use serde_json::json;
-use sim::{Plant, Scenario, VEHICLE_STANDING, mjcf};
+use sim::{Plant, Scenario, mjcf};
 use spatial::SE3;
 
 /// A sampled trajectory in Pinocchio's layout.
@@ -54,7 +55,7 @@ fn request(
 ) -> serde_json::Value {
     let model = plant.model();
     let xml = mjcf::to_mjcf(model, scenario, None).unwrap();
-    let pd = pd.map(|(kp, kd)| json!({"kp": kp, "kd": kd, "target": VEHICLE_STANDING}));
+    let pd = pd.map(|(kp, kd)| json!({"kp": kp, "kd": kd, "target": common::vehicle_standing()}));
     json!({
         "mjcf": xml,
         "qpos": mjcf::qpos_from_q(model, plant.q()).expect("the plant's q fits its model"),
@@ -77,7 +78,7 @@ fn run_plant(
     let n = plant.actuated_joints().len();
     for tick in 0..controls {
         let tau = match pd {
-            Some((kp, kd)) => common::pd(plant, &VEHICLE_STANDING, kp, kd),
+            Some((kp, kd)) => common::pd(plant, &common::vehicle_standing(), kp, kd),
             None => vec![0.0; n],
         };
         plant.step(&tau).unwrap();
@@ -101,7 +102,7 @@ fn joint_gap(a: &[Vec<f64>], b: &[Vec<f64>], start: usize) -> f64 {
 fn a_hanging_leg_swings_as_in_mujoco() {
     // Torso welded to the world, legs released from a bent posture, no ground, no torque.
     let scenario = common::scenario(
-        r#"{"model": {"fixed_base": true}, "terrain": {"type": "none"},
+        r#"{"model": {"fixed_base": true}, "terrain": {"type": "none"}, "joints": {"position_limits": false},
             "initial": {"joint_positions": [0.3, 0.8, -1.2, -0.2, -0.5, -0.4, 0.1, 1.2, -2.0, -0.4, 0.2, -0.9]}}"#,
     );
     let mut plant = Plant::new(&scenario).unwrap();
@@ -123,7 +124,7 @@ fn a_hanging_leg_swings_as_in_mujoco() {
 /// spin, plant against MuJoCo, at `substeps` per 1 ms control period.
 fn free_fall_gaps(substeps: usize) -> (f64, f64, f64) {
     let scenario = common::scenario(&format!(
-        r#"{{"terrain": {{"type": "none"}}, "integration": {{"substeps": {substeps}}},
+        r#"{{"terrain": {{"type": "none"}}, "integration": {{"substeps": {substeps}}}, "joints": {{"position_limits": false}},
             "initial": {{"base_velocity": [0.5, -0.3, 2.0, 3.0, -2.0, 4.0],
                         "joint_velocities": [1, -2, 3, -1, 2, -3, 0.5, 1, -1, 2, -0.5, 1]}}}}"#
     ));

@@ -3,7 +3,7 @@
 
 mod common;
 
-use sim::{Event, LoadDrop, LoadRemoval, Plant, Push, Scenario, VEHICLE_STANDING};
+use sim::{Event, LoadDrop, LoadRemoval, Plant, Push, Scenario};
 
 const DROP: LoadDrop = LoadDrop {
     time: 0.3,
@@ -21,6 +21,7 @@ const PUSH: Push = Push { time: 0.5, duration: 0.2, force: [100.0, 0.0, 0.0], po
 /// time minus `lead` seconds.
 fn run(scenario: &Scenario, add: &[Event], lead: f64) -> Vec<u64> {
     let mut plant = Plant::new(scenario).unwrap();
+    let standing = common::standing(&plant);
     let mut pending: Vec<Event> = add.to_vec();
     let mut bits = Vec::new();
     for _ in 0..1000 {
@@ -28,7 +29,7 @@ fn run(scenario: &Scenario, add: &[Event], lead: f64) -> Vec<u64> {
         while pending.first().is_some_and(|e| e.time() - lead <= now + 1e-9) {
             plant.schedule(pending.remove(0)).unwrap();
         }
-        let tau = common::pd(&plant, &VEHICLE_STANDING, common::KP, common::KD);
+        let tau = common::pd(&plant, &standing, common::KP, common::KD);
         plant.step(&tau).unwrap();
         let load = plant.load().map(|l| l.v).unwrap_or_default();
         bits.extend(plant.q().iter().chain(plant.v()).chain(&load).map(|x| x.to_bits()));

@@ -3,7 +3,7 @@
 
 mod common;
 
-use sim::{Plant, PointKind, VEHICLE_STANDING};
+use sim::{Plant, PointKind};
 
 /// Peak foot force (N) and the base height every 10 ms over 1 s of stomping (two stomps).
 fn stomp(substeps: usize) -> (f64, Vec<f64>) {
@@ -12,12 +12,13 @@ fn stomp(substeps: usize) -> (f64, Vec<f64>) {
             "events": [{{"type": "load_drop", "time": 0.0, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.0}}]}}"#
     ));
     let mut plant = Plant::new(&scenario).unwrap();
+    let standing = common::standing(&plant);
     let (mut peak, mut heights) = (0.0f64, Vec::new());
     for tick in 0..1000 {
         // Every 0.5 s, FL and RR fold (knee by 0.8 rad, hip by 0.4) over 0.25 s and are
         // driven back down onto the ground.
         let phase = (plant.time() % 0.5 / 0.25 * std::f64::consts::PI).sin().max(0.0);
-        let mut target = VEHICLE_STANDING;
+        let mut target = standing.clone();
         for leg in [0, 3] {
             target[3 * leg + 1] += 0.4 * phase;
             target[3 * leg + 2] -= 0.8 * phase;

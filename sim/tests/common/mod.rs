@@ -20,6 +20,18 @@ pub fn pd(plant: &Plant, posture: &[f64], kp: f64, kd: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The standing posture of the plant's robot, its description's (joints in model order).
+pub fn standing(plant: &Plant) -> Vec<f64> {
+    let description = plant.description().expect("a described robot");
+    description.standing_configuration(plant.model()).expect("the description fits")[7..].to_vec()
+}
+
+/// The paper's vehicle's standing posture (its description's, joints in model order).
+pub fn vehicle_standing() -> Vec<f64> {
+    let vehicle = sim::models::Description::builtin("vehicle").unwrap();
+    vehicle.standing_configuration(&vehicle.model().unwrap()).unwrap()[7..].to_vec()
+}
+
 /// Runs `seconds` of the plant with the standing PD.
 pub fn hold(plant: &mut Plant, posture: &[f64], seconds: f64) {
     let ticks = (seconds / plant.control_period()).round() as usize;
