@@ -1,7 +1,8 @@
 //! The settle-time computation and the bridging of the load's bounces, on synthetic traces.
 
-use trot::metrics::settle_times;
-use trot::run::{Sample, bridge_bounces};
+use closed_loop::Sample;
+use closed_loop::metrics::bridge_bounces;
+use closed_loop::metrics::settle_times;
 
 /// A trace at 1 kHz over `[0, end]` with the estimate and the true mass given by functions of
 /// time.

@@ -1,0 +1,128 @@
+//! What a run records of the plant's true state each control period, measured one way for
+//! every front end: heights along the terrain's normal, speeds in the terrain-heading frame.
+
+use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use sim::Plant;
+
+/// One row of the trace: the true state after a control period.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub t: f64,
+    /// Torso origin in the world (m).
+    pub x: f64,
+    /// (m)
+    pub y: f64,
+    /// Torso origin's height above the terrain beneath it, along the terrain's normal there
+    /// (vertical on flat ground) (m).
+    pub z: f64,
+    /// Desired height (m).
+    pub z_des: f64,
+    /// Torso attitude, world roll-pitch-yaw (rad, `Rz Ry Rx`).
+    pub roll: f64,
+    /// (rad)
+    pub pitch: f64,
+    /// (rad)
+    pub yaw: f64,
+    /// Forward speed of the torso origin in the terrain-heading frame (m/s).
+    pub vx: f64,
+    /// Forward speed commanded (m/s).
+    pub vx_des: f64,
+    /// Lateral speed in the terrain-heading frame (m/s, positive to the left).
+    pub vy: f64,
+    /// Lateral speed commanded (m/s).
+    pub vy_des: f64,
+    /// The controller's mass (kg): the sliding-mode estimate (CD+SMC), the fixed nominal mass
+    /// (VMC).
+    pub mass_est: f64,
+    /// The whole robot plus the load resting on it (kg).
+    pub mass_true: f64,
+    /// Whether the load touches the torso (the plant's contact flag, this instant).
+    pub load_on: bool,
+    /// The mass of the load while there is one, on the torso or not (kg).
+    pub load_mass: f64,
+    /// Whether the load rests on the robot: it touches the torso, or it is in a bounce of
+    /// less than [`crate::metrics::BOUNCE`] between two touches
+    /// ([`crate::metrics::bridge_bounces`]). `mass_true` counts the load when this holds.
+    pub resting: bool,
+    /// The load's force on the torso in the terrain-heading frame: forward, lateral, normal
+    /// (N).
+    pub load_f: [f64; 3],
+    /// Whether a torque was clamped to its effort limit.
+    pub saturated: bool,
+    /// The slope under the torso (rad).
+    pub slope: f64,
+}
+
+/// What the operator asked for and what the controller reported, for a [`Sample`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Asked {
+    /// Desired height (m).
+    pub height: f64,
+    /// Commanded forward and lateral speeds (m/s).
+    pub speed: (f64, f64),
+    /// The controller's mass (kg).
+    pub mass_estimate: f64,
+    /// Whether the controller clamped a torque.
+    pub saturated: bool,
+}
+
+/// The terrain-heading frame at the torso: yawed with it, then pitched up the slope beneath
+/// it (the yaw-aligned frame on flat ground). Speeds of every front end are measured in it.
+pub fn heading_frame(terrain: &sim::Terrain, q: &[f64]) -> (Rotation3<f64>, f64) {
+    let (_, _, yaw) = orientation(q).euler_angles();
+    // The slope under the torso: the plane through the ground 0.1 mm either side.
+    let slope = terrain.plane_between(q[0], q[1], yaw, 1e-4).1;
+    let axes = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), -slope);
+    (axes, slope)
+}
+
+/// The torso's velocity in the terrain-heading frame (m/s): forward, lateral, normal.
+pub fn heading_velocity(plant: &Plant) -> Vector3<f64> {
+    let (q, v) = (plant.q(), plant.v());
+    let (axes, _) = heading_frame(plant.terrain(), q);
+    axes.inverse() * (orientation(q) * Vector3::new(v[0], v[1], v[2]))
+}
+
+/// The torso's orientation in Pinocchio's `q`.
+pub fn orientation(q: &[f64]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]))
+}
+
+impl Sample {
+    /// The plant's true state now, at time `t`, for a robot of `robot_mass` kg.
+    pub fn record(plant: &Plant, t: f64, robot_mass: f64, asked: &Asked) -> Sample {
+        let q = plant.q();
+        let terrain = plant.terrain();
+        let (roll, pitch, yaw) = orientation(q).euler_angles();
+        let (axes, slope) = heading_frame(terrain, q);
+        let local = heading_velocity(plant);
+        let height = (q[2] - terrain.height_at(q[0], q[1])) * slope.cos();
+        let report = plant.report();
+        let load_mass = plant.load_mass().unwrap_or(0.0);
+        let load_f = axes.inverse() * report.load_force;
+        Sample {
+            t,
+            x: q[0],
+            y: q[1],
+            z: height,
+            z_des: asked.height,
+            roll,
+            pitch,
+            yaw,
+            vx: local.x,
+            vx_des: asked.speed.0,
+            vy: local.y,
+            vy_des: asked.speed.1,
+            mass_est: asked.mass_estimate,
+            mass_true: robot_mass + if report.load_on { load_mass } else { 0.0 },
+            load_on: report.load_on,
+            load_mass,
+            resting: report.load_on,
+            load_f: [load_f.x, load_f.y, load_f.z],
+            saturated: asked.saturated,
+            slope,
+        }
+    }
+}
