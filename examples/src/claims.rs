@@ -28,8 +28,14 @@ pub const FOLLOW_BAND: f64 = 0.10;
 pub const SLOW_RANGE: [f64; 2] = [0.20, 0.45];
 /// "Stays near the command": a shortfall (or excess) within this fraction.
 pub const NEAR_COMMAND: f64 = 0.10;
-/// On the slope once the torso centre is this far past its foot (m): the rear hips 0.3 m up it.
-pub const ON_SLOPE: f64 = sim::VEHICLE_HIP_HALF_BASE + 0.3;
+/// On the slope once the rear hips are this far up it (m).
+pub const ON_SLOPE: f64 = 0.3;
+
+/// Where the torso centre of run `r` is on the slope (m along x): its rear hips [`ON_SLOPE`]
+/// up it.
+pub fn on_slope(r: &RunResult) -> f64 {
+    SLOPE_START + r.hip_half_base + ON_SLOPE
+}
 
 /// How a claim came out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -315,7 +321,7 @@ pub fn speed_errors(runs: Pair<'_>) -> Claim {
 
 /// The mean forward speed and its command while the whole vehicle is on the slope.
 pub fn slope_speed(r: &RunResult) -> Option<(f64, f64, f64, f64)> {
-    let on: Vec<&Sample> = r.trace.iter().filter(|s| s.x >= SLOPE_START + ON_SLOPE).collect();
+    let on: Vec<&Sample> = r.trace.iter().filter(|s| s.x >= on_slope(r)).collect();
     let (first, last) = (on.first()?, on.last()?);
     let n = on.len() as f64;
     let vx = on.iter().map(|s| s.vx).sum::<f64>() / n;

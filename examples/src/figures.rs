@@ -68,10 +68,10 @@ fn slope_marks(r: &RunResult) -> Vec<(f64, String, plot::RGBColor)> {
     }
     let first = |x: f64| r.trace.iter().find(|s| s.x >= x).map(|s| s.t);
     let mut marks = Vec::new();
-    if let Some(t) = first(SLOPE_START - sim::VEHICLE_HIP_HALF_BASE) {
+    if let Some(t) = first(SLOPE_START - r.hip_half_base) {
         marks.push((t, "front feet reach the slope".to_string(), plot::REFERENCE));
     }
-    if let Some(t) = first(SLOPE_START + crate::claims::ON_SLOPE) {
+    if let Some(t) = first(crate::claims::on_slope(r)) {
         marks.push((t, "all four feet on the slope".to_string(), plot::DESIRED));
     }
     marks
@@ -238,7 +238,7 @@ pub fn fig10(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotErr
 /// speed errors (running means of absolute values), on flat ground.
 pub fn fig11(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotError> {
     let end = cd.trace.last().map_or(1.0, |s| s.t).max(vmc.trace.last().map_or(1.0, |s| s.t));
-    let period = cd.spec.params().gait.period;
+    let period = cd.params.gait.period;
     let (landing, lift) =
         cd.spec.loads_in_order().first().map_or((0.0, end), |l| (l.t0, l.t1.min(end)));
     let mut panels = Vec::new();
@@ -290,9 +290,8 @@ pub fn fig11(path: &Path, cd: &RunResult, vmc: &RunResult) -> Result<(), PlotErr
 
 /// Figure 13: climbing the slope with a 30 kg load.
 pub fn fig13(path: &Path, cd: &RunResult, vmc: &RunResult, degrees: f64) -> Result<(), PlotError> {
-    let on_slope = |r: &RunResult| {
-        r.trace.iter().find(|s| s.x >= SLOPE_START + crate::claims::ON_SLOPE).map(|s| s.t)
-    };
+    let on_slope =
+        |r: &RunResult| r.trace.iter().find(|s| s.x >= crate::claims::on_slope(r)).map(|s| s.t);
     let mark = |mut p: Panel| {
         for r in [cd, vmc] {
             if let Some(t) = on_slope(r) {

@@ -1,9 +1,10 @@
 //! # trot
 //!
-//! The `trot` command line's library: run specifications ([`spec`]), the closed loop of
-//! plant and controller ([`run`]), metrics and summary.json ([`metrics`]), trace.csv and the
+//! The `trot` command line's library: run specifications ([`spec`]), a run of a robot in the
+//! loop ([`run`], on `closed_loop`), metrics and summary.json ([`metrics`]), trace.csv and the
 //! output folder ([`output`]), the paper's claims ([`claims`]), the plots ([`plot`],
-//! [`figures`]) and the paper reproduction ([`paper`]).
+//! [`figures`]), the paper reproduction ([`paper`]) and the built-in robots' table
+//! ([`robots`]).
 
 #![warn(missing_docs)]
 
@@ -13,5 +14,6 @@ pub mod metrics;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod robots;
 pub mod run;
 pub mod spec;

@@ -32,10 +32,23 @@ enum Command {
     /// the settle times count from each landing and lift-off. Exit status: 0 for a run that
     /// completed or fell (summary.json says which), 2 for bad input, 1 for an output that cannot
     /// be written, 3 for a run that diverged (what it had is written).
-    Run(RunArgs),
+    Run(Box<RunArgs>),
     /// The paper's section 6: the parameter sweeps (figures 5-8), the flat-ground load drop
     /// (figures 10-11) and the slope climb (figure 13), with report.md.
     Paper(PaperArgs),
+    /// The built-in robots: mass, standing height, legs and gait period.
+    Robots,
+    /// Prints the description derived from a URDF (JSON), for editing and `--robot FILE`.
+    ///
+    /// The legs are found from the tree's shape and named by where they sit; the standing
+    /// posture comes from inverse kinematics (`models/README.md` gives the rules).
+    Describe(DescribeArgs),
+}
+
+#[derive(Args, Debug)]
+struct DescribeArgs {
+    /// A URDF file, or the name of a built-in robot.
+    robot: String,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -49,6 +62,10 @@ enum ControllerArg {
 
 #[derive(Args, Debug)]
 struct RunArgs {
+    /// The robot: a built-in one (`trot robots` lists them), a URDF file (described on the
+    /// fly, as `trot describe` prints it) or a description file (.json).
+    #[arg(long, default_value = "vehicle", value_name = "NAME|PATH")]
+    robot: String,
     /// The controller.
     #[arg(long, value_enum, default_value = "cd-smc")]
     controller: ControllerArg,
@@ -62,35 +79,36 @@ struct RunArgs {
     /// Lateral speed command (m/s, positive to the left, -1 to 1).
     #[arg(long, default_value_t = -0.2, allow_negative_numbers = true)]
     vy: f64,
-    /// Desired torso height above the ground, along its normal (m, 0.45 to 0.72).
-    #[arg(long, default_value_t = spec::PAPER_HEIGHT, allow_negative_numbers = true)]
-    height: f64,
-    /// A load of KG kilograms (0 to 300) that lands on the torso at T0 s and is lifted off at T1 s;
-    /// a T1 past the end of the run means it stays. Repeatable; loads may not overlap. Default:
-    /// 60@5-8 (when the run lasts past 5 s). `--no-load` runs without.
+    /// Desired torso height above the ground, along its normal (m, 0.65 to 1.05 times the
+    /// robot's standing height). Default: the robot's standing height (the vehicle's 0.687).
+    #[arg(long, allow_negative_numbers = true)]
+    height: Option<f64>,
+    /// A load of KG kilograms (up to 1.5 times the robot's mass) that lands on the torso at T0 s
+    /// and is lifted off at T1 s; a T1 past the end of the run means it stays. Repeatable; loads
+    /// may not overlap. Default: none, except on the paper's vehicle, 60@5-8 (when the run lasts
+    /// past 5 s). `--no-load` runs without.
     #[arg(long = "load", value_name = "KG@T0-T1", value_parser = spec::parse_load, allow_hyphen_values = true)]
     loads: Vec<Load>,
-    /// No load at all (instead of the default 60 kg from 5 s to 8 s).
+    /// No load at all (instead of the vehicle's default 60 kg from 5 s to 8 s).
     #[arg(long, conflicts_with = "loads")]
     no_load: bool,
-    /// A lateral push of NEWTONS (world y: positive to the vehicle's left at the start, at most
-    /// 3000 either way) on the torso's centre from T0 s to T1 s. Repeatable.
+    /// A lateral push of NEWTONS (world y: positive to the robot's left at the start, at most
+    /// 1.5 times its weight either way) on the torso's origin from T0 s to T1 s. Repeatable.
     #[arg(long = "push", value_name = "NEWTONS@T0-T1", value_parser = spec::parse_push, allow_hyphen_values = true)]
     pushes: Vec<Push>,
-    /// Sliding-surface slope lambda of eq. 36 (1/s, positive). Default: the controller's
-    /// Params::default() (the paper's 30).
+    /// Sliding-surface slope lambda of eq. 36 (1/s, positive). Default: the robot's (the
+    /// paper's 30 on its vehicle).
     #[arg(long, allow_negative_numbers = true)]
     lambda: Option<f64>,
-    /// Switching gain eta of eq. 38 (N s/m, positive). Default: the controller's (the paper's
-    /// 1500).
+    /// Switching gain eta of eq. 38 (N s/m, positive). Default: the robot's (the paper's 1500).
     #[arg(long, allow_negative_numbers = true)]
     eta: Option<f64>,
-    /// Disturbance bound D (N, positive); the boundary layer is D / eta. Default: the
-    /// controller's (the paper's 30).
+    /// Disturbance bound D (N, positive); the boundary layer is D / eta. Default: the robot's
+    /// (the paper's 30).
     #[arg(long, allow_negative_numbers = true)]
     d: Option<f64>,
     /// Adaptation gain gamma_1 of eq. 39 (0 or more; 0 freezes the mass estimate). Default: the
-    /// controller's (the paper's 150).
+    /// robot's (the paper's 150).
     #[arg(long, allow_negative_numbers = true)]
     gamma1: Option<f64>,
     /// Simulated time (s, more than 0, at most 600).
@@ -103,7 +121,7 @@ struct RunArgs {
     /// base pose, 5 mm/s and 5 mrad/s on its twist, 0.5 mrad and 5 mrad/s on the joints.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     noise: f64,
-    /// Stop the run as diverged when the kinetic energy exceeds that of the whole vehicle and
+    /// Stop the run as diverged when the kinetic energy exceeds that of the whole robot and
     /// load moving at this speed (m/s, more than 0, at most 1000).
     #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
     divergence_speed: f64,
@@ -132,18 +150,21 @@ struct PaperArgs {
 }
 
 impl RunArgs {
-    fn spec(&self) -> RunSpec {
+    fn spec(&self) -> Result<RunSpec, spec::SpecError> {
         let defaults = RunSpec::default();
+        let robot = spec::robot(&self.robot)?;
         let loads = if self.no_load {
             Vec::new()
-        } else if self.loads.is_empty() {
-            // The default load only when the run is long enough for it to land.
+        } else if self.loads.is_empty() && robot == defaults.robot {
+            // The paper's load on its vehicle, when the run is long enough for it to land.
             defaults.loads.iter().copied().filter(|l| l.t0 < self.duration).collect()
         } else {
             self.loads.clone()
         };
-        RunSpec {
+        Ok(RunSpec {
             name: "run".into(),
+            height: self.height.unwrap_or(robot.standing_height),
+            robot,
             controller: match self.controller {
                 ControllerArg::CdSmc => ControllerKind::CentroidalSmc,
                 ControllerArg::Vmc => ControllerKind::Vmc,
@@ -151,7 +172,6 @@ impl RunArgs {
             ground: self.terrain,
             vx: self.vx,
             vy: self.vy,
-            height: self.height,
             loads,
             pushes: self.pushes.clone(),
             smc: SmcOverrides {
@@ -165,12 +185,12 @@ impl RunArgs {
             noise: self.noise,
             divergence_speed: self.divergence_speed,
             ..defaults
-        }
+        })
     }
 }
 
 fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
-    let spec = args.spec();
+    let spec = args.spec().map_err(|e| (format!("error: {e}"), 2))?;
     spec.validate().map_err(|e| (format!("error: {e}"), 2))?;
     trot::output::prepare_dir(&args.out).map_err(|e| (format!("error: {e}"), 1))?;
     let bar = trot::paper::progress_bar((spec.duration * 1e3) as u64);
@@ -192,7 +212,7 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
     let code = match &result.ending {
         Ending::Completed => ExitCode::SUCCESS,
         Ending::Fell { time, reason } => {
-            eprintln!("the vehicle fell at t = {time:.3} s: {reason}; the run stopped there");
+            eprintln!("the robot fell at t = {time:.3} s: {reason}; the run stopped there");
             ExitCode::SUCCESS
         }
         Ending::Diverged { time, reason } => {
@@ -240,11 +260,25 @@ fn paper_command(args: &PaperArgs) -> Result<ExitCode, (String, u8)> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn robots_command() -> Result<ExitCode, (String, u8)> {
+    let table = trot::robots::table().map_err(|e| (format!("error: {e}"), 1))?;
+    print!("{table}");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn describe_command(args: &DescribeArgs) -> Result<ExitCode, (String, u8)> {
+    let robot = spec::robot(&args.robot).map_err(|e| (format!("error: {e}"), 2))?;
+    println!("{}", robot.to_json());
+    Ok(ExitCode::SUCCESS)
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Some(Command::Run(args)) => run_command(args),
         Some(Command::Paper(args)) => paper_command(args),
+        Some(Command::Robots) => robots_command(),
+        Some(Command::Describe(args)) => describe_command(args),
         None => {
             paper_command(&PaperArgs { out: PathBuf::from("out"), threads: None, quiet: false })
         }

@@ -1,85 +1,12 @@
-//! The numbers of a run: tracking errors after the start-up transient, the mass estimate's
-//! settle times, and the summary written as summary.json.
+//! The summary of a run, written as summary.json, from the metrics of
+//! [`closed_loop::metrics`] (re-exported here).
 
 use serde::Serialize;
 
-use crate::run::{Ending, RunResult, Sample};
+use crate::run::{Ending, RunResult};
 use crate::spec::{Load, SmcOverrides, TRANSIENT};
 
-/// The band the mass estimate must stay in to count as settled: 10 % of the true mass.
-pub const SETTLE_BAND: f64 = 0.10;
-
-/// Mean of `f` over the samples with `from <= t < to` (None if there are none).
-pub fn mean_over(trace: &[Sample], from: f64, to: f64, f: impl Fn(&Sample) -> f64) -> Option<f64> {
-    let (sum, n) = trace
-        .iter()
-        .filter(|s| s.t >= from && s.t < to)
-        .fold((0.0, 0usize), |(sum, n), s| (sum + f(s), n + 1));
-    (n > 0).then(|| sum / n as f64)
-}
-
-/// Largest `f` over `from <= t < to`.
-pub fn max_over(trace: &[Sample], from: f64, to: f64, f: impl Fn(&Sample) -> f64) -> Option<f64> {
-    trace.iter().filter(|s| s.t >= from && s.t < to).map(f).reduce(f64::max)
-}
-
-/// For each load change at `changes[k]`, the time until the estimate stays within
-/// [`SETTLE_BAND`] of the true mass for the rest of the window up to the next change (or the
-/// end of the trace): the first sample of the final unbroken run of samples inside the band,
-/// minus the change time. `None` when the window's last sample is outside the band (it never
-/// settles), or the window holds no sample.
-pub fn settle_times(trace: &[Sample], changes: &[f64]) -> Vec<Option<f64>> {
-    let end = trace.last().map_or(0.0, |s| s.t);
-    changes
-        .iter()
-        .enumerate()
-        .map(|(k, &start)| {
-            let stop = changes.get(k + 1).copied().unwrap_or(f64::INFINITY);
-            let window: Vec<&Sample> =
-                trace.iter().filter(|s| s.t >= start && s.t < stop).collect();
-            if window.is_empty() || start > end {
-                return None;
-            }
-            let inside = |s: &Sample| (s.mass_est - s.mass_true).abs() <= SETTLE_BAND * s.mass_true;
-            match window.iter().rposition(|s| !inside(s)) {
-                None => Some(0.0),
-                Some(last) if last + 1 == window.len() => None,
-                Some(last) => Some(window[last + 1].t - start),
-            }
-        })
-        .collect()
-}
-
-/// Tracking errors from `from` on: height RMS and largest absolute error, mean absolute speed
-/// errors, mean signed speed errors.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct Errors {
-    /// RMS of z - z_des (m).
-    pub height_rms: f64,
-    /// Largest |z - z_des| (m).
-    pub height_max_abs: f64,
-    /// Mean |vx - vx_des| (m/s).
-    pub vx_mean_abs: f64,
-    /// Mean |vy - vy_des| (m/s).
-    pub vy_mean_abs: f64,
-    /// Mean vx - vx_des (m/s).
-    pub vx_mean: f64,
-    /// Mean vy - vy_des (m/s).
-    pub vy_mean: f64,
-}
-
-/// The errors over `from <= t < to`, None without samples there.
-pub fn errors(trace: &[Sample], from: f64, to: f64) -> Option<Errors> {
-    let dz = |s: &Sample| s.z - s.z_des;
-    Some(Errors {
-        height_rms: mean_over(trace, from, to, |s| dz(s).powi(2))?.sqrt(),
-        height_max_abs: max_over(trace, from, to, |s| dz(s).abs())?,
-        vx_mean_abs: mean_over(trace, from, to, |s| (s.vx - s.vx_des).abs())?,
-        vy_mean_abs: mean_over(trace, from, to, |s| (s.vy - s.vy_des).abs())?,
-        vx_mean: mean_over(trace, from, to, |s| s.vx - s.vx_des)?,
-        vy_mean: mean_over(trace, from, to, |s| s.vy - s.vy_des)?,
-    })
-}
+pub use closed_loop::metrics::{Errors, SETTLE_BAND, errors, max_over, mean_over, settle_times};
 
 /// summary.json. The first twelve fields are the issue's; the rest say more about the run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -137,8 +64,12 @@ pub struct Summary {
     pub smc: SmcValues,
     /// The sliding-mode parameters given on the command line.
     pub smc_overrides: SmcOverrides,
-    /// The vehicle's mass without load (kg).
+    /// The robot's mass without load (kg); the same as `robot_mass_kg`.
     pub vehicle_mass_kg: f64,
+    /// The robot's name.
+    pub robot: String,
+    /// The robot's mass without load (kg).
+    pub robot_mass_kg: f64,
     /// Wall time of the loop (s).
     pub wall_s: f64,
 }
@@ -174,7 +105,7 @@ impl Summary {
                 ("diverged", Some(format!("at t = {time:.3} s: {reason}")))
             }
         };
-        let p = r.spec.params();
+        let p = &r.params;
         Summary {
             controller: r.spec.controller.name().into(),
             duration_s: last.t,
@@ -209,6 +140,8 @@ impl Summary {
             },
             smc_overrides: r.spec.smc,
             vehicle_mass_kg: r.vehicle_mass,
+            robot: r.spec.robot.name.clone(),
+            robot_mass_kg: r.vehicle_mass,
             wall_s: r.wall_s,
         }
     }

@@ -7,7 +7,7 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use controller::{ControllerKind, Params};
+use controller::ControllerKind;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::claims::{self, Claim};
@@ -296,7 +296,11 @@ pub fn report(
     total_s: f64,
     threads: usize,
 ) -> String {
-    let p = Params::default();
+    let flat = flat_spec(ControllerKind::CentroidalSmc);
+    let p = flat.params().expect("the paper's vehicle has parameters");
+    let model = flat.robot.model().expect("the paper's vehicle loads");
+    let half_base = closed_loop::hip_half_base(&flat.robot, &model).expect("the vehicle has legs");
+    let load = flat.robot.top_face.load_size();
     let mut out = String::new();
     let simulated: f64 = runs.iter().map(|r| r.trace.last().map_or(0.0, |s| s.t)).sum();
     let _ = writeln!(out, "# The paper's section 6, reproduced\n");
@@ -399,10 +403,10 @@ pub fn report(
         "- **Loads**: a {:.1} x {:.1} x {:.1} m box released {:.1} m above the torso's top face so that it lands at the time given, \
          and lifted off straight up at 1 m/s at its lift-off time (removed 0.5 s later). The true mass is the vehicle's plus the \
          load's while the load rests on the torso (touching it; hops of less than 0.15 s at the trot's footfalls bridged).",
-        crate::spec::LOAD_SIZE[0],
-        crate::spec::LOAD_SIZE[1],
-        crate::spec::LOAD_SIZE[2],
-        crate::spec::DROP_HEIGHT
+        load[0],
+        load[1],
+        load[2],
+        closed_loop::loads::DROP_HEIGHT
     );
     let _ = writeln!(
         out,
@@ -425,11 +429,11 @@ pub fn report(
          (all four feet on it). Crossing the foot of the slope the controllers hold their height above the plane through their \
          footholds, which there lies above the ground directly below the torso: the height plot (measured from that ground) \
          bulges by a few centimetres for about two seconds, and the slope runs' height RMS includes it.",
-        claims::ON_SLOPE
+        half_base + claims::ON_SLOPE
     );
     let _ = writeln!(
         out,
-        "- **Controller parameters** (`Params::default()`, read at run time): sliding mode λ = {}, η = {}, D = {}, γ₁ = {} \
+        "- **Controller parameters** (`Params::for_robot` on the vehicle's description, read at run time): sliding mode λ = {}, η = {}, D = {}, γ₁ = {} \
          (boundary layer φ = D/η = {:.4} m/s), initial estimate {} kg, estimate range {:?} kg; gait period {} s, duty {}; swing \
          height {} m; torso gains roll {:?}, pitch {:?}, forward {}, lateral {}, yaw rate {}; VMC nominal mass {} kg, height \
          spring-damper {:?}, forward and lateral dampers {} and {} N s/m.",

@@ -4,42 +4,36 @@
 
 use std::fmt;
 
+use closed_loop::loads;
+pub use closed_loop::loads::Load;
+use controller::models::Description;
 use controller::{ControllerKind, Params};
 use serde::Serialize;
-
-/// The desired torso height of the paper (m).
-pub const PAPER_HEIGHT: f64 = 0.687;
-
-/// How far the load falls before it lands (m): it is released this far above the torso's top
-/// face, `sqrt(2 h / g)` = 0.20 s before its landing time.
-pub const DROP_HEIGHT: f64 = 0.2;
-
-/// The load box of the paper scenarios (m): the torso's top face is 1.1 x 0.35 m.
-pub const LOAD_SIZE: [f64; 3] = [0.6, 0.3, 0.2];
 
 /// Where a slope begins: this far ahead of the torso's start (m), a flat run-up of 1.5 m for
 /// the front feet.
 pub const SLOPE_START: f64 = 2.0;
 
 /// The errors and the settle times ignore the first second: the start-up transient, while the
-/// vehicle goes from standing to trotting and the mass estimate leaves its initial 150 kg.
+/// robot goes from standing to trotting and the mass estimate leaves its initial value.
 pub const TRANSIENT: f64 = 1.0;
 
-/// Ranges of the inputs (checked before a run).
+/// Ranges of the inputs (checked before a run), absolute or relative to the robot.
 pub mod limits {
-    /// Largest load (kg): with the 210 kg vehicle the mass estimate's range (20..600 kg) and the
-    /// knees' effort limits still hold it.
-    pub const MAX_LOAD: f64 = 300.0;
+    /// Largest load, as a multiple of the robot's mass: the mass estimate's range (up to three
+    /// times the robot's mass) holds the robot with it.
+    pub const MAX_LOAD_RATIO: f64 = 1.5;
     /// Largest slope (degrees, either way).
     pub const MAX_SLOPE_DEG: f64 = 30.0;
     /// Largest forward speed (m/s, either way).
     pub const MAX_VX: f64 = 2.0;
     /// Largest lateral speed (m/s, either way).
     pub const MAX_VY: f64 = 1.0;
-    /// Torso height range (m): the legs reach 0.73 m fully stretched.
-    pub const HEIGHT: [f64; 2] = [0.45, 0.72];
-    /// Largest push (N, either way).
-    pub const MAX_PUSH: f64 = 3000.0;
+    /// Torso height range, as fractions of the robot's standing height: from a deep crouch to
+    /// nearly straight legs (the paper's vehicle: 0.45 to 0.72 m).
+    pub const HEIGHT_RATIO: [f64; 2] = [0.65, 1.05];
+    /// Largest push, as a multiple of the robot's weight (either way).
+    pub const MAX_PUSH_RATIO: f64 = 1.5;
     /// Longest run (s).
     pub const MAX_DURATION: f64 = 600.0;
 }
@@ -81,18 +75,6 @@ impl fmt::Display for Ground {
             Ground::Slope(deg) => write!(f, "slope:{deg}"),
         }
     }
-}
-
-/// A load of `mass` kg that lands on the torso at `t0` and is lifted off at `t1` (a `t1` past
-/// the end of the run: it stays).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Load {
-    /// Mass (kg).
-    pub mass: f64,
-    /// Landing time (s).
-    pub t0: f64,
-    /// Lift-off time (s).
-    pub t1: f64,
 }
 
 /// A lateral push of `force` N (world y, the vehicle's left at the start; negative: to the
@@ -143,6 +125,8 @@ pub struct SmcOverrides {
 pub struct RunSpec {
     /// A name for the run (file names, legends).
     pub name: String,
+    /// The robot.
+    pub robot: Description,
     /// The controller.
     pub controller: ControllerKind,
     /// The ground.
@@ -173,17 +157,19 @@ pub struct RunSpec {
 }
 
 impl Default for RunSpec {
-    /// The paper's flat-ground experiment (section 6.3): CD+SMC at 0.8 m/s forward and -0.2
-    /// m/s lateral, 0.687 m, a 60 kg load from 5 to 8 s, 12 s.
+    /// The paper's flat-ground experiment (section 6.3): the paper's vehicle under CD+SMC at
+    /// 0.8 m/s forward and -0.2 m/s lateral, 0.687 m, a 60 kg load from 5 to 8 s, 12 s.
     fn default() -> Self {
+        let robot = Description::builtin("vehicle").expect("the vehicle's description is built in");
         RunSpec {
             name: "run".into(),
+            height: robot.standing_height,
+            robot,
             controller: ControllerKind::CentroidalSmc,
             ground: Ground::Flat,
             vx: 0.8,
             vy: -0.2,
             profile: Profile::Constant,
-            height: PAPER_HEIGHT,
             loads: vec![Load { mass: 60.0, t0: 5.0, t1: 8.0 }],
             pushes: Vec::new(),
             smc: SmcOverrides::default(),
@@ -262,6 +248,9 @@ pub fn parse_push(text: &str) -> Result<Push, String> {
 impl RunSpec {
     /// Checks every value; the error names the flag.
     pub fn validate(&self) -> Result<(), SpecError> {
+        self.robot
+            .model()
+            .map_err(|e| bad(format!("--robot {}", self.robot.name), e.to_string()))?;
         let d = self.duration;
         if !(d.is_finite() && d > 0.0 && d <= limits::MAX_DURATION) {
             return Err(bad(
@@ -286,14 +275,21 @@ impl RunSpec {
         };
         range("--vx", self.vx, -limits::MAX_VX, limits::MAX_VX, "m/s")?;
         range("--vy", self.vy, -limits::MAX_VY, limits::MAX_VY, "m/s")?;
-        range("--height", self.height, limits::HEIGHT[0], limits::HEIGHT[1], "m")?;
+        // To the millimetre, as the message shows them.
+        let [low, high] =
+            limits::HEIGHT_RATIO.map(|r| (r * self.robot.standing_height * 1e3).round() / 1e3);
+        range("--height", self.height, low, high, "m")?;
         self.validate_loads()?;
         for p in &self.pushes {
             let flag = format!("--push {}@{}-{}", p.force, p.t0, p.t1);
-            if !(p.force.is_finite() && p.force.abs() <= limits::MAX_PUSH) {
+            let max = limits::MAX_PUSH_RATIO * self.robot_mass() * 9.81;
+            if !(p.force.is_finite() && p.force.abs() <= max) {
                 return Err(bad(
                     flag,
-                    format!("the force must be at most {} N either way", limits::MAX_PUSH),
+                    format!(
+                        "the force must be at most {max:.0} N either way ({} times the robot's weight)",
+                        limits::MAX_PUSH_RATIO
+                    ),
                 ));
             }
             if !(p.t0 >= 0.0 && p.t1 > p.t0) {
@@ -333,7 +329,7 @@ impl RunSpec {
             return Err(bad(format!("--noise {}", self.noise), "must be between 0 and 10"));
         }
         // What the controller itself refuses, said with the flag's name.
-        self.params().validate().map_err(|e| bad("the sliding-mode parameters", e.to_string()))?;
+        self.params()?.validate().map_err(|e| bad("the sliding-mode parameters", e.to_string()))?;
         Ok(())
     }
 
@@ -341,11 +337,16 @@ impl RunSpec {
         let mut loads = self.loads.clone();
         loads.sort_by(|a, b| a.t0.total_cmp(&b.t0));
         let flag = |l: &Load| format!("--load {}@{}-{}", l.mass, l.t0, l.t1);
+        let max = limits::MAX_LOAD_RATIO * self.robot_mass();
         for l in &loads {
-            if !(l.mass > 0.0 && l.mass <= limits::MAX_LOAD) {
+            if !(l.mass > 0.0 && l.mass <= max) {
                 return Err(bad(
                     flag(l),
-                    format!("the mass must be more than 0 kg and at most {} kg", limits::MAX_LOAD),
+                    format!(
+                        "the mass must be more than 0 kg and at most {max} kg ({} times the robot's {} kg)",
+                        limits::MAX_LOAD_RATIO,
+                        self.robot_mass()
+                    ),
                 ));
             }
             if !(l.t0 >= 0.0 && l.t1 > l.t0) {
@@ -359,8 +360,8 @@ impl RunSpec {
             }
         }
         for pair in loads.windows(2) {
-            // The first must be lifted (and carried clear for 0.5 s) before the next lands.
-            if pair[1].t0 < pair[0].t1 + 0.5 {
+            // The first must be lifted (and carried clear) before the next lands.
+            if pair[1].t0 < pair[0].t1 + loads::LIFT.1 {
                 return Err(bad(
                     format!("{} and {}", flag(&pair[0]), flag(&pair[1])),
                     "the loads overlap: one must have left (and been carried clear for 0.5 s) before the next lands",
@@ -370,9 +371,18 @@ impl RunSpec {
         Ok(())
     }
 
-    /// The controller's parameters: `Params::default()` with the sliding-mode overrides.
-    pub fn params(&self) -> Params {
-        let mut p = Params::default();
+    /// The robot's whole mass (kg), 0 if its model does not load (`validate` says why).
+    pub fn robot_mass(&self) -> f64 {
+        self.robot.model().map_or(0.0, |m| m.total_mass())
+    }
+
+    /// The controller's parameters: the robot's ([`Params::for_robot`]) with the sliding-mode
+    /// overrides.
+    pub fn params(&self) -> Result<Params, SpecError> {
+        let culprit = || format!("--robot {}", self.robot.name);
+        let model = self.robot.model().map_err(|e| bad(culprit(), e.to_string()))?;
+        let mut p =
+            Params::for_robot(&self.robot, &model).map_err(|e| bad(culprit(), e.to_string()))?;
         let s = &self.smc;
         if let Some(x) = s.lambda {
             p.smc.lambda = x;
@@ -386,7 +396,7 @@ impl RunSpec {
         if let Some(x) = s.gamma1 {
             p.smc.gamma = x;
         }
-        p
+        Ok(p)
     }
 
     /// The loads in time order.
@@ -404,32 +414,10 @@ impl RunSpec {
         t
     }
 
-    /// The plant's scenario: the terrain, the loads (released [`DROP_HEIGHT`] above the torso
-    /// so that they land at `t0`, or lower when `t0` is too early for that), the pushes and
-    /// the sensor.
+    /// The plant's scenario (its robot is set by the rig): the terrain, the loads
+    /// ([`closed_loop::loads::events`]), the pushes and the sensor.
     pub fn scenario(&self) -> sim::Scenario {
-        let g = 9.81;
-        let mut events = Vec::new();
-        for l in self.loads_in_order() {
-            let drop_height = DROP_HEIGHT.min(0.5 * g * l.t0 * l.t0);
-            let fall = (2.0 * drop_height / g).sqrt();
-            events.push(sim::Event::LoadDrop(sim::LoadDrop {
-                time: (l.t0 - fall).max(0.0),
-                mass: l.mass,
-                size: LOAD_SIZE,
-                drop_height,
-                offset: [0.0, 0.0],
-                yaw: 0.0,
-                velocity: None,
-            }));
-            if l.t1 < self.duration {
-                events.push(sim::Event::LoadRemoval(sim::LoadRemoval {
-                    time: l.t1,
-                    lift_speed: 1.0,
-                    lift_duration: 0.5,
-                }));
-            }
-        }
+        let mut events = loads::events(&self.robot, &self.loads, self.duration, 9.81);
         for p in &self.pushes {
             events.push(sim::Event::Push(sim::Push {
                 time: p.t0,
@@ -482,4 +470,32 @@ pub fn noise_levels(k: f64) -> sim::Noise {
         joint_position: 5e-4 * k,
         joint_velocity: 5e-3 * k,
     }
+}
+
+/// The robot of `--robot`: a built-in robot's name ([`controller::models::BUILTIN`]), a description file
+/// (`.json`), or a URDF file, described on the fly ([`Description::derive`]).
+pub fn robot(text: &str) -> Result<Description, SpecError> {
+    use controller::models::{self, UrdfSource};
+    let culprit = || format!("--robot {text}");
+    if models::BUILTIN.contains(&text) {
+        return Description::builtin(text).map_err(|e| bad(culprit(), e.to_string()));
+    }
+    let path = std::path::Path::new(text);
+    if !path.exists() {
+        return Err(bad(
+            culprit(),
+            format!("is neither a built-in robot ({}) nor a file", models::BUILTIN.join(", ")),
+        ));
+    }
+    let description = if path.extension().is_some_and(|e| e == "json") {
+        let json = std::fs::read_to_string(path).map_err(|e| bad(culprit(), e.to_string()))?;
+        Description::from_json(&json)
+    } else {
+        let name = path.file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned());
+        Description::derive(&name, UrdfSource::Path(text.to_string()))
+    };
+    let description = description.map_err(|e| bad(culprit(), e.to_string()))?;
+    // The URDF and the names in the description, checked before anything runs.
+    description.model().map_err(|e| bad(culprit(), e.to_string()))?;
+    Ok(description)
 }

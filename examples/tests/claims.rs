@@ -38,12 +38,15 @@ fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
             s
         })
         .collect();
+    let params = spec.params().unwrap();
     RunResult {
         spec,
+        params,
         trace,
         ending: Ending::Completed,
         vehicle_mass: 210.0,
         torso_mass: 150.0,
+        hip_half_base: 0.475,
         wall_s: 1.0,
         tick_us: vec![10.0],
     }

@@ -44,8 +44,9 @@ fn a_negative_mass_is_refused() {
 }
 
 #[test]
-fn a_load_heavier_than_300_kg_is_refused() {
-    refused("heavy", &["--load", "400@5-8"], &["--load 400@5-8", "300"]);
+fn a_load_heavier_than_one_and_a_half_robots_is_refused() {
+    // 1.5 times the vehicle's 210 kg.
+    refused("heavy", &["--load", "400@5-8"], &["--load 400@5-8", "315"]);
 }
 
 #[test]
@@ -96,7 +97,8 @@ fn a_negative_duration_is_refused() {
 fn speeds_and_heights_out_of_range_are_refused() {
     refused("vx", &["--vx", "5"], &["--vx 5", "m/s"]);
     refused("vy", &["--vy", "-3"], &["--vy -3", "m/s"]);
-    refused("height", &["--height", "1.2"], &["--height 1.2", "0.45"]);
+    // 0.65 to 1.05 times the vehicle's standing 0.687 m.
+    refused("height", &["--height", "1.2"], &["--height 1.2", "0.447", "0.721"]);
 }
 
 #[test]
@@ -109,8 +111,68 @@ fn sliding_mode_parameters_out_of_range_are_refused() {
 
 #[test]
 fn a_push_out_of_range_is_refused() {
-    refused("push", &["--push", "5000@1-2"], &["--push 5000@1-2", "3000"]);
+    // 1.5 times the vehicle's weight, 210 kg x 9.81 m/s^2.
+    refused("push", &["--push", "5000@1-2"], &["--push 5000@1-2", "3090"]);
     refused("push-window", &["--push", "200@3-2"], &["--push 200@3-2", "T0 < T1"]);
+}
+
+/// A URDF file under the test's temporary directory holding `text`.
+fn urdf_file(name: &str, text: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("trot-bad-robot-{name}-{}.urdf", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+/// The vehicle's URDF with its rear right leg (the last in the file) cut off.
+fn vehicle_with_three_legs() -> String {
+    let text = controller::models::vehicle::URDF;
+    let rear_right = text.find("<joint name=\"RR_hip_roll\"").unwrap();
+    format!("{}</robot>\n", &text[..rear_right])
+}
+
+/// The vehicle's URDF with its front left knee made a fixed joint.
+fn vehicle_with_a_fixed_knee() -> String {
+    let text = controller::models::vehicle::URDF;
+    let start = text.find("<joint name=\"FL_knee\"").unwrap();
+    let end = start + text[start..].find("</joint>").unwrap();
+    let knee = &text[start..end];
+    text.replace(knee, &knee.replace("type=\"revolute\"", "type=\"fixed\""))
+}
+
+#[test]
+fn a_urdf_that_is_not_a_quadruped_is_refused_naming_what_it_found() {
+    let three = urdf_file("three-legs", &vehicle_with_three_legs());
+    refused("three-legs", &["--robot", &three], &["--robot", "found 3 legs", "RL_hip_roll"]);
+    let two = urdf_file("two-joints", &vehicle_with_a_fixed_knee());
+    refused("two-joints", &["--robot", &two], &["--robot", "'FL_hip_roll'", "2 moving joints"]);
+    for (name, path) in [("three-legs", &three), ("two-joints", &two)] {
+        let (out, _) = trot(&["describe", path]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && stderr.contains(path.as_str()), "{name}: {stderr}");
+        assert!(out.stdout.is_empty(), "{name}: describe printed a description");
+    }
+}
+
+/// A description file under the test's temporary directory: the vehicle's, edited by `edit`.
+fn description_file(name: &str, edit: impl Fn(String) -> String) -> String {
+    let vehicle = controller::models::Description::builtin("vehicle").unwrap().to_json();
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("trot-bad-description-{name}-{}.json", std::process::id()));
+    std::fs::write(&path, edit(vehicle)).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn a_bad_description_file_is_refused_naming_the_key_or_joint() {
+    let unknown =
+        description_file("unknown-key", |t| t.replace("\"foot_radius\"", "\"foot_raduis\""));
+    refused("unknown-key", &["--robot", &unknown], &["foot_raduis"]);
+    let joint = description_file("no-joint", |t| t.replacen("\"FL_knee\"", "\"FL_kneee\"", 1));
+    refused("no-joint", &["--robot", &joint], &["legs[FL].joints[2]", "FL_kneee"]);
+    let posture = description_file("posture", |t| t.replacen("-0.7555451505893918", "-3.0", 1));
+    refused("posture", &["--robot", &posture], &["legs[FL].standing[2]", "FL_knee"]);
+    refused("no-such-robot", &["--robot", "spot"], &["--robot spot", "vehicle", "go1"]);
 }
 
 #[test]
