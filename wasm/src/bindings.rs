@@ -4,6 +4,8 @@
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
+use controller::models::{BUILTIN, Description, UrdfSource};
+
 use crate::demo::{Demo, DemoState, TerrainChoice, parse_kind};
 use crate::dynamics::Dynamics;
 use crate::kernels::KernelBench;
@@ -184,12 +186,40 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
 
 #[wasm_bindgen]
 impl Simulation {
-    /// The vehicle standing on `terrain` (`"flat"`, the default, or `"slope"`) under CD+SMC,
-    /// commanded the paper's 0.8 m/s forward and 0.2 m/s to the right.
+    /// The built-in robot `robot` (default `"vehicle"`; `robots()` lists them) standing on
+    /// `terrain` (`"flat"`, the default, or `"slope"`) under CD+SMC, commanded its default
+    /// speeds (the vehicle: the paper's 0.8 m/s forward and 0.2 m/s to the right).
     #[wasm_bindgen(constructor)]
-    pub fn new(terrain: Option<String>) -> Result<Simulation, JsError> {
+    pub fn new(terrain: Option<String>, robot: Option<String>) -> Result<Simulation, JsError> {
         let terrain = TerrainChoice::parse(terrain.as_deref().unwrap_or("flat")).map_err(error)?;
-        Ok(Self { demo: Demo::new(terrain).map_err(error)? })
+        let robot = Description::builtin(robot.as_deref().unwrap_or("vehicle"))
+            .map_err(|e| error(e.to_string()))?;
+        Ok(Self { demo: Demo::with_robot(robot, terrain).map_err(error)? })
+    }
+
+    /// A robot described on the fly from URDF text (as `trot describe` does), named `name`,
+    /// standing on `terrain`. Throws an `Error` saying what the URDF lacks to be a quadruped.
+    #[wasm_bindgen(js_name = fromUrdf)]
+    pub fn from_urdf(
+        name: &str,
+        urdf: String,
+        terrain: Option<String>,
+    ) -> Result<Simulation, JsError> {
+        let terrain = TerrainChoice::parse(terrain.as_deref().unwrap_or("flat")).map_err(error)?;
+        let robot =
+            Description::derive(name, UrdfSource::Text(urdf)).map_err(|e| error(e.to_string()))?;
+        Ok(Self { demo: Demo::with_robot(robot, terrain).map_err(error)? })
+    }
+
+    /// The built-in robots' names.
+    pub fn robots() -> Vec<String> {
+        BUILTIN.iter().map(|s| s.to_string()).collect()
+    }
+
+    /// The robot's name.
+    #[wasm_bindgen(getter)]
+    pub fn robot(&self) -> String {
+        self.demo.robot().name.clone()
     }
 
     /// Advances by `seconds` of simulated time, as fast as it can.
@@ -230,12 +260,14 @@ impl Simulation {
     }
 
     /// Drops a load of `mass` kg onto the torso now, from `dropHeight` m above it (default
-    /// 0.05).
+    /// 7 % of the robot's standing height: 0.05 m on the vehicle).
     #[wasm_bindgen(js_name = dropLoad)]
     pub fn drop_load(&mut self, mass: f64, drop_height: Option<f64>) -> Result<(), JsError> {
-        self.demo
-            .drop_load_from(mass, drop_height.unwrap_or(crate::demo::LOAD_DROP_HEIGHT))
-            .map_err(error)
+        match drop_height {
+            Some(height) => self.demo.drop_load_from(mass, height),
+            None => self.demo.drop_load(mass),
+        }
+        .map_err(error)
     }
 
     /// Lifts the load off now.

@@ -1,7 +1,8 @@
-//! The browser demo's simulation, in plain Rust: the paper's vehicle on the plant (`sim`),
-//! driven by the paper's controller (`controller`), with the operator's commands, loads
-//! dropped and removed at any time, the controller switched between CD+SMC and VMC, the
-//! sliding-mode parameters changed, and what the page draws and plots.
+//! The browser demo's simulation, in plain Rust: a robot (any of `models`' built-in robots, or
+//! a URDF described on the fly) in the loop of `closed_loop`, driven by the paper's controller,
+//! with the operator's commands, loads dropped and removed at any time, the controller
+//! switched between CD+SMC and VMC, the sliding-mode parameters changed, and what the page
+//! draws and plots.
 //!
 //! It holds no JavaScript types, so the native tests drive it exactly as the page does.
 //!
@@ -11,35 +12,39 @@
 //!   next start of a trot cycle, when FL and RR lift off, or at once while standing. A new
 //!   controller starts its gait cycle there, so its schedule lines up with the old one's and no
 //!   foot is yanked out of its phase. A change of the sliding-mode parameters keeps the current
-//!   mass estimate; switching from VMC to CD+SMC starts the estimate from the torso's 150 kg,
+//!   mass estimate; switching from VMC to CD+SMC starts the estimate from its initial value,
 //!   as at start.
-//! - **Fallen**: the torso's height above the ground below it under 0.35 m, or its up axis
-//!   more than 45 degrees from vertical, or a fault of the plant or the controller (then the
-//!   simulation stops and [`Demo::fault`] says why). It stays set until [`Demo::reset`].
+//! - **Fallen**: `closed_loop`'s fall rule, or a fault of the plant or the controller (then
+//!   the simulation stops and [`Demo::fault`] says why). It stays set until [`Demo::reset`].
 
+use closed_loop::{Asked, Rig, SpeedRamp, Stop, heading_velocity, loads};
 use controller::gait::{GaitMode, LegPhase};
-use controller::{Command, Controller, ControllerKind, Params, RobotState, SmcParams};
-use sim::{Event, LoadDrop, LoadRemoval, Plant, Scenario, Terrain};
-use spatial::{Data, FrameKind, Shape, Vector3};
+use controller::models::Description;
+use controller::{Command, Controller, ControllerKind, Params, SmcParams};
+use sim::{Event, Scenario, Terrain};
+use spatial::{Data, FrameKind};
 
-/// The paper's flat-ground command: 0.8 m/s forward, 0.2 m/s to the right.
+/// The paper's flat-ground command, the vehicle's default target: 0.8 m/s forward, 0.2 m/s to
+/// the right.
 pub const PAPER_COMMAND: (f64, f64) = (0.8, -0.2);
+/// The default target of the other robots: 0.3 m/s forward.
+pub const DEFAULT_COMMAND: (f64, f64) = (0.3, 0.0);
 /// How fast the command follows the operator's target (m/s^2).
 pub const SPEED_RAMP: f64 = 1.0;
 /// Largest forward speed the demo accepts (m/s).
 pub const MAX_FORWARD: f64 = 1.5;
 /// Largest lateral speed the demo accepts (m/s).
 pub const MAX_LATERAL: f64 = 0.5;
-/// The trot starts this long after a reset, once the vehicle has settled on its feet (s).
+/// The trot starts this long after a reset, once the robot has settled on its feet (s).
 pub const TROT_START: f64 = 0.3;
-/// Load masses the demo accepts (kg).
-pub const LOAD_RANGE: [f64; 2] = [1.0, 300.0];
-/// The load box of the paper scenarios (m).
-pub const LOAD_SIZE: [f64; 3] = [0.6, 0.3, 0.2];
-/// Gap above the torso from which the load falls by default (m): 0.05. From the paper
-/// scenarios' 0.2 m, dropped at 20 moments of a 0.8 m/s trot under CD+SMC, the load slid off
-/// the torso 6 times and the vehicle fell 4 times; from 0.05 m, never (0.1 m: once off).
-pub const LOAD_DROP_HEIGHT: f64 = 0.05;
+/// Load masses the demo accepts, as fractions of the robot's mass (the vehicle: about 1 to
+/// 315 kg).
+pub const LOAD_RANGE: [f64; 2] = [0.005, 1.5];
+/// Gap above the torso from which the load falls by default, as a fraction of the robot's
+/// standing height: 0.05 m on the vehicle. From the paper scenarios' 0.2 m, dropped at 20
+/// moments of a 0.8 m/s trot under CD+SMC, the load slid off the vehicle's torso 6 times and the
+/// vehicle fell 4 times; from 0.05 m, never (0.1 m: once off).
+pub const LOAD_DROP_FRACTION: f64 = 0.073;
 /// The slope of the demo's slope terrain: 0.1 rad (5.7 degrees) from 2 m ahead of the start.
 pub const SLOPE: (f64, f64) = (2.0, 0.1);
 /// The longest stretch [`Demo::advance`] takes in one call (s).
@@ -106,9 +111,9 @@ pub struct DemoState {
     pub z: f64,
     /// Desired height (m).
     pub z_des: f64,
-    /// Forward speed in the heading frame (m/s).
+    /// Forward speed in the terrain-heading frame (m/s).
     pub vx: f64,
-    /// Lateral speed in the heading frame, positive to the left (m/s).
+    /// Lateral speed in the terrain-heading frame, positive to the left (m/s).
     pub vy: f64,
     /// The ramped command the controller is given (m/s).
     pub vx_command: f64,
@@ -120,7 +125,7 @@ pub struct DemoState {
     pub vy_target: f64,
     /// The mass the controller's torso model uses (kg): CD+SMC's estimate, VMC's fixed mass.
     pub mass_estimate: f64,
-    /// The true mass on the feet: the vehicle's 210 kg, plus the load while it is on (kg).
+    /// The true mass on the feet: the robot's, plus the load while it is on (kg).
     pub mass_true: f64,
     /// The controller driving now.
     pub controller: ControllerKind,
@@ -130,7 +135,7 @@ pub struct DemoState {
     pub fallen: bool,
     /// A load is in the simulation (falling, on the torso, or being lifted off).
     pub load_present: bool,
-    /// A load is on the vehicle: dropped and not being lifted off.
+    /// A load is on the robot: dropped and not being lifted off.
     pub load_carried: bool,
     /// The load touches the torso.
     pub load_on: bool,
@@ -154,12 +159,13 @@ struct Pending {
 
 /// The demo's simulation.
 pub struct Demo {
+    robot: Description,
     terrain: TerrainChoice,
-    plant: Plant,
-    controller: Controller,
+    rig: Rig,
+    /// The robot's own parameters, the sliding-mode ones as the operator set them.
     params: Params,
     pending: Option<Pending>,
-    target: (f64, f64),
+    ramp: SpeedRamp,
     command: Command,
     fault: Option<String>,
     fallen: bool,
@@ -173,6 +179,7 @@ pub struct Demo {
 impl std::fmt::Debug for Demo {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Demo")
+            .field("robot", &self.robot.name)
             .field("state", &self.state())
             .field("fault", &self.fault)
             .finish_non_exhaustive()
@@ -182,13 +189,19 @@ impl std::fmt::Debug for Demo {
 impl Demo {
     /// The paper's vehicle standing on `terrain` under CD+SMC, commanded the paper's speeds.
     pub fn new(terrain: TerrainChoice) -> Result<Self, String> {
-        let plant = new_plant(terrain)?;
-        let params = Params::default();
-        let controller =
-            Controller::new(plant.model().clone(), params.clone(), ControllerKind::CentroidalSmc)
-                .map_err(|e| e.to_string())?;
-        let data = Data::new(plant.model());
-        let links = plant
+        let robot = Description::builtin("vehicle").map_err(|e| e.to_string())?;
+        Self::with_robot(robot, terrain)
+    }
+
+    /// `robot` standing on `terrain` under CD+SMC, commanded its default speeds (the paper's
+    /// for the vehicle, [`DEFAULT_COMMAND`] for the others).
+    pub fn with_robot(robot: Description, terrain: TerrainChoice) -> Result<Self, String> {
+        let model = robot.model().map_err(|e| e.to_string())?;
+        let params = Params::for_robot(&robot, &model).map_err(|e| e.to_string())?;
+        let rig = new_rig(&robot, terrain, ControllerKind::CentroidalSmc, &params)?;
+        let data = Data::new(rig.plant().model());
+        let links = rig
+            .plant()
             .model()
             .frames()
             .iter()
@@ -196,14 +209,16 @@ impl Demo {
             .filter(|(_, f)| f.kind == FrameKind::Body)
             .map(|(k, _)| k)
             .collect();
+        let mut ramp = SpeedRamp::new(SPEED_RAMP);
+        ramp.target = if robot.name == "vehicle" { PAPER_COMMAND } else { DEFAULT_COMMAND };
         let mut demo = Self {
+            command: Command::standing(robot.standing_height),
+            robot,
             terrain,
-            plant,
-            controller,
+            rig,
             params,
             pending: None,
-            target: PAPER_COMMAND,
-            command: Command::default(),
+            ramp,
             fault: None,
             fallen: false,
             data,
@@ -216,27 +231,35 @@ impl Demo {
         Ok(demo)
     }
 
+    /// The robot.
+    pub fn robot(&self) -> &Description {
+        &self.robot
+    }
+
     /// Back to the start on `terrain`, keeping the command, the controller chosen and the
     /// sliding-mode parameters; the load is gone and the mass estimate starts again.
     pub fn reset(&mut self, terrain: TerrainChoice) -> Result<(), String> {
-        let plant = new_plant(terrain)?;
-        let kind = self.pending.as_ref().map_or(self.controller.kind(), |p| p.kind);
+        let kind = self.pending.as_ref().map_or(self.rig.controller().kind(), |p| p.kind);
         if let Some(p) = self.pending.take() {
             self.params.smc = p.smc;
         }
-        self.params.smc.initial_mass = SmcParams::default().initial_mass;
-        self.controller = Controller::new(plant.model().clone(), self.params.clone(), kind)
-            .map_err(|e| e.to_string())?;
-        self.plant = plant;
+        self.params.smc.initial_mass = self.initial_mass()?;
+        self.rig = new_rig(&self.robot, terrain, kind, &self.params)?;
         self.terrain = terrain;
         self.fault = None;
         self.fallen = false;
         self.samples.clear();
         self.next_sample = SAMPLE_PERIOD;
         self.ticks = 0;
-        self.command = Command::default();
+        self.ramp.command = (0.0, 0.0);
         self.command = self.next_command(0.0);
         Ok(())
+    }
+
+    /// The robot's own initial mass estimate.
+    fn initial_mass(&self) -> Result<f64, String> {
+        let model = self.rig.plant().model();
+        Ok(Params::for_robot(&self.robot, model).map_err(|e| e.to_string())?.smc.initial_mass)
     }
 
     /// The terrain.
@@ -245,8 +268,8 @@ impl Demo {
     }
 
     /// The plant.
-    pub fn plant(&self) -> &Plant {
-        &self.plant
+    pub fn plant(&self) -> &sim::Plant {
+        self.rig.plant()
     }
 
     /// Why the simulation stopped, if it did.
@@ -271,7 +294,7 @@ impl Demo {
                 "lateral speed {lateral} m/s is outside [-{MAX_LATERAL}, {MAX_LATERAL}]"
             ));
         }
-        self.target = (forward, lateral);
+        self.ramp.target = (forward, lateral);
         Ok(())
     }
 
@@ -314,7 +337,7 @@ impl Demo {
         let mut check = self.params.clone();
         check.smc = smc.clone();
         check.validate().map_err(|e| e.to_string())?;
-        let kind = self.pending.as_ref().map_or(self.controller.kind(), |p| p.kind);
+        let kind = self.pending.as_ref().map_or(self.rig.controller().kind(), |p| p.kind);
         self.pending = Some(Pending { kind, smc });
         if self.pending_is_noop() {
             self.pending = None;
@@ -325,39 +348,37 @@ impl Demo {
     fn pending_is_noop(&self) -> bool {
         self.pending
             .as_ref()
-            .is_some_and(|p| p.kind == self.controller.kind() && p.smc == self.params.smc)
+            .is_some_and(|p| p.kind == self.rig.controller().kind() && p.smc == self.params.smc)
     }
 
-    /// Drops a load of `mass` kg onto the torso now, from [`LOAD_DROP_HEIGHT`] above it.
+    /// The load masses the demo accepts for this robot (kg): [`LOAD_RANGE`] of its mass.
+    pub fn load_range(&self) -> [f64; 2] {
+        LOAD_RANGE.map(|r| r * self.rig.robot_mass())
+    }
+
+    /// Drops a load of `mass` kg onto the torso now, from [`LOAD_DROP_FRACTION`] of the robot's
+    /// standing height above it.
     pub fn drop_load(&mut self, mass: f64) -> Result<(), String> {
-        self.drop_load_from(mass, LOAD_DROP_HEIGHT)
+        self.drop_load_from(mass, LOAD_DROP_FRACTION * self.robot.standing_height)
     }
 
     /// Drops a load of `mass` kg onto the torso now, from `height` (m, up to 1) above it.
     pub fn drop_load_from(&mut self, mass: f64, height: f64) -> Result<(), String> {
-        let [low, high] = LOAD_RANGE;
+        let [low, high] = self.load_range();
         if !(mass.is_finite() && (low..=high).contains(&mass)) {
             return Err(format!("load mass {mass} kg is outside [{low}, {high}]"));
         }
         if !(height.is_finite() && (0.0..=1.0).contains(&height)) {
             return Err(format!("drop height {height} m is outside [0, 1]"));
         }
-        let drop = LoadDrop {
-            time: self.plant.time(),
-            mass,
-            size: LOAD_SIZE,
-            drop_height: height,
-            offset: [0.0; 2],
-            yaw: 0.0,
-            velocity: None,
-        };
-        self.plant.schedule(Event::LoadDrop(drop)).map_err(|e| e.to_string())
+        let drop = loads::drop_now(&self.robot, self.rig.plant().time(), mass, height);
+        self.rig.plant_mut().schedule(Event::LoadDrop(drop)).map_err(|e| e.to_string())
     }
 
-    /// Lifts the load off now (at 1 m/s, gone after 0.5 s).
+    /// Lifts the load off now (at `closed_loop::loads::LIFT`).
     pub fn remove_load(&mut self) -> Result<(), String> {
-        let removal = LoadRemoval { time: self.plant.time(), lift_speed: 1.0, lift_duration: 0.5 };
-        self.plant.schedule(Event::LoadRemoval(removal)).map_err(|e| e.to_string())
+        let removal = loads::lift_now(self.rig.plant().time());
+        self.rig.plant_mut().schedule(Event::LoadRemoval(removal)).map_err(|e| e.to_string())
     }
 
     /// Advances the simulation by `seconds` of simulated time (whole control periods). After
@@ -368,9 +389,9 @@ impl Demo {
                 "cannot advance by {seconds} s: give a time in [0, {MAX_ADVANCE}] s"
             ));
         }
-        let end = self.plant.time() + seconds;
-        let half = 0.5 * self.plant.control_period();
-        while self.fault.is_none() && self.plant.time() + half < end {
+        let end = self.rig.plant().time() + seconds;
+        let half = 0.5 * self.rig.plant().control_period();
+        while self.fault.is_none() && self.rig.plant().time() + half < end {
             if let Err(e) = self.tick() {
                 self.fault = Some(e);
                 self.fallen = true;
@@ -381,33 +402,23 @@ impl Demo {
 
     /// One control period.
     fn tick(&mut self) -> Result<(), String> {
-        let obs = self.plant.observe();
-        let mut state = RobotState::from_generalized(obs.time, &obs.q, &obs.v)
-            .map_err(|e| format!("controller: {e}"))?;
-        state.terrain = self.terrain_below(&obs.q);
-        if obs.foot_contacts.len() == 4 {
-            state.contacts = Some(std::array::from_fn(|i| obs.foot_contacts[i]));
-        }
-        let dt = self.plant.control_period();
+        let state = self.rig.state().map_err(|e| e.to_string())?;
+        let dt = self.rig.plant().control_period();
         self.command = self.next_command(dt);
-        let previous = self.controller.output().diagnostics.phases;
-        let mut torques = self
-            .controller
-            .tick(&state, &self.command)
-            .map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?
-            .torques;
+        let previous = self.rig.controller().output().diagnostics.phases;
+        let at = |e: Stop| format!("at t = {:.3} s: {e}", state.time);
+        let mut out = self.rig.control(&state, &self.command).map_err(at)?;
         if self.pending.is_some() && self.at_cycle_start(&previous) {
             self.switch()?;
-            torques = self
-                .controller
-                .tick(&state, &self.command)
-                .map_err(|e| format!("controller at t = {:.3} s: {e}", state.time))?
-                .torques;
+            out = self.rig.control(&state, &self.command).map_err(at)?;
         }
-        self.plant.step(&torques).map_err(|e| format!("plant: {e}"))?;
+        match self.rig.step(&out.torques) {
+            Ok(()) => {}
+            Err(Stop::Fell { .. }) => self.fallen = true,
+            Err(e) => return Err(e.to_string()),
+        }
         self.ticks += 1;
-        self.check_fallen();
-        if self.plant.time() + 1e-9 >= self.next_sample {
+        if self.rig.plant().time() + 1e-9 >= self.next_sample {
             self.record();
             self.next_sample += SAMPLE_PERIOD;
         }
@@ -416,62 +427,40 @@ impl Demo {
 
     /// Whether the tick just done started a trot cycle (FL lifted off), or the gait stands.
     fn at_cycle_start(&self, previous: &[LegPhase; 4]) -> bool {
-        let d = &self.controller.output().diagnostics;
+        let d = &self.rig.controller().output().diagnostics;
         d.mode == GaitMode::Standing || (previous[0].is_stance() && !d.phases[0].is_stance())
     }
 
     /// The pending controller takes over.
     fn switch(&mut self) -> Result<(), String> {
         let Some(pending) = self.pending.take() else { return Ok(()) };
-        let estimate = self.controller.output().diagnostics.mass_estimate;
+        let current = self.rig.controller();
+        let estimate = current.output().diagnostics.mass_estimate;
         let mut params = self.params.clone();
         params.smc = pending.smc;
         let [low, high] = params.smc.mass_range;
-        params.smc.initial_mass = match (self.controller.kind(), pending.kind) {
-            (ControllerKind::CentroidalSmc, ControllerKind::CentroidalSmc) => {
-                estimate.clamp(low, high)
-            }
-            _ => SmcParams::default().initial_mass.clamp(low, high),
-        };
-        self.controller = Controller::new(self.plant.model().clone(), params.clone(), pending.kind)
+        params.smc.initial_mass = match (current.kind(), pending.kind) {
+            (ControllerKind::CentroidalSmc, ControllerKind::CentroidalSmc) => estimate,
+            _ => self.initial_mass()?,
+        }
+        .clamp(low, high);
+        let model = self.rig.plant().model().clone();
+        let controller = Controller::with_model(&self.robot, model, params.clone(), pending.kind)
             .map_err(|e| e.to_string())?;
+        self.rig.set_controller(controller);
         self.params = params;
         Ok(())
     }
 
     /// The command ramped toward the target over `dt`.
-    fn next_command(&self, dt: f64) -> Command {
-        let step = SPEED_RAMP * dt;
-        let toward = |from: f64, to: f64| from + (to - from).clamp(-step, step);
-        let trot = self.plant.time() >= TROT_START - 1e-9;
-        let (forward, lateral) = if trot {
-            (
-                toward(self.command.forward_speed, self.target.0),
-                toward(self.command.lateral_speed, self.target.1),
-            )
-        } else {
-            (0.0, 0.0)
-        };
-        Command { forward_speed: forward, lateral_speed: lateral, trot, ..Command::default() }
-    }
-
-    /// The ground under the torso as the robot would estimate it: the plane through the
-    /// ground below the front and rear hips, along the heading.
-    fn terrain_below(&self, q: &[f64]) -> controller::Terrain {
-        let heading = spatial::SE3::unit_quaternion_xyzw(&q[3..7]) * Vector3::x();
-        let yaw = heading.y.atan2(heading.x);
-        let (height, slope) =
-            self.plant.terrain().plane_between(q[0], q[1], yaw, sim::VEHICLE_HIP_HALF_BASE);
-        controller::Terrain { height, slope }
-    }
-
-    fn check_fallen(&mut self) {
-        let q = self.plant.q();
-        let height = self.plant.base_height().unwrap_or(0.0);
-        // The torso's up axis in the world: the third column of R(q), whose z is 1 - 2(x^2 + y^2).
-        let up_z = 1.0 - 2.0 * (q[3] * q[3] + q[4] * q[4]);
-        if height < 0.35 || up_z < std::f64::consts::FRAC_1_SQRT_2 {
-            self.fallen = true;
+    fn next_command(&mut self, dt: f64) -> Command {
+        let trot = self.rig.plant().time() >= TROT_START - 1e-9;
+        let (forward, lateral) = if trot { self.ramp.advance(dt) } else { (0.0, 0.0) };
+        Command {
+            forward_speed: forward,
+            lateral_speed: lateral,
+            trot,
+            ..Command::standing(self.robot.standing_height)
         }
     }
 
@@ -495,40 +484,36 @@ impl Demo {
 
     /// What the page shows now.
     pub fn state(&self) -> DemoState {
-        let q = self.plant.q();
-        let v = self.plant.v();
-        let d = &self.controller.output().diagnostics;
-        // World velocity of the base: R v_base.
-        let r = spatial::SE3::unit_quaternion_xyzw(&q[3..7]);
-        let world = r * Vector3::new(v[0], v[1], v[2]);
-        let heading = r * Vector3::x();
-        let yaw = heading.y.atan2(heading.x);
-        let (c, s) = (yaw.cos(), yaw.sin());
-        let load = self.plant.load();
+        let plant = self.rig.plant();
+        let q = plant.q();
+        let d = &self.rig.controller().output().diagnostics;
+        let velocity = heading_velocity(plant);
+        let load = plant.load();
         let carried = load.as_ref().is_some_and(|l| !l.lifting);
-        let obs = self.plant.observe();
-        let height =
-            if self.ticks == 0 { self.plant.base_height().unwrap_or(0.0) } else { d.height };
+        let obs = plant.observe();
+        let height = if self.ticks == 0 { plant.base_height().unwrap_or(0.0) } else { d.height };
+        let asked = Asked { height: self.command.height, ..Asked::default() };
+        let sample = self.rig.sample(&asked);
         DemoState {
-            t: self.plant.time(),
+            t: plant.time(),
             z: height,
             z_des: self.command.height,
-            vx: c * world.x + s * world.y,
-            vy: -s * world.x + c * world.y,
+            vx: velocity.x,
+            vy: velocity.y,
             vx_command: self.command.forward_speed,
             vy_command: self.command.lateral_speed,
-            vx_target: self.target.0,
-            vy_target: self.target.1,
+            vx_target: self.ramp.target.0,
+            vy_target: self.ramp.target.1,
             mass_estimate: d.mass_estimate,
-            mass_true: self.plant.model().total_mass()
+            mass_true: self.rig.robot_mass()
                 + if carried { load.as_ref().map_or(0.0, |l| l.mass) } else { 0.0 },
-            controller: self.controller.kind(),
+            controller: self.rig.controller().kind(),
             pending: self.pending.as_ref().map(|p| p.kind),
             fallen: self.fallen,
             load_present: load.is_some(),
             load_carried: carried,
-            load_on: self.plant.report().load_on,
-            load_mass: load.as_ref().map_or(0.0, |l| l.mass),
+            load_on: sample.load_on,
+            load_mass: sample.load_mass,
             x: q[0],
             y: q[1],
             contacts: std::array::from_fn(|i| obs.foot_contacts.get(i).copied().unwrap_or(false)),
@@ -538,7 +523,7 @@ impl Demo {
 
     /// Names of the links, in the order of [`Demo::transforms`].
     pub fn link_names(&self) -> Vec<String> {
-        self.links.iter().map(|&k| self.plant.model().frames()[k].name.clone()).collect()
+        self.links.iter().map(|&k| self.rig.plant().model().frames()[k].name.clone()).collect()
     }
 
     /// The world transform of every link (the feet are links), then of the load: 16 values
@@ -546,9 +531,10 @@ impl Demo {
     /// zeros while there is none.
     pub fn transforms(&mut self, out: &mut Vec<f32>) {
         out.clear();
-        let model = self.plant.model();
+        let plant = self.rig.plant();
+        let model = plant.model();
         // The plant's q is always a valid configuration, so kinematics cannot fail.
-        let placed = spatial::forward_kinematics(model, &mut self.data, self.plant.q())
+        let placed = spatial::forward_kinematics(model, &mut self.data, plant.q())
             .and_then(|()| spatial::update_frame_placements(model, &mut self.data));
         for &k in &self.links {
             let h = if placed.is_ok() {
@@ -558,7 +544,7 @@ impl Demo {
             };
             out.extend(h.as_slice().iter().map(|&x| x as f32));
         }
-        match self.plant.load() {
+        match plant.load() {
             Some(load) => {
                 let h = nalgebra::Isometry3::from_parts(load.position.into(), load.orientation)
                     .to_homogeneous();
@@ -568,26 +554,12 @@ impl Demo {
         }
     }
 
-    /// The scene for the renderer as JSON: the links (names), the visual shapes on them with
-    /// their placement in the link (column-major 4 x 4), the load's size, and the terrain.
+    /// The scene for the renderer as JSON: the robot's name, the links (names), the shapes on
+    /// them with their placement in the link (column-major 4 x 4; [`crate::scene::shapes`]),
+    /// the load's size, the load masses accepted, and the terrain.
     pub fn scene_json(&self) -> String {
-        let model = self.plant.model();
-        let mut shapes = Vec::new();
-        for g in model.geometries().iter().filter(|g| g.role == spatial::GeometryRole::Visual) {
-            let Some(link) = self.links.iter().position(|&k| k == g.frame) else { continue };
-            let shape = match &g.shape {
-                Shape::Box { size } => {
-                    serde_json::json!({"type": "box", "size": [size.x, size.y, size.z]})
-                }
-                Shape::Cylinder { radius, length } => {
-                    serde_json::json!({"type": "cylinder", "radius": radius, "length": length})
-                }
-                Shape::Sphere { radius } => serde_json::json!({"type": "sphere", "radius": radius}),
-                Shape::Mesh { .. } => continue,
-            };
-            let placement: Vec<f64> = g.placement.to_homogeneous().as_slice().to_vec();
-            shapes.push(serde_json::json!({"link": link, "name": g.link, "shape": shape, "placement": placement}));
-        }
+        let plant = self.rig.plant();
+        let shapes = crate::scene::shapes(plant.model(), &self.robot, &self.links);
         let terrain = match self.terrain {
             TerrainChoice::Flat => serde_json::json!({"type": "flat"}),
             TerrainChoice::Slope => {
@@ -595,19 +567,28 @@ impl Demo {
             }
         };
         serde_json::json!({
+            "robot": self.robot.name,
             "links": self.link_names(),
             "shapes": shapes,
-            "load": {"size": LOAD_SIZE},
+            "load": {"size": self.robot.top_face.load_size(), "range": self.load_range()},
+            "standingHeight": self.robot.standing_height,
             "terrain": terrain,
             "samplePeriod": SAMPLE_PERIOD,
             "sampleWidth": SAMPLE_WIDTH,
-            "controlPeriod": self.plant.control_period(),
+            "controlPeriod": plant.control_period(),
         })
         .to_string()
     }
 }
 
-fn new_plant(terrain: TerrainChoice) -> Result<Plant, String> {
+/// `robot` standing on `terrain` in the loop with a `kind` controller of `params`, given the
+/// plant's foot contact flags.
+fn new_rig(
+    robot: &Description,
+    terrain: TerrainChoice,
+    kind: ControllerKind,
+    params: &Params,
+) -> Result<Rig, String> {
     let scenario = Scenario { terrain: terrain.terrain(), ..Scenario::default() };
-    Plant::new(&scenario).map_err(|e| e.to_string())
+    Rig::new(robot, scenario, kind, Some(params.clone()), true).map_err(|e| e.to_string())
 }

@@ -6,15 +6,17 @@
 //! - `RobotModel`: a URDF model and its workspace; the mass matrix, RNEA, ABA, the centroidal
 //!   momentum matrix `Ag`, frame placements for given `q`, `v`, `a` on typed arrays
 //!   ([`dynamics`]).
-//! - `Simulation`: the paper's vehicle on the plant with the paper's controller, commanded,
-//!   loaded and unloaded, switched between CD+SMC and VMC, with its state, its plot samples and
-//!   the world transforms of every link, the feet and the load for rendering ([`demo`]).
+//! - `Simulation`: a robot (the paper's vehicle, another built-in robot, or a URDF described
+//!   on the fly) on the plant with the paper's controller, commanded, loaded and unloaded,
+//!   switched between CD+SMC and VMC, with its state, its plot samples and the world
+//!   transforms of every link, the feet and the load for rendering ([`demo`], drawn as
+//!   [`scene`] says).
 //! - `KernelBench`: the dynamics kernels timed in WebAssembly against native ([`kernels`]).
 //!
 //! Every error is a JavaScript `Error` with the library's message; a panic (a bug) is reported
 //! on the console with its message by the panic hook installed at start.
 //!
-//! [`dynamics`], [`demo`] and [`kernels`] hold no JavaScript types, so native tests cover them;
+//! [`dynamics`], [`demo`], [`scene`] and [`kernels`] hold no JavaScript types, so native tests cover them;
 //! `bindings` is the thin wasm-bindgen layer.
 
 #![warn(missing_docs)]
@@ -23,3 +25,4 @@ mod bindings;
 pub mod demo;
 pub mod dynamics;
 pub mod kernels;
+pub mod scene;

@@ -2,7 +2,7 @@
 //! same code compiled to WebAssembly).
 
 use controller::ControllerKind;
-use trot_wasm::demo::{Demo, LOAD_DROP_HEIGHT, SAMPLE_WIDTH, TerrainChoice, parse_kind};
+use trot_wasm::demo::{Demo, LOAD_DROP_FRACTION, SAMPLE_WIDTH, TerrainChoice, parse_kind};
 use trot_wasm::dynamics::Dynamics;
 
 fn demo() -> Demo {
@@ -107,8 +107,8 @@ fn out_of_range_input_is_refused_with_a_message() {
     let expected = [
         "forward speed 2 m/s is outside [-1.5, 1.5]",
         "lateral speed NaN m/s is outside [-0.5, 0.5]",
-        "load mass 0.5 kg is outside [1, 300]",
-        "load mass 10000 kg is outside [1, 300]",
+        "load mass 0.5 kg is outside [1.05, 315]",
+        "load mass 10000 kg is outside [1.05, 315]",
         "drop height -0.1 m is outside [0, 1]",
         "scenario field `event`: there is no load on the robot to remove",
         "sliding-mode parameter lambda = 0 is outside (0, 1000]",
@@ -152,7 +152,7 @@ fn the_transforms_are_the_links_world_placements_column_major_then_the_load() {
     d.transforms(&mut m);
     let load = &m[16 * names.len()..];
     assert_eq!(load[15], 1.0);
-    let appears = torso_z + 0.125 + LOAD_DROP_HEIGHT + 0.1;
+    let appears = torso_z + 0.125 + LOAD_DROP_FRACTION * 0.687 + 0.1;
     assert!(
         (load[14] as f64 - appears).abs() < 0.01,
         "the load appears above the torso: z = {} for {appears}",

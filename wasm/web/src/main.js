@@ -1,5 +1,5 @@
-// The page: the simulation (WebAssembly), its three.js view, the controls, the live plots, and
-// the test hook window.trotDemo.
+// The page: the simulation (WebAssembly) of a built-in robot or of a URDF dropped on the page,
+// its three.js view, the controls, the live plots, and the test hook window.trotDemo.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -11,14 +11,17 @@ import init, { KernelBench, RobotModel, Simulation } from '../pkg/trot_wasm.js';
 const PLOT_WINDOW = 20; // seconds of history in the plots
 const FRAME_BUDGET = 0.04; // at most this much computing per animation frame (s)
 const MAX_FRAME_STEP = 0.25; // at most this much simulated time per animation frame (s)
-const PAPER_SMC = [30, 1500, 30, 150];
+/** The vehicle's standing height (m): the view's sizes below are for it, and scale with the
+ * robot's. */
+const VEHICLE_HEIGHT = 0.687;
+/** The load slider starts at this fraction of the largest load (30 % of the robot's mass). */
+const LOAD_DEFAULT = 0.2;
 
 const $ = (id) => document.getElementById(id);
 
 await init({ module_or_path: new URL('./trot_wasm_bg.wasm', import.meta.url) });
 
 const params = new URLSearchParams(location.search);
-const sim = new Simulation(params.get('terrain') ?? 'flat');
 let paused = params.has('paused');
 
 // ---------------------------------------------------------------- messages
@@ -43,6 +46,26 @@ function attempt(action) {
   }
 }
 
+// ---------------------------------------------------------------- the simulation
+
+/** URDF texts dropped on the page, by the name they were given. */
+const dropped = new Map();
+/** The picker's value for the dropped URDF `name`. */
+const droppedValue = (name) => `urdf:${name}`;
+
+/** The simulation: of the robot named by `?robot=` (default the vehicle) on `?terrain=`. An
+ * unknown robot or terrain is said on the page, and the vehicle on flat ground stands in. */
+let sim;
+let startError = null;
+try {
+  sim = new Simulation(params.get('terrain') ?? 'flat', params.get('robot') ?? 'vehicle');
+} catch (e) {
+  startError = e.message;
+  sim = new Simulation('flat', 'vehicle');
+}
+/** The picker's value for the robot simulated now. */
+let robotValue = sim.robot;
+
 // ---------------------------------------------------------------- the 3D view
 
 /** Whether WebGL is rendered in software (SwiftShader, llvmpipe: headless tests, no GPU). */
@@ -66,6 +89,9 @@ scene.background = new THREE.Color(0xcfdbe6);
 scene.fog = new THREE.Fog(0xcfdbe6, 25, 70);
 
 const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 200);
+/** The view's scale: the robot's standing height over the vehicle's, and the ground's checks
+ * (m), 1 m for the vehicle. */
+const view = { scale: 1, check: 1 };
 camera.up.set(0, 0, 1); // the simulation's world is z-up
 const controls = new OrbitControls(camera, canvas);
 controls.enablePan = false;
@@ -81,6 +107,7 @@ Object.assign(sun.shadow.camera, { left: -4, right: 4, top: 4, bottom: -4, near:
 sun.shadow.bias = -0.0005;
 scene.add(sun, sun.target);
 const SUN_OFFSET = new THREE.Vector3(4, -3, 9);
+const sunOffset = SUN_OFFSET.clone();
 
 function checkerTexture() {
   const c = document.createElement('canvas');
@@ -104,10 +131,10 @@ function checkerTexture() {
 }
 const groundTexture = checkerTexture();
 
-/** A ground plane of `length` x `width` metres, 1 m checks, centred at its origin. */
+/** A ground plane of `length` x `width` metres, checks of `view.check`, centred at its origin. */
 function groundPlane(length, width, color = 0xffffff) {
   const texture = groundTexture.clone();
-  texture.repeat.set(length / 2, width / 2);
+  texture.repeat.set(length / (2 * view.check), width / (2 * view.check));
   texture.needsUpdate = true;
   const material = new THREE.MeshStandardMaterial({ map: texture, color, roughness: 0.95 });
   const mesh = new THREE.Mesh(new THREE.PlaneGeometry(length, width), material);
@@ -145,10 +172,12 @@ const materials = {
   load: new THREE.MeshStandardMaterial({ color: 0xc98a43, roughness: 0.8 }),
 };
 
-function materialOf(name) {
-  if (name.endsWith('_foot')) return materials.foot;
-  if (name.endsWith('_hip')) return materials.hip;
-  if (name.includes('torso') || name.includes('base') || name.includes('trunk')) return materials.torso;
+/** The material of shape `name` (a link's or a foot's) on link `link` (0: the torso). */
+function materialOf(name, link) {
+  const n = name.toLowerCase();
+  if (n.endsWith('foot')) return materials.foot;
+  if (n.endsWith('_hip') || n.includes('hipassembly') || n.includes('shoulder')) return materials.hip;
+  if (link === 0 || n.includes('torso') || n.includes('base') || n.includes('trunk')) return materials.torso;
   return materials.leg;
 }
 
@@ -166,35 +195,62 @@ function geometryOf(shape) {
   }
 }
 
-const description = sim.scene();
-const links = description.links.map((name) => {
-  const group = new THREE.Group();
-  group.name = name;
-  group.matrixAutoUpdate = false;
-  scene.add(group);
-  return group;
-});
-for (const s of description.shapes) {
-  const geometry = geometryOf(s.shape);
-  if (!geometry) continue;
-  const mesh = new THREE.Mesh(geometry, materialOf(s.name));
-  mesh.matrixAutoUpdate = false;
-  mesh.matrix.fromArray(s.placement);
-  mesh.castShadow = true;
-  mesh.receiveShadow = true;
-  links[s.link].add(mesh);
-}
-const load = new THREE.Group();
-load.matrixAutoUpdate = false;
-{
+/** The robot's links (groups placed by `sim.transforms()`) and the load, built from `scene()`:
+ * its shapes (a mesh robot's are drawn along its links) and the load box. */
+let links = [];
+let load = null;
+const bodies = new THREE.Group();
+scene.add(bodies);
+
+function buildBodies(description) {
+  bodies.traverse((o) => {
+    o.geometry?.dispose();
+    if (o.material && !Object.values(materials).includes(o.material)) o.material.dispose();
+  });
+  bodies.clear();
+  links = description.links.map((name) => {
+    const group = new THREE.Group();
+    group.name = name;
+    group.matrixAutoUpdate = false;
+    bodies.add(group);
+    return group;
+  });
+  for (const s of description.shapes) {
+    const geometry = geometryOf(s.shape);
+    if (!geometry) continue;
+    const mesh = new THREE.Mesh(geometry, materialOf(s.name, s.link));
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.fromArray(s.placement);
+    mesh.castShadow = true;
+    mesh.receiveShadow = true;
+    links[s.link].add(mesh);
+  }
+  load = new THREE.Group();
+  load.matrixAutoUpdate = false;
   const box = new THREE.BoxGeometry(...description.load.size);
   const mesh = new THREE.Mesh(box, materials.load);
   mesh.castShadow = mesh.receiveShadow = true;
   const edges = new THREE.LineSegments(new THREE.EdgesGeometry(box), new THREE.LineBasicMaterial({ color: 0x5b3a16 }));
   load.add(mesh, edges);
+  bodies.add(load);
 }
-scene.add(load);
-buildGround(description.terrain);
+
+/** Sizes the view for a robot standing `height` m tall: the camera's distance and limits, the
+ * ground's checks (a power of two in metres, 1 m for the vehicle), the fog and the shadows. */
+function scaleView(height) {
+  const s = height / VEHICLE_HEIGHT;
+  view.scale = s;
+  view.check = 2 ** Math.round(Math.log2(s));
+  controls.minDistance = 1.2 * s;
+  controls.maxDistance = 15 * s;
+  camera.near = 0.05 * s;
+  camera.updateProjectionMatrix();
+  scene.fog.near = 25 * s;
+  scene.fog.far = 70 * s;
+  sunOffset.copy(SUN_OFFSET).multiplyScalar(s);
+  Object.assign(sun.shadow.camera, { left: -4 * s, right: 4 * s, top: 4 * s, bottom: -4 * s, near: 0.5 * s, far: 30 * s });
+  sun.shadow.camera.updateProjectionMatrix();
+}
 
 const torso = new THREE.Vector3();
 const CAMERA_OFFSET = new THREE.Vector3(-2.6, -3.6, 1.5);
@@ -216,7 +272,7 @@ function placeBodies() {
 function resetCamera() {
   placeBodies();
   controls.target.copy(torso);
-  camera.position.copy(torso).add(CAMERA_OFFSET);
+  camera.position.copy(torso).addScaledVector(CAMERA_OFFSET, view.scale);
   controls.update();
 }
 
@@ -227,7 +283,7 @@ function render() {
   controls.target.copy(torso);
   camera.position.copy(torso).add(offset);
   controls.update();
-  sun.position.copy(torso).add(SUN_OFFSET);
+  sun.position.copy(torso).add(sunOffset);
   sun.target.position.copy(torso);
   renderer.render(scene, camera);
 }
@@ -242,7 +298,7 @@ function resize() {
 
 // ---------------------------------------------------------------- plots
 
-const SAMPLE_WIDTH = description.sampleWidth;
+const SAMPLE_WIDTH = sim.scene().sampleWidth;
 const history = { t: [], z: [], zDes: [], mass: [], massTrue: [], vxError: [], vyError: [] };
 const KEYS = ['t', 'z', 'zDes', 'mass', 'massTrue', 'vxError', 'vyError'];
 
@@ -328,8 +384,20 @@ function syncControls(state) {
   $('pause').textContent = paused ? 'Resume' : 'Pause';
   $('vx-out').textContent = Number($('vx').value).toFixed(2);
   $('vy-out').textContent = Number($('vy').value).toFixed(2);
-  $('mass-out').textContent = $('mass').value;
-  if (state.fallen) say(state.fault ? `Stopped: ${state.fault}. Press Reset.` : 'The vehicle has fallen. Press Reset.', 'error', true);
+  $('mass-out').textContent = formatMass(loadMass());
+  if (state.fallen) say(state.fault ? `Stopped: ${state.fault}. Press Reset.` : `The ${sim.robot === 'vehicle' ? 'vehicle' : 'robot'} has fallen. Press Reset.`, 'error', true);
+}
+
+/** `kg` to three significant figures at most. */
+function formatMass(kg) {
+  return kg >= 100 ? kg.toFixed(0) : kg >= 10 ? kg.toFixed(1) : kg.toFixed(2);
+}
+
+/** The load slider's mass as shown (rounded), within the slider's range. */
+function loadMass() {
+  const el = $('mass');
+  const [min, max] = [Number(el.min), Number(el.max)];
+  return Math.min(max, Math.max(min, Number(formatMass(Number(el.value)))));
 }
 
 function showSmc() {
@@ -345,6 +413,9 @@ function applySmc(values) {
   showSmc();
 }
 
+/** The robot's own sliding-mode parameters, as it started (the vehicle's are the paper's). */
+let defaultSmc = Array.from(sim.smcParams());
+
 function afterRestart() {
   dirty = true;
   clearHistory();
@@ -357,8 +428,153 @@ function setCommandFromSliders() {
   attempt(() => sim.setCommand(Number($('vx').value), Number($('vy').value)));
 }
 
-$('vx').value = sim.state().vxTarget;
-$('vy').value = sim.state().vyTarget;
+// ---------------------------------------------------------------- the robot
+
+/** The picker's options: the built-in robots, then the URDFs dropped. */
+function fillPicker() {
+  const picker = $('robot');
+  picker.replaceChildren();
+  for (const name of Simulation.robots()) picker.add(new Option(name, name));
+  for (const name of dropped.keys()) picker.add(new Option(`${name} (URDF)`, droppedValue(name)));
+  picker.value = robotValue;
+}
+
+/** Sets the page up for the simulation now in `sim`: its bodies, the view's scale, the ground,
+ * the load slider (its range scaled to the robot), the speed sliders (its default targets),
+ * the sliding-mode parameters, and the picker. */
+function setUpRobot() {
+  const description = sim.scene();
+  buildBodies(description);
+  scaleView(description.standingHeight);
+  buildGround(description.terrain);
+  const [min, max] = description.load.range;
+  const mass = $('mass');
+  mass.min = min;
+  mass.max = max;
+  mass.value = LOAD_DEFAULT * max;
+  $('mass-out').textContent = formatMass(loadMass());
+  const state = sim.state();
+  $('vx').value = state.vxTarget;
+  $('vy').value = state.vyTarget;
+  defaultSmc = Array.from(sim.smcParams());
+  showSmc();
+  fillPicker();
+  const name = robotValue.startsWith('urdf:') ? `${sim.robot} (URDF)` : sim.robot;
+  $('robot-info').textContent = `${name}: ${state.massTrue.toFixed(state.massTrue < 100 ? 1 : 0)} kg, stands ${description.standingHeight.toFixed(2)} m tall`;
+  $('scene').setAttribute('aria-label', `${name}, its load and the ground; drop a URDF file here to trot it`);
+}
+
+/** Replaces the simulation by `make(terrain)`, on the same terrain, keeping the controller
+ * chosen; `value` is its picker value. A refusal is said on the page and keeps the robot. */
+function switchTo(make, value) {
+  let next;
+  try {
+    next = make(sim.terrain);
+  } catch (e) {
+    say(e.message, 'error');
+    $('robot').value = robotValue;
+    return false;
+  }
+  const s = sim.state();
+  const chosen = s.pendingController ?? s.controller;
+  // A new simulation stands, so the controller chosen takes over at once.
+  if (chosen !== next.state().controller) next.setController(chosen);
+  sim.free();
+  sim = next;
+  robotValue = value;
+  const url = new URL(location.href);
+  if (value.startsWith('urdf:')) url.searchParams.delete('robot');
+  else url.searchParams.set('robot', value);
+  window.history.replaceState(null, '', url);
+  setUpRobot();
+  afterRestart();
+  return true;
+}
+
+/** Selects the built-in robot `name`, or a dropped URDF by its picker value `urdf:name`. */
+function selectRobot(value) {
+  if (value.startsWith('urdf:')) {
+    const name = value.slice('urdf:'.length);
+    const text = dropped.get(name);
+    if (text === undefined) throw new Error(`no URDF named '${name}' was dropped`);
+    return switchTo((terrain) => Simulation.fromUrdf(name, text, terrain), value);
+  }
+  return switchTo((terrain) => new Simulation(terrain, value), value);
+}
+
+/** Describes the URDF `text` on the fly as robot `name` and trots it, adding it to the picker;
+ * a URDF that is not a quadruped is said on the page, and the robot simulated stays. */
+function loadUrdf(name, text) {
+  const ok = switchTo((terrain) => Simulation.fromUrdf(name, text, terrain), droppedValue(name));
+  if (ok) {
+    dropped.set(name, text);
+    fillPicker();
+    say(`${name}: described from its URDF, trotting`, 'info');
+  }
+  return ok;
+}
+
+/** The robot's name for a URDF file: its name without the extension. */
+const urdfName = (file) => file.name.replace(/\.[^.]*$/, '') || 'robot';
+
+async function loadUrdfFile(file) {
+  if (!file) return false;
+  let text;
+  try {
+    text = await file.text();
+  } catch (e) {
+    say(`${file.name}: cannot be read (${e.message})`, 'error');
+    return false;
+  }
+  return loadUrdf(urdfName(file), text);
+}
+
+$('robot').addEventListener('change', () => {
+  const value = $('robot').value;
+  try {
+    selectRobot(value);
+  } catch (e) {
+    say(e.message, 'error');
+    $('robot').value = robotValue;
+  }
+});
+$('urdf-open').addEventListener('click', () => $('urdf-file').click());
+$('urdf-file').addEventListener('change', async () => {
+  const input = $('urdf-file');
+  await loadUrdfFile(input.files[0]);
+  input.value = '';
+});
+// A URDF dropped anywhere on the page. Dragging over the page must be accepted (preventDefault)
+// for the drop to come, and a file dropped must not be opened by the browser instead.
+let dragDepth = 0;
+const carriesFiles = (e) => Array.from(e.dataTransfer?.types ?? []).includes('Files');
+document.addEventListener('dragenter', (e) => {
+  if (!carriesFiles(e)) return;
+  e.preventDefault();
+  dragDepth += 1;
+  document.body.classList.add('dragging');
+});
+document.addEventListener('dragover', (e) => {
+  if (!carriesFiles(e)) return;
+  e.preventDefault();
+  e.dataTransfer.dropEffect = 'copy';
+});
+document.addEventListener('dragleave', () => {
+  dragDepth = Math.max(0, dragDepth - 1);
+  if (dragDepth === 0) document.body.classList.remove('dragging');
+});
+document.addEventListener('drop', (e) => {
+  e.preventDefault();
+  dragDepth = 0;
+  document.body.classList.remove('dragging');
+  const files = Array.from(e.dataTransfer?.files ?? []);
+  if (files.length === 0) {
+    say('Drop a URDF file (.urdf) to trot it', 'warn');
+    return;
+  }
+  loadUrdfFile(files[0]);
+});
+
 $('vx').addEventListener('input', setCommandFromSliders);
 $('vy').addEventListener('input', setCommandFromSliders);
 for (const r of document.querySelectorAll('input[name=controller]')) {
@@ -372,14 +588,15 @@ for (const r of document.querySelectorAll('input[name=terrain]')) {
     }
   });
 }
-$('mass').addEventListener('input', () => { $('mass-out').textContent = $('mass').value; });
-$('drop').addEventListener('click', () => attempt(() => sim.dropLoad(Number($('mass').value))));
+$('mass').addEventListener('input', () => { $('mass-out').textContent = formatMass(loadMass()); });
+$('drop').addEventListener('click', () => attempt(() => sim.dropLoad(loadMass())));
 $('remove').addEventListener('click', () => attempt(() => sim.removeLoad()));
 $('pause').addEventListener('click', () => { paused = !paused; });
 $('reset').addEventListener('click', () => { if (attempt(() => sim.reset())) afterRestart(); });
 $('smc-apply').addEventListener('click', () => attempt(() => applySmc(['lambda', 'eta', 'D', 'gamma'].map((id) => Number($(id).value)))));
-$('smc-paper').addEventListener('click', () => attempt(() => applySmc(PAPER_SMC)));
-showSmc();
+$('smc-defaults').addEventListener('click', () => attempt(() => applySmc(defaultSmc)));
+setUpRobot();
+if (startError) say(`${startError}; showing the vehicle on flat ground`, 'error', true);
 
 // ---------------------------------------------------------------- the loop
 
@@ -461,6 +678,23 @@ function refresh() {
 
 window.trotDemo = {
   ready: true,
+  /** The robot's name (a dropped URDF's: the name it was given). */
+  get robot() { return sim.robot; },
+  /** The built-in robots. */
+  robots: () => Simulation.robots(),
+  /** The picker's value: a built-in robot's name, or `urdf:name` for a dropped URDF. */
+  get selected() { return robotValue; },
+  /** Selects a built-in robot (or `urdf:name`) as the picker does; false if it was refused. */
+  selectRobot: (name) => selectRobot(name),
+  /** Describes the URDF `text` as robot `name` and trots it, as a drop does; false (and the
+   * page says why) if it is refused. */
+  loadUrdf: (name, text) => loadUrdf(name, text),
+  /** `scene()` of the robot: links, shapes, load {size, range}, standingHeight, terrain. */
+  scene: () => sim.scene(),
+  /** The view's scale and ground checks, the camera's distance to its target. */
+  view: () => ({ ...view, distance: camera.position.distanceTo(controls.target) }),
+  /** The line of messages: {text, kind}. */
+  message: () => ({ text: $('message').textContent, kind: $('message').className.replace('line', '').trim() }),
   /** {t, z, zDes, vx, vy, massEstimate, massTrue, controller, fallen, ...} */
   state: () => sim.state(),
   dropLoad: (kg, height) => { sim.dropLoad(kg, height); },

@@ -1,8 +1,12 @@
 // The built page (dist/) in headless Chromium through Playwright: it loads without console
 // errors, the vehicle trots, a 60 kg load is identified within 2 s under CD+SMC without a fall,
-// VMC sags more under the same load, bad input is refused with a message, and the figures (wasm
-// size, simulation speed in times real time) are printed. Writes target/web/screenshot.png
-// (CD+SMC carrying the load), target/web/screenshot-vmc.png and target/web/screenshot-live.png.
+// VMC sags more under the same load, bad input is refused with a message, every built-in robot
+// picked trots, a URDF dropped on the page trots and one that is not a quadruped is refused with
+// a message, the load slider follows the robot, and the figures (wasm size, simulation speed in
+// times real time) are printed. Writes target/web/screenshot.png (CD+SMC carrying the load),
+// target/web/screenshot-vmc.png, target/web/screenshot-live.png, target/web/robot-<name>.png for
+// each built-in robot, target/web/robot-go1-dropped.png and target/web/robot-refused.png (the
+// three-legged URDF's message).
 //
 // Needs `npm run build` first, and Chromium at /usr/bin/chromium (or $CHROMIUM).
 
@@ -15,6 +19,7 @@ import { chromium } from 'playwright-core';
 import { serve } from '../serve.mjs';
 
 const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const workspace = path.resolve(web, '../..');
 const dist = path.join(web, 'dist');
 const artifacts = path.resolve(web, '../../target/web');
 
@@ -222,6 +227,200 @@ test('bad input from JavaScript is an exception with a message, and the page liv
   }
   const r = await advance(0.5);
   assert.equal(r.state.fallen, false, 'the simulation still runs');
+});
+
+// ---------------------------------------------------------------- robots
+
+const ROBOTS = ['vehicle', 'go1', 'a1', 'solo12', 'anymal_c', 'hyq'];
+/** The camera's distance to the torso for the vehicle (main.js's CAMERA_OFFSET). */
+const VEHICLE_DISTANCE = Math.hypot(2.6, 3.6, 1.5);
+const VEHICLE_HEIGHT = 0.687;
+
+/** The load slider's range and value, and the picker's value and options. */
+const controlsShown = () => inPage(() => {
+  const mass = document.getElementById('mass');
+  const picker = document.getElementById('robot');
+  return {
+    min: Number(mass.min),
+    max: Number(mass.max),
+    value: Number(mass.value),
+    picked: picker.value,
+    options: Array.from(picker.options).map((o) => o.value),
+    info: document.getElementById('robot-info').textContent,
+  };
+});
+
+/** Lets the robot trot: `seconds` in all, the last half second traced. Returns the trace. */
+async function trot(seconds) {
+  await advance(seconds - 0.5);
+  return trace(0.5, 0.02);
+}
+
+/** Asserts the trace shows a robot up, trotting, moving forward; returns its mean speed. */
+function assertTrots(samples, what) {
+  const s = samples.at(-1);
+  assert.ok(samples.every((x) => !x.fallen), `${what}: fell (${JSON.stringify(s)})`);
+  assert.equal(s.fault, null, `${what}: ${s.fault}`);
+  assert.ok(s.trotting, `${what}: the gait is trotting`);
+  const vx = mean(samples.map((x) => x.vx));
+  assert.ok(vx > 0, `${what}: mean forward speed ${vx} m/s`);
+  return vx;
+}
+
+test('the picker lists the built-in robots, the vehicle picked', async () => {
+  const shown = await controlsShown();
+  assert.deepEqual(shown.options, ROBOTS);
+  assert.deepEqual(await inPage(() => window.trotDemo.robots()), ROBOTS);
+  assert.equal(shown.picked, 'vehicle');
+  assert.equal(await inPage(() => window.trotDemo.robot), 'vehicle');
+});
+
+for (const name of ROBOTS) {
+  test(`${name}: picked, it trots for 3 s without falling, framed to its size`, async () => {
+    const errors = consoleErrors.length;
+    await page.selectOption('#robot', name);
+    const [robot, s0, scene, view] = await inPage(() => [window.trotDemo.robot, window.trotDemo.state(), window.trotDemo.scene(), window.trotDemo.view()]);
+    assert.equal(robot, name);
+    assert.equal(s0.t, 0, 'a new simulation');
+    assert.equal(s0.controller, 'cd-smc');
+    const scale = scene.standingHeight / VEHICLE_HEIGHT;
+    assert.ok(Math.abs(view.scale - scale) < 1e-9, `view scale ${view.scale} for ${scale}`);
+    assert.ok(Math.abs(view.distance / (VEHICLE_DISTANCE * scale) - 1) < 0.02, `camera ${view.distance} m away for ${VEHICLE_DISTANCE * scale}`);
+    assert.ok(scene.shapes.length >= 13, `${scene.shapes.length} shapes drawn`);
+    const samples = await trot(3);
+    // Before the checks, so that a robot that fails leaves its picture.
+    await page.screenshot({ path: path.join(artifacts, `robot-${name}.png`) });
+    const vx = assertTrots(samples, name);
+    const s = samples.at(-1);
+    figures[`${name}Speed`] = vx;
+    console.log(`${name}: ${s.massTrue.toFixed(1)} kg, stands ${scene.standingHeight.toFixed(3)} m; after ${s.t.toFixed(2)} s mean forward speed ${vx.toFixed(3)} m/s for ${s.vxTarget}, z ${s.z.toFixed(3)} / ${s.zDes.toFixed(3)} m, x ${s.x.toFixed(2)} m, ${scene.shapes.length} shapes, ground checks ${view.check} m; screenshot: target/web/robot-${name}.png`);
+    assert.deepEqual(consoleErrors.slice(errors), []);
+  });
+}
+
+test('the load slider follows the robot: 0.5 % to 150 % of its mass, 30 % to start', async () => {
+  const ranges = {};
+  for (const name of ['vehicle', 'go1', 'solo12']) {
+    await page.selectOption('#robot', name);
+    const shown = await controlsShown();
+    const { load } = await inPage(() => window.trotDemo.scene());
+    const mass = (await state()).massTrue;
+    assert.deepEqual([shown.min, shown.max], load.range, name);
+    assert.ok(Math.abs(shown.max - 1.5 * mass) < 1e-9 * mass, `${name}: max ${shown.max} for ${mass} kg`);
+    assert.ok(Math.abs(shown.min - 0.005 * mass) < 1e-9 * mass, `${name}: min ${shown.min}`);
+    assert.ok(Math.abs(shown.value - 0.3 * mass) < 1e-9 * mass, `${name}: value ${shown.value}`);
+    ranges[name] = shown.max;
+  }
+  console.log(`load slider max: ${Object.entries(ranges).map(([n, m]) => `${n} ${m.toFixed(2)} kg`).join(', ')}`);
+  assert.ok(Math.abs(ranges.vehicle - 315) < 0.01, `vehicle ${ranges.vehicle}`);
+  assert.ok(Math.abs(ranges.go1 - 19.6) < 0.1, `go1 ${ranges.go1}`);
+  // The Drop button drops the slider's mass, a box of the robot's load size.
+  // The drop is scheduled now and falls from the next step on.
+  const shownMass = Number(await page.textContent('#mass-out'));
+  await page.click('#drop');
+  const samples = await trot(2);
+  const s = samples.at(-1);
+  assert.ok(s.loadCarried && s.loadOn, `the load rides on the torso: ${JSON.stringify(s)}`);
+  assert.ok(Math.abs(s.loadMass - shownMass) < 1e-9, `dropped ${s.loadMass} kg, the slider shows ${shownMass}`);
+  assert.ok(samples.every((x) => !x.fallen), 'solo12 carries 30 % of its mass');
+});
+
+/** Drops a file named `name` holding `text` on the canvas, as a drag and drop from the desktop. */
+const dropFile = (name, text) => inPage(([name, text]) => {
+  const target = document.getElementById('scene');
+  const data = new DataTransfer();
+  data.items.add(new File([text], name, { type: 'application/xml' }));
+  for (const type of ['dragenter', 'dragover', 'drop']) {
+    target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: data }));
+  }
+}, [name, text]);
+
+test('a URDF dropped on the page is described on the fly, picked and trots', async () => {
+  const errors = consoleErrors.length;
+  await page.selectOption('#robot', 'vehicle');
+  const text = fs.readFileSync(path.join(workspace, 'models/urdf/go1.urdf'), 'utf8');
+  assert.match(text, /<mesh /, 'go1.urdf draws meshes, which the page never fetches');
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await dropFile('go1.urdf', text);
+  await page.waitForFunction(() => window.trotDemo.selected === 'urdf:go1', null, { timeout: 30_000 });
+  const shown = await controlsShown();
+  assert.equal(shown.picked, 'urdf:go1');
+  assert.deepEqual(shown.options, [...ROBOTS, 'urdf:go1']);
+  assert.equal(await inPage(() => window.trotDemo.robot), 'go1');
+  assert.match((await inPage(() => window.trotDemo.message())).text, /go1: described from its URDF/);
+  const samples = await trot(3);
+  const vx = assertTrots(samples, 'the dropped go1');
+  await page.screenshot({ path: path.join(artifacts, 'robot-go1-dropped.png') });
+  const s = samples.at(-1);
+  console.log(`dropped go1.urdf: after ${s.t.toFixed(2)} s mean forward speed ${vx.toFixed(3)} m/s, z ${s.z.toFixed(3)} / ${s.zDes.toFixed(3)} m; screenshot: target/web/robot-go1-dropped.png`);
+  page.removeAllListeners('request');
+  assert.deepEqual(requests, [], 'nothing fetched (no meshes)');
+  assert.deepEqual(consoleErrors.slice(errors), []);
+});
+
+test('a URDF from "Load URDF…" (the file input) takes the same path', async () => {
+  const text = fs.readFileSync(path.join(workspace, 'models/urdf/a1.urdf'), 'utf8');
+  await page.setInputFiles('#urdf-file', { name: 'a1.urdf', mimeType: 'application/xml', buffer: Buffer.from(text) });
+  await page.waitForFunction(() => window.trotDemo.selected === 'urdf:a1', null, { timeout: 30_000 });
+  assertTrots(await trot(1.5), 'a1 from the file input');
+  // Picking a dropped URDF again rebuilds it from its text.
+  await page.selectOption('#robot', 'urdf:go1');
+  assert.equal(await inPage(() => window.trotDemo.robot), 'go1');
+  assert.equal((await state()).t, 0);
+});
+
+test('a dropped URDF that is not a quadruped is refused with a message; the robot trots on', async () => {
+  const errors = consoleErrors.length;
+  await trot(1);
+  const before = await state();
+  const vehicle = fs.readFileSync(path.join(workspace, 'models/vehicle.urdf'), 'utf8');
+  const cut = vehicle.indexOf('<joint name="RR_hip_roll"');
+  assert.ok(cut > 0);
+  await dropFile('three_legs.urdf', `${vehicle.slice(0, cut)}</robot>\n`);
+  await page.waitForFunction(() => /legs/.test(window.trotDemo.message().text), null, { timeout: 30_000 });
+  const message = await inPage(() => window.trotDemo.message());
+  console.log(`three-legged URDF refused: "${message.text}"`);
+  assert.equal(message.kind, 'error');
+  assert.match(message.text, /found 3 legs/);
+  assert.ok(await page.isVisible('#message'), 'the message is shown');
+  await page.screenshot({ path: path.join(artifacts, 'robot-refused.png') });
+  const shown = await controlsShown();
+  assert.equal(shown.picked, 'urdf:go1');
+  assert.ok(!shown.options.some((o) => o.includes('three_legs')), 'not added to the picker');
+  assert.equal(await inPage(() => window.trotDemo.robot), 'go1');
+  const samples = await trace(1, 0.02);
+  assertTrots(samples, 'go1 after the refusal');
+  assert.ok(samples[0].t > before.t, 'the same simulation runs on');
+  assert.deepEqual(consoleErrors.slice(errors), [], 'the refusal is no console error');
+});
+
+test('?robot= picks the robot at load; an unknown one is said and the vehicle stands in', async () => {
+  const other = await browser.newPage({ viewport: { width: 1024, height: 700 } });
+  other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`?robot: ${m.text()} (${m.location().url})`); });
+  other.on('pageerror', (e) => consoleErrors.push(`?robot, uncaught: ${e.message}`));
+  try {
+    const port = server.address().port;
+    await other.goto(`http://127.0.0.1:${port}/?paused&robot=solo12&terrain=slope`);
+    await other.waitForFunction(() => window.trotDemo?.ready === true, null, { timeout: 60_000 });
+    const [robot, terrain, picked] = await other.evaluate(() => [window.trotDemo.robot, window.trotDemo.scene().terrain.type, document.getElementById('robot').value]);
+    assert.deepEqual([robot, terrain, picked], ['solo12', 'slope', 'solo12']);
+    // Switching keeps the terrain and the controller chosen, and says so in the URL.
+    await other.evaluate(() => window.trotDemo.setController('vmc'));
+    await other.selectOption('#robot', 'hyq');
+    const [s, again, url] = await other.evaluate(() => [window.trotDemo.state(), window.trotDemo.scene().terrain.type, location.search]);
+    assert.equal(s.pendingController ?? s.controller, 'vmc');
+    assert.equal(again, 'slope');
+    assert.match(url, /robot=hyq/);
+    await other.goto(`http://127.0.0.1:${port}/?paused&robot=spot`);
+    await other.waitForFunction(() => window.trotDemo?.ready === true, null, { timeout: 60_000 });
+    const [fallback, message] = await other.evaluate(() => [window.trotDemo.robot, window.trotDemo.message()]);
+    assert.equal(fallback, 'vehicle');
+    assert.equal(message.kind, 'error');
+    assert.match(message.text, /spot/);
+  } finally {
+    await other.close();
+  }
 });
 
 test('live, the page runs the simulation in real time by itself and says how fast', async () => {

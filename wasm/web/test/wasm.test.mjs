@@ -114,7 +114,7 @@ test('the simulation refuses out-of-range values with a message and keeps runnin
   const cases = [
     [() => sim.setCommand(5, 0), /^forward speed 5 m\/s is outside \[-1.5, 1.5\]$/],
     [() => sim.setCommand(0, Infinity), /^lateral speed inf m\/s is outside/],
-    [() => sim.dropLoad(0), /^load mass 0 kg is outside \[1, 300\]$/],
+    [() => sim.dropLoad(0), /^load mass 0 kg is outside \[1\.05\d*, 315(\.0*\d*)?\]$/],
     [() => sim.dropLoad(NaN), /^load mass NaN kg/],
     [() => sim.dropLoad(30, 2), /^drop height 2 m is outside \[0, 1\]$/],
     [() => sim.removeLoad(), /no load on the robot to remove/],
@@ -138,6 +138,40 @@ test('the simulation refuses out-of-range values with a message and keeps runnin
   assert.ok(m.slice(-16).every((x) => x === 0), 'no load: zero matrix');
   assert.equal(sim.takeSamples().length % 7, 0);
   sim.free();
+});
+
+test('every built-in robot is a Simulation; a URDF is described on the fly, or refused naming why', () => {
+  const robots = Simulation.robots();
+  assert.deepEqual(robots, ['vehicle', 'go1', 'a1', 'solo12', 'anymal_c', 'hyq']);
+  for (const name of robots) {
+    const sim = new Simulation('flat', name);
+    assert.equal(sim.robot, name);
+    const scene = sim.scene();
+    const mass = sim.state().massTrue;
+    assert.equal(scene.robot, name);
+    assert.ok(scene.standingHeight > 0.1 && scene.standingHeight < 1, `${name} stands ${scene.standingHeight} m`);
+    assert.ok(Math.abs(scene.load.range[0] - 0.005 * mass) < 1e-9 * mass && Math.abs(scene.load.range[1] - 1.5 * mass) < 1e-9 * mass, `${name}: ${scene.load.range} for ${mass} kg`);
+    assert.equal(scene.load.size.length, 3);
+    assert.ok(scene.shapes.every((s) => ['box', 'cylinder', 'sphere'].includes(s.shape.type)), `${name}: primitives only`);
+    assert.ok(scene.shapes.filter((s) => s.shape.type === 'sphere').length >= 4, `${name}: a sphere at each foot`);
+    // Drawn along the links where the visuals are meshes: a torso box, and rods down each leg.
+    assert.ok(scene.shapes.some((s) => s.link === 0 && s.shape.type === 'box' && s.shape.size[0] > 0.2), `${name}: a torso box`);
+    assert.ok(scene.shapes.filter((s) => s.shape.type === 'cylinder').length >= 12, `${name}: three rods a leg at least`);
+    const [vx, vy] = [sim.state().vxTarget, sim.state().vyTarget];
+    assert.deepEqual([vx, vy], name === 'vehicle' ? [0.8, -0.2] : [0.3, 0]);
+    sim.free();
+  }
+  assert.throws(() => new Simulation('flat', 'spot'), (e) => e instanceof Error && /spot/.test(e.message));
+  const go1 = Simulation.fromUrdf('my_go1', fs.readFileSync(path.join(workspace, 'models/urdf/go1.urdf'), 'utf8'), 'slope');
+  assert.equal(go1.robot, 'my_go1');
+  assert.equal(go1.terrain, 'slope');
+  go1.advance(1);
+  assert.ok(!go1.state().fallen && go1.state().trotting);
+  go1.free();
+  const vehicle = fs.readFileSync(path.join(workspace, 'models/vehicle.urdf'), 'utf8');
+  const threeLegs = `${vehicle.slice(0, vehicle.indexOf('<joint name="RR_hip_roll"'))}</robot>`;
+  assert.throws(() => Simulation.fromUrdf('three', threeLegs), (e) => e instanceof Error && /found 3 legs/.test(e.message));
+  assert.throws(() => Simulation.fromUrdf('bad', '<robot'), (e) => e instanceof Error && /URDF/.test(e.message));
 });
 
 test('the panic hook writes the panic\'s message to the console', () => {
