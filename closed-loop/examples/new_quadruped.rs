@@ -21,9 +21,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Command { forward_speed: 0.3, trot: true, ..Command::standing(robot.standing_height) };
     while rig.plant().time() < 6.0 {
         let out = rig.tick(&trot)?;
-        let asked = Asked { mass_estimate: out.diagnostics.mass_estimate, ..Asked::default() };
-        let s = rig.sample(&asked);
-        if (s.t * 1e3).round() as u64 % 500 == 0 {
+        let s = rig.sample(&Asked::of(&trot, &out));
+        if ((s.t * 1e3).round() as u64).is_multiple_of(500) {
             println!(
                 "t {:.1} s: height {:.3} m, forward {:.2} m/s, mass {:.1} kg (true {:.1})",
                 s.t, s.z, s.vx, s.mass_est, s.mass_true

@@ -67,6 +67,18 @@ pub struct Asked {
     pub saturated: bool,
 }
 
+impl Asked {
+    /// What `command` asked for and what the controller's `output` reported.
+    pub fn of(command: &controller::Command, output: &controller::Output) -> Asked {
+        Asked {
+            height: command.height,
+            speed: (command.forward_speed, command.lateral_speed),
+            mass_estimate: output.diagnostics.mass_estimate,
+            saturated: output.diagnostics.saturated,
+        }
+    }
+}
+
 /// The terrain-heading frame at the torso: yawed with it, then pitched up the slope beneath
 /// it (the yaw-aligned frame on flat ground). Speeds of every front end are measured in it.
 pub fn heading_frame(terrain: &sim::Terrain, q: &[f64]) -> (Rotation3<f64>, f64) {

@@ -121,13 +121,7 @@ fn trot_with_load(robot: &Description) -> Figures {
             };
             let out = rig.control(&state, &command)?;
             let stepped = rig.step(&out.torques);
-            let asked = Asked {
-                height,
-                speed: (forward, lateral),
-                mass_estimate: out.diagnostics.mass_estimate,
-                saturated: out.diagnostics.saturated,
-            };
-            samples.push(rig.sample(&asked));
+            samples.push(rig.sample(&Asked::of(&command, &out)));
             stepped
         })();
         if let Err(stop) = result {

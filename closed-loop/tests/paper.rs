@@ -89,13 +89,7 @@ fn run(
             };
             let out = rig.control(&state, &command)?;
             let stepped = rig.step(&out.torques);
-            let asked = Asked {
-                height,
-                speed: (command.forward_speed, command.lateral_speed),
-                mass_estimate: out.diagnostics.mass_estimate,
-                saturated: out.diagnostics.saturated,
-            };
-            samples.push(rig.sample(&asked));
+            samples.push(rig.sample(&Asked::of(&command, &out)));
             stepped
         })();
         if let Err(stop) = result {

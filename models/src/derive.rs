@@ -326,14 +326,7 @@ fn strong_enough(
     }
     kin.update()?;
     for chain in chains {
-        spatial::compute_frame_jacobian(
-            kin.model,
-            &mut kin.data,
-            &kin.q,
-            chain.foot,
-            ReferenceFrame::LocalWorldAligned,
-            &mut kin.jacobian,
-        )?;
+        kin.foot_jacobian(chain)?;
         for &j in &chain.joints {
             let joint = &kin.model.joints()[j];
             let torque = force * kin.jacobian[(2, joint.idx_v)];
@@ -446,14 +439,7 @@ fn descend(kin: &mut Kinematics, chain: &Chain, target: &Vector3) -> Result<()> 
     let [_, hip, knee] = chain.joints;
     let columns = [hip, knee].map(|j| kin.model.joints()[j].idx_v);
     for _ in 0..MAX_ITERATIONS {
-        spatial::compute_frame_jacobian(
-            kin.model,
-            &mut kin.data,
-            &kin.q,
-            chain.foot,
-            ReferenceFrame::LocalWorldAligned,
-            &mut kin.jacobian,
-        )?;
+        kin.foot_jacobian(chain)?;
         let error =
             target - spatial::frame_placement(kin.model, &kin.data, chain.foot)?.translation;
         if error.norm() < 1e-12 {
@@ -668,6 +654,21 @@ impl<'m> Kinematics<'m> {
             }
             _ => None,
         }
+    }
+
+    /// Fills `jacobian` with the foot of `chain`'s frame Jacobian (LOCAL_WORLD_ALIGNED) at the
+    /// current configuration.
+    fn foot_jacobian(&mut self, chain: &Chain) -> Result<()> {
+        let frame = ReferenceFrame::LocalWorldAligned;
+        spatial::compute_frame_jacobian(
+            self.model,
+            &mut self.data,
+            &self.q,
+            chain.foot,
+            frame,
+            &mut self.jacobian,
+        )?;
+        Ok(())
     }
 
     /// The position of frame `frame`.

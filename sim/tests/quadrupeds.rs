@@ -156,13 +156,7 @@ fn the_vehicle_s_feet_keep_the_ground_law_when_stomping_with_the_load() {
     let standing = common::standing(&plant);
     let (mut peak, mut lowered) = (0.0f64, 0);
     for _ in 0..1000 {
-        let phase = (plant.time() % 0.5 / 0.25 * std::f64::consts::PI).sin().max(0.0);
-        let mut target = standing.clone();
-        for leg in [0, 3] {
-            target[3 * leg + 1] += 0.4 * phase;
-            target[3 * leg + 2] -= 0.8 * phase;
-        }
-        let tau = common::pd(&plant, &target, 3000.0, 60.0);
+        let tau = common::pd(&plant, &common::stomp(&plant, &standing), 3000.0, 60.0);
         plant.step(&tau).unwrap();
         for &k in plant.foot_points() {
             let report = &plant.ground_contacts()[k];

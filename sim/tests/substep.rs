@@ -15,15 +15,7 @@ fn stomp(substeps: usize) -> (f64, Vec<f64>) {
     let standing = common::standing(&plant);
     let (mut peak, mut heights) = (0.0f64, Vec::new());
     for tick in 0..1000 {
-        // Every 0.5 s, FL and RR fold (knee by 0.8 rad, hip by 0.4) over 0.25 s and are
-        // driven back down onto the ground.
-        let phase = (plant.time() % 0.5 / 0.25 * std::f64::consts::PI).sin().max(0.0);
-        let mut target = standing.clone();
-        for leg in [0, 3] {
-            target[3 * leg + 1] += 0.4 * phase;
-            target[3 * leg + 2] -= 0.8 * phase;
-        }
-        let tau = common::pd(&plant, &target, 3000.0, 60.0);
+        let tau = common::pd(&plant, &common::stomp(&plant, &standing), 3000.0, 60.0);
         plant.step(&tau).unwrap();
         peak = plant
             .ground_contacts()

@@ -45,3 +45,15 @@ pub fn hold(plant: &mut Plant, posture: &[f64], seconds: f64) {
 pub fn scenario(json: &str) -> Scenario {
     Scenario::from_json(json).unwrap()
 }
+
+/// The stomping posture at the plant's time: every 0.5 s, FL and RR fold (knee by 0.8 rad, hip
+/// by 0.4) over 0.25 s from `standing` and are driven back down onto the ground.
+pub fn stomp(plant: &Plant, standing: &[f64]) -> Vec<f64> {
+    let phase = (plant.time() % 0.5 / 0.25 * std::f64::consts::PI).sin().max(0.0);
+    let mut target = standing.to_vec();
+    for leg in [0, 3] {
+        target[3 * leg + 1] += 0.4 * phase;
+        target[3 * leg + 2] -= 0.8 * phase;
+    }
+    target
+}
