@@ -106,8 +106,8 @@ pub enum Profile {
     },
 }
 
-/// The sliding-mode parameters asked for on the command line; `None` keeps
-/// `Params::default()`'s.
+/// The sliding-mode parameters asked for on the command line; `None` keeps the robot's
+/// (`Params::for_robot`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct SmcOverrides {
     /// `lambda` (1/s).
