@@ -217,7 +217,7 @@ pub struct SmcParams {
     /// The mass estimate at start and after a reset (kg): the torso model's mass (the base
     /// body's for the paper's vehicle, 150 kg).
     pub initial_mass: f64,
-    /// The range `[min, max]` the estimate is clamped to (kg). By rule `[m / 10, 3 m]`; the
+    /// The range `[min, max]` the estimate is clamped to (kg). By rule `[m / 10, 2.5 m]`; the
     /// vehicle: `[20, 600]`.
     pub mass_range: [f64; 2],
 }

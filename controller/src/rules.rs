@@ -132,7 +132,10 @@ impl Params {
             disturbance_bound: 0.0146 * weight,
             gamma: s.similar(3.97, 1, -2, 2),
             initial_mass: s.torso_mass,
-            mass_range: [0.1 * s.mass, 3.0 * s.mass],
+            // Up to the robot with a load of 1.5 times its mass, `trot`'s largest: a higher ceiling
+            // lets a landing's transient run the estimate further (ANYmal C settled 0.45 s later
+            // with 3 m).
+            mass_range: [0.1 * s.mass, 2.5 * s.mass],
             enabled: true,
         };
         let qp = QpSettings::for_weight(weight, s.torso_mass / s.torso_pitch_inertia);

@@ -20,8 +20,8 @@ pub const TRANSIENT: f64 = 1.0;
 
 /// Ranges of the inputs (checked before a run), absolute or relative to the robot.
 pub mod limits {
-    /// Largest load, as a multiple of the robot's mass: the mass estimate's range (up to three
-    /// times the robot's mass) holds the robot with it.
+    /// Largest load, as a multiple of the robot's mass: the mass estimate's range (up to 2.5
+    /// times the robot's mass, `controller::rules`) holds the robot with it.
     pub const MAX_LOAD_RATIO: f64 = 1.5;
     /// Largest slope (degrees, either way).
     pub const MAX_SLOPE_DEG: f64 = 30.0;

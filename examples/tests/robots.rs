@@ -7,11 +7,6 @@
 //! - the height within 5 % of the desired height from 1 s after each change,
 //! - the mean |vx error| at most 0.1 m/s over 3-10 s.
 //!
-//! One figure is not met: ANYmal C's mass estimate, which overshoots to its ceiling (three times
-//! the robot's mass) while the 80 N m joints saturate at the landing, comes within 10 % 1.7 s
-//! after it rather than 1.5 s. [`SLOW_ESTIMATE`] lists it: its figure is printed, not asserted;
-//! everything else is asserted for it as for the others.
-//!
 //! Release only (about a second of wall time per run):
 //! `cargo test --release -p trot --test robots -- --nocapture`.
 
@@ -24,8 +19,6 @@ const LOAD_FRACTION: f64 = 0.3;
 const LANDING: f64 = 3.0;
 const DURATION: f64 = 10.0;
 const FORWARD: f64 = 0.3;
-/// The robots whose mass estimate misses the 1.5 s settling (see the module documentation).
-const SLOW_ESTIMATE: [&str; 1] = ["anymal_c"];
 
 /// The run of `trot run --robot ROBOT --load KG@3-100 --vx 0.3 --vy 0 --duration 10`.
 fn trot_with_load(robot: &str) -> RunResult {
@@ -84,7 +77,7 @@ fn check(label: &str, r: &RunResult) -> Vec<String> {
         vx,
         pitch
     );
-    if worst_mass > 0.10 && !SLOW_ESTIMATE.contains(&r.spec.robot.name.as_str()) {
+    if worst_mass > 0.10 {
         failures.push(format!("{label}: mass estimate {:.1} % off", 100.0 * worst_mass));
     }
     if worst_height > 0.05 {
