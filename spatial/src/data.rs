@@ -53,6 +53,31 @@ pub struct Data {
     pub(crate) world_twist: Vec<Motion>,
     pub(crate) kinetic_energy: f64,
     pub(crate) potential_energy: f64,
+    /// World spatial acceleration of each body, about the world origin (the derivative passes;
+    /// with gravity folded in for RNEA's).
+    pub(crate) world_acceleration: Vec<Motion>,
+    /// Per velocity coordinate k of joint j, world columns (see `kinematics_derivatives`):
+    /// `ov_parent x J_k`, `oa_parent x J_k + ov_parent x dvdq_k` and `(ov_j + ov_parent) x J_k`.
+    pub(crate) dvdq: Matrix6xX<f64>,
+    pub(crate) dadq: Matrix6xX<f64>,
+    pub(crate) dadv: Matrix6xX<f64>,
+    /// Momentum and force (world, about the origin) of each joint's subtree.
+    pub(crate) subtree_momentum: Vec<Force>,
+    pub(crate) subtree_force: Vec<Force>,
+    /// The derivatives of the force on joint j's subtree along each of its coordinates k.
+    pub(crate) dfdq: Matrix6xX<f64>,
+    pub(crate) dfdv: Matrix6xX<f64>,
+    pub(crate) dtau_dq: DMatrix<f64>,
+    pub(crate) dtau_dv: DMatrix<f64>,
+    pub(crate) ddq_dq: DMatrix<f64>,
+    pub(crate) ddq_dv: DMatrix<f64>,
+    /// `[1; dtau_dq^T; dtau_dv^T]` (3 nv x nv), solved with M's factors in ABA's derivatives.
+    pub(crate) minv_rows: DMatrix<f64>,
+    pub(crate) dh_dq: Matrix6xX<f64>,
+    pub(crate) dhdot_dq: Matrix6xX<f64>,
+    pub(crate) dhdot_dv: Matrix6xX<f64>,
+    /// nv x (10 nj): the joint torque regressor.
+    pub(crate) joint_torque_regressor: DMatrix<f64>,
 }
 
 impl Data {
@@ -98,6 +123,23 @@ impl Data {
             world_twist: vec![Motion::zero(); nj],
             kinetic_energy: 0.0,
             potential_energy: 0.0,
+            world_acceleration: vec![Motion::zero(); nj],
+            dvdq: Matrix6xX::zeros(nv),
+            dadq: Matrix6xX::zeros(nv),
+            dadv: Matrix6xX::zeros(nv),
+            subtree_momentum: vec![Force::zero(); nj],
+            subtree_force: vec![Force::zero(); nj],
+            dfdq: Matrix6xX::zeros(nv),
+            dfdv: Matrix6xX::zeros(nv),
+            dtau_dq: DMatrix::zeros(nv, nv),
+            dtau_dv: DMatrix::zeros(nv, nv),
+            ddq_dq: DMatrix::zeros(nv, nv),
+            ddq_dv: DMatrix::zeros(nv, nv),
+            minv_rows: DMatrix::zeros(3 * nv, nv),
+            dh_dq: Matrix6xX::zeros(nv),
+            dhdot_dq: Matrix6xX::zeros(nv),
+            dhdot_dv: Matrix6xX::zeros(nv),
+            joint_torque_regressor: DMatrix::zeros(nv, 10 * nj),
         }
     }
 
@@ -226,5 +268,55 @@ impl Data {
     /// Potential energy of the last [`potential_energy`](crate::potential_energy) (J).
     pub fn potential_energy(&self) -> f64 {
         self.potential_energy
+    }
+
+    /// `d tau / dq` of the last [`rnea_derivatives`](crate::rnea_derivatives), nv x nv, in the
+    /// tangent space (Pinocchio's `data.dtau_dq`). `d tau / da` is the mass matrix.
+    pub fn dtau_dq(&self) -> &DMatrix<f64> {
+        &self.dtau_dq
+    }
+
+    /// `d tau / dv` of the last [`rnea_derivatives`](crate::rnea_derivatives), nv x nv.
+    pub fn dtau_dv(&self) -> &DMatrix<f64> {
+        &self.dtau_dv
+    }
+
+    /// `d ddq / dq` of the last [`aba_derivatives`](crate::aba_derivatives), nv x nv, in the
+    /// tangent space (Pinocchio's `data.ddq_dq`). `d ddq / dtau` is
+    /// [`Data::mass_inverse`].
+    pub fn ddq_dq(&self) -> &DMatrix<f64> {
+        &self.ddq_dq
+    }
+
+    /// `d ddq / dv` of the last [`aba_derivatives`](crate::aba_derivatives), nv x nv.
+    pub fn ddq_dv(&self) -> &DMatrix<f64> {
+        &self.ddq_dv
+    }
+
+    /// `d hg / dq` of the last
+    /// [`centroidal_dynamics_derivatives`](crate::centroidal_dynamics_derivatives), 6 x nv.
+    pub fn dh_dq(&self) -> &Matrix6xX<f64> {
+        &self.dh_dq
+    }
+
+    /// `d (d hg / dt) / dq` of the last
+    /// [`centroidal_dynamics_derivatives`](crate::centroidal_dynamics_derivatives), 6 x nv.
+    pub fn dhdot_dq(&self) -> &Matrix6xX<f64> {
+        &self.dhdot_dq
+    }
+
+    /// `d (d hg / dt) / dv` of the last
+    /// [`centroidal_dynamics_derivatives`](crate::centroidal_dynamics_derivatives), 6 x nv.
+    /// `d (d hg / dt) / da` is `Ag`, [`Data::centroidal_map`].
+    pub fn dhdot_dv(&self) -> &Matrix6xX<f64> {
+        &self.dhdot_dv
+    }
+
+    /// The joint torque regressor of the last
+    /// [`joint_torque_regressor`](crate::joint_torque_regressor), nv x (10 nj): columns
+    /// `10 j..10 j + 10` multiply joint `j`'s dynamic parameters. Pinocchio's
+    /// `data.jointTorqueRegressor`.
+    pub fn joint_torque_regressor(&self) -> &DMatrix<f64> {
+        &self.joint_torque_regressor
     }
 }

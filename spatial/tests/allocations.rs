@@ -71,6 +71,7 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     check!("rnea", spatial::rnea(model, &mut data, &q, &v, &a));
     check!("nonlinear_effects", spatial::nonlinear_effects(model, &mut data, &q, &v));
     check!("generalized_gravity", spatial::generalized_gravity(model, &mut data, &q));
+    check!("joint_torque_regressor", spatial::joint_torque_regressor(model, &mut data, &q, &v, &a));
     check!("crba", spatial::crba(model, &mut data, &q));
     check!("aba", spatial::aba(model, &mut data, &q, &v, &tau));
     check!("crba", spatial::crba(model, &mut data, &q));
@@ -109,6 +110,65 @@ fn allocating_algorithms(model: &Model, frame: usize, seed: u64) -> Vec<String> 
     check!("random_configuration", spatial::random_configuration(model, &mut rng, &mut q_out));
     check!("integrate", spatial::integrate(model, &q, &v, &mut q_out));
     check!("difference", spatial::difference(model, &q, &q_out, &mut v_out));
+    let fext: Vec<spatial::Force> = (0..model.joints().len())
+        .map(|j| {
+            spatial::Force::new(
+                spatial::Vector3::new(1.0, -2.0, j as f64),
+                spatial::Vector3::zeros(),
+            )
+        })
+        .collect();
+    check!(
+        "rnea_with_external_forces",
+        spatial::rnea_with_external_forces(model, &mut data, &q, &v, &a, &fext)
+    );
+    check!(
+        "aba_with_external_forces",
+        spatial::aba_with_external_forces(model, &mut data, &q, &v, &tau, &fext)
+    );
+    for forces in [None, Some(fext.as_slice())] {
+        check!("rnea_derivatives", spatial::rnea_derivatives(model, &mut data, &q, &v, &a, forces));
+        check!("aba_derivatives", spatial::aba_derivatives(model, &mut data, &q, &v, &tau, forces));
+    }
+    check!(
+        "centroidal_dynamics_derivatives",
+        spatial::centroidal_dynamics_derivatives(model, &mut data, &q, &v, &a)
+    );
+    check!(
+        "forward_kinematics_derivatives",
+        spatial::forward_kinematics_derivatives(model, &mut data, &q, &v, &a)
+    );
+    let mut d: Vec<Matrix6xX<f64>> = (0..3).map(|_| Matrix6xX::zeros(nv)).collect();
+    let [d0, d1, d2] = &mut d[..] else { unreachable!() };
+    for reference in
+        [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+    {
+        check!(
+            "frame_velocity_derivatives",
+            spatial::frame_velocity_derivatives(model, &data, frame, reference, d0, d1)
+        );
+        check!(
+            "frame_acceleration_derivatives",
+            spatial::frame_acceleration_derivatives(model, &data, frame, reference, d0, d1, d2)
+        );
+    }
+    check!(
+        "compute_joint_jacobians_time_variation",
+        spatial::compute_joint_jacobians_time_variation(model, &mut data, &q, &v)
+    );
+    for reference in
+        [ReferenceFrame::World, ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned]
+    {
+        check!(
+            "frame_jacobian_time_variation",
+            spatial::frame_jacobian_time_variation(model, &data, frame, reference, d0)
+        );
+    }
+    let mut tangent = nalgebra::DMatrix::zeros(nv, nv);
+    for wrt in [spatial::ArgumentPosition::First, spatial::ArgumentPosition::Second] {
+        check!("d_integrate", spatial::d_integrate(model, &q, &v, wrt, &mut tangent));
+        check!("d_difference", spatial::d_difference(model, &q, &q_out, wrt, &mut tangent));
+    }
     failures
 }
 

@@ -1352,3 +1352,55 @@ fn a_joint_added_under_a_subtree_already_left_is_refused() {
     assert!(matches!(e, Error::Model(_)), "{e:?}");
     assert_names(&e, &["late", "'a'", "depth first"]);
 }
+
+#[test]
+fn external_forces_of_the_wrong_length_or_not_finite_are_named() {
+    let model = floating_model();
+    let mut data = Data::new(&model);
+    let (q, zero) = (neutral_q(&model), vec![0.0; model.nv()]);
+    let nj = model.joints().len();
+    let short = vec![spatial::Force::zero(); nj - 1];
+    let mut nan = vec![spatial::Force::zero(); nj];
+    nan[1].angular.y = f64::NAN;
+    let expected_length = Error::Dimension { what: "fext", expected: nj, got: nj - 1 };
+    let rnea = spatial::rnea_with_external_forces(&model, &mut data, &q, &zero, &zero, &short);
+    assert_eq!(rnea.unwrap_err(), expected_length);
+    let aba = spatial::aba_with_external_forces(&model, &mut data, &q, &zero, &zero, &short);
+    assert_eq!(aba.unwrap_err(), expected_length);
+    // The first bad entry by its flat index: joint 1, angular y, is entry 6 + 4.
+    let e = spatial::rnea_derivatives(&model, &mut data, &q, &zero, &zero, Some(&nan)).unwrap_err();
+    assert!(matches!(e, Error::NonFinite { what: "fext", index: 10, .. }), "{e}");
+    let e = spatial::aba_derivatives(&model, &mut data, &q, &zero, &zero, Some(&nan)).unwrap_err();
+    assert!(matches!(e, Error::NonFinite { what: "fext", index: 10, .. }), "{e}");
+    assert_eq!(e.to_string(), "fext[10] is not finite (NaN)");
+}
+
+#[test]
+fn frame_derivatives_of_a_missing_frame_or_into_narrow_buffers_are_refused() {
+    let model = floating_model();
+    let mut data = Data::new(&model);
+    let (q, zero) = (neutral_q(&model), vec![0.0; model.nv()]);
+    spatial::forward_kinematics_derivatives(&model, &mut data, &q, &zero, &zero).unwrap();
+    let (mut a, mut b) = (Matrix6xX::zeros(model.nv()), Matrix6xX::zeros(model.nv()));
+    let missing = model.frames().len();
+    let e = spatial::frame_velocity_derivatives(
+        &model,
+        &data,
+        missing,
+        ReferenceFrame::Local,
+        &mut a,
+        &mut b,
+    )
+    .unwrap_err();
+    assert_eq!(e, Error::UnknownFrame(format!("#{missing}")));
+    let mut narrow = Matrix6xX::zeros(model.nv() - 1);
+    let e = spatial::frame_jacobian_time_variation(
+        &model,
+        &data,
+        0,
+        ReferenceFrame::World,
+        &mut narrow,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::Dimension { what: "derivative columns", .. }), "{e}");
+}

@@ -91,6 +91,38 @@ impl Inertia {
     pub fn kinetic_energy(&self, v: &Motion) -> f64 {
         0.5 * v.dot(&self.mul_motion(v))
     }
+
+    // --- Dynamic parameters (the regressors' parameter vector) ---
+
+    /// The ten dynamic parameters `(m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz,
+    /// I_zz)`, the rotational inertia taken about the frame's origin: Pinocchio's
+    /// `Inertia::toDynamicParameters`. The inertia is linear in them, which the regressors
+    /// ([`body_regressor`](crate::body_regressor),
+    /// [`joint_torque_regressor`](crate::joint_torque_regressor)) rely on.
+    pub fn to_dynamic_parameters(&self) -> nalgebra::SVector<f64, 10> {
+        let (h, i) = (&self.first_moment, &self.rotational);
+        nalgebra::SVector::from([
+            self.mass,
+            h.x,
+            h.y,
+            h.z,
+            i[(0, 0)],
+            i[(0, 1)],
+            i[(1, 1)],
+            i[(0, 2)],
+            i[(1, 2)],
+            i[(2, 2)],
+        ])
+    }
+
+    /// The inertia of the ten dynamic parameters of
+    /// [`to_dynamic_parameters`](Self::to_dynamic_parameters): Pinocchio's
+    /// `Inertia::FromDynamicParameters`. Any ten numbers give an inertia; whether it is
+    /// physically consistent is not checked.
+    pub fn from_dynamic_parameters(p: &nalgebra::SVector<f64, 10>) -> Inertia {
+        let rotational = Matrix3::new(p[4], p[5], p[7], p[5], p[6], p[8], p[7], p[8], p[9]);
+        Self::from_moments(p[0], Vector3::new(p[1], p[2], p[3]), rotational)
+    }
 }
 
 impl Add for Inertia {

@@ -13,7 +13,7 @@ mod se3;
 pub use force::Force;
 pub use inertia::Inertia;
 pub(crate) use inertia::InertiaRate;
-pub use lie::{exp3, exp6, log3, log6};
+pub use lie::{exp3, exp6, jexp3, jexp6, jlog3, jlog6, log3, log6};
 pub use motion::Motion;
 pub use se3::SE3;
 

@@ -2,7 +2,7 @@
 
 use nalgebra::{DVector, SMatrix, SVector};
 
-use super::input::check_vector;
+use super::input::{check_forces, check_vector};
 use super::kinematics::{Frames, check_state, placements};
 use crate::algebra::{Force, Motion};
 use crate::model::{Joint, JointKind};
@@ -33,6 +33,53 @@ pub fn aba<'d>(
 ) -> Result<&'d DVector<f64>> {
     check_vector("tau", model.nv(), tau)?;
     check_state(model, data, q, Some(v), None)?;
+    forward_dynamics(model, data, q, v, tau, None)?;
+    Ok(&data.ddq)
+}
+
+/// The joint accelerations produced by the torques `tau` while the external forces `fext`
+/// act on the bodies: one spatial force per joint, on that joint's body, in the joint's frame,
+/// as Pinocchio's `aba(model, data, q, v, tau, fext)`.
+///
+/// ```
+/// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
+/// let mut data = spatial::Data::new(&model);
+/// let mut q = vec![0.0; model.nq()];
+/// spatial::neutral(&model, &mut q)?;
+/// let (v, tau) = (vec![0.2; model.nv()], vec![1.0; model.nv()]);
+/// let mut fext = vec![spatial::Force::zero(); model.joints().len()];
+/// fext[2] = spatial::Force::new(spatial::Vector3::new(0.0, 0.0, 30.0), spatial::Vector3::zeros());
+/// let a = spatial::aba_with_external_forces(&model, &mut data, &q, &v, &tau, &fext)?.clone();
+/// // The same accelerations from inverse dynamics with the same forces.
+/// let back = spatial::rnea_with_external_forces(&model, &mut data, &q, &v, a.as_slice(), &fext)?;
+/// assert!(back.iter().zip(&tau).all(|(x, y)| (x - y).abs() < 1e-9));
+/// # Ok::<(), spatial::Error>(())
+/// ```
+pub fn aba_with_external_forces<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+    fext: &[Force],
+) -> Result<&'d DVector<f64>> {
+    check_vector("tau", model.nv(), tau)?;
+    check_state(model, data, q, Some(v), None)?;
+    check_forces(model, fext)?;
+    forward_dynamics(model, data, q, v, tau, Some(fext))?;
+    Ok(&data.ddq)
+}
+
+/// ABA on a checked state: velocities and bias forces out, articulated inertias in, then
+/// accelerations out.
+fn forward_dynamics(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+    fext: Option<&[Force]>,
+) -> Result<()> {
     placements(model, data, q, Frames::Local);
     for (i, joint) in model.joints().iter().enumerate() {
         let joint_twist = joint.kind.motion(&v[joint.idx_v..joint.idx_v + joint.nv()]);
@@ -42,6 +89,9 @@ pub fn aba<'d>(
         data.bias_acceleration[i] = vi.cross_motion(&joint_twist);
         data.articulated[i] = joint.inertia.to_matrix();
         data.bias_force[i] = vi.cross_force(&joint.inertia.mul_motion(&vi));
+        if let Some(fext) = fext {
+            data.bias_force[i] -= fext[i];
+        }
     }
     for (i, joint) in model.joints().iter().enumerate().rev() {
         match joint.kind {
@@ -56,7 +106,7 @@ pub fn aba<'d>(
             _ => accelerate::<1>(data, i, joint, &up),
         }
     }
-    Ok(&data.ddq)
+    Ok(())
 }
 
 /// The joint's motion subspace `S` as a 6 x N matrix.

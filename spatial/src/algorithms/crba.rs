@@ -35,7 +35,7 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> Result<&'d DMat
 /// pattern: the matrix is cleared only when the pattern changes. Writing the lower triangle
 /// as it goes, rather than mirroring the whole upper one after, skips those zeros too; for
 /// Talos's 50 x 50 the clearing and the mirror were 14 % of the call.
-fn composite_mass_matrix(model: &Model, data: &mut Data) {
+pub(crate) fn composite_mass_matrix(model: &Model, data: &mut Data) {
     let nv = model.nv();
     // Through the slice: nalgebra's element-wise fill is several times slower than a memset.
     let m = data.mass_matrix.as_mut_slice();

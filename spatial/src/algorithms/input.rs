@@ -54,6 +54,23 @@ pub(crate) fn check_data(model: &Model, data: &crate::Data) -> Result<()> {
     }
 }
 
+/// External forces must be one finite spatial force per joint (see
+/// [`rnea_with_external_forces`](crate::rnea_with_external_forces)). An error names the first
+/// bad entry by its flat index, linear part first: `fext[6 j + k]`.
+pub(crate) fn check_forces(model: &Model, fext: &[crate::Force]) -> Result<()> {
+    check_length("fext", model.joints().len(), fext.len())?;
+    for (j, f) in fext.iter().enumerate() {
+        if let Some(k) = f.to_vector().iter().position(|x| !x.is_finite()) {
+            return Err(Error::NonFinite {
+                what: "fext",
+                index: 6 * j + k,
+                value: f.to_vector()[k],
+            });
+        }
+    }
+    Ok(())
+}
+
 /// A frame index must exist in the model.
 pub(crate) fn check_frame(model: &Model, frame: usize) -> Result<()> {
     if frame < model.frames().len() {
