@@ -1,29 +1,37 @@
-// Times Pinocchio's algorithms on the benchmark states that spatial's criterion benchmarks use
-// (target/bench/states/<robot>.txt, written by `cargo bench -p spatial --bench write_states`),
-// and prints {"robot": {"algorithm": nanoseconds per call, ...}, ...} on stdout.
+// A timing server for Pinocchio's algorithms, on the benchmark states that spatial's benches use
+// (STATES_DIR/<robot>.txt, written by `cargo bench -p spatial --bench write_states`). Its twin on
+// our side is spatial/benches/interleaved.rs; bench/compare.py drives both, interleaved.
 //
-//   harness STATES_DIR [BATCHES [CALLS_PER_BATCH]]     (URDF paths are relative to the cwd)
+//   harness STATES_DIR                  (URDF paths are relative to the cwd: the repository root)
 //
-// Each (robot, algorithm) runs BATCHES batches of CALLS_PER_BATCH calls, one state per call,
-// cycling through the states; the figure is the median over the batches of the mean time per
-// call: the statistic of criterion's median of per-sample means. scripts/bench-compare builds
-// and runs it.
+// It loads every robot once, prints `ready <algorithm> ...`, then answers each line of stdin:
+//
+//   time <robot> <algorithm> <calls>  ->  the mean ns per call over <calls> calls, one state per
+//                                         call, cycling through the states from the first, after
+//                                         a warm-up of calls / 10 calls
+//
+// and `error <why>` to a bad line. It exits at the end of stdin. The clock is the thread's CPU
+// time, which stops while the scheduler gives our core to other work.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/centroidal-derivatives.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -32,6 +40,14 @@ namespace pin = pinocchio;
 
 // Keeps `value` (and every memory write before it) from being optimised away.
 template <class T> inline void do_not_optimize(const T &value) { asm volatile("" : : "r,m"(value) : "memory"); }
+
+// The calling thread's CPU time in ns: unlike the wall clock, it does not count the time that
+// other processes on this shared machine hold our core.
+static double thread_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e9 + t.tv_nsec;
+}
 
 struct States {
   std::string urdf;
@@ -60,33 +76,26 @@ static States read_states(const std::string &path) {
   return s;
 }
 
-int main(int argc, char **argv) {
-  if (argc < 2) {
-    std::cerr << "usage: harness STATES_DIR [BATCHES [CALLS_PER_BATCH]]\n";
-    return 2;
-  }
-  const std::string dir = argv[1];
-  const int batches = argc > 2 ? std::atoi(argv[2]) : 200;
-  const int calls = argc > 3 ? std::atoi(argv[3]) : 1000;
-  const char *robots[] = {"solo12", "hyq", "anymal_c", "talos", "vehicle"};
+// One robot: its model, data and states, and each algorithm as a call on state k.
+struct Robot {
+  States s;
+  pin::Model model;
+  pin::Data data;
+  Eigen::MatrixXd dh_dq, dhdot_dq, dhdot_dv, dhdot_da;  // centroidal_derivatives' outputs, 6 x nv
+  std::map<std::string, std::function<void(std::size_t)>> algorithms;
 
-  std::printf("{");
-  bool first_robot = true;
-  for (const char *robot : robots) {
-    const States s = read_states(dir + "/" + robot + ".txt");
-    pin::Model model;
+  explicit Robot(const std::string &path) : s(read_states(path)) {
     pin::urdf::buildModel(s.urdf, pin::JointModelFreeFlyer(), model);
     if (model.nq != s.nq || model.nv != s.nv) {
-      std::cerr << robot << ": Pinocchio has nq = " << model.nq << ", nv = " << model.nv << ", the states file "
-                << s.nq << ", " << s.nv << "\n";
-      return 1;
+      std::ostringstream why;
+      why << path << ": Pinocchio has nq = " << model.nq << ", nv = " << model.nv << ", the states file " << s.nq
+          << ", " << s.nv;
+      throw std::runtime_error(why.str());
     }
-    pin::Data data(model);
-    const std::size_t n = s.q.size();
-
-    // Each runs one algorithm on state k; the same work as the Rust side's benchmark of that name.
-    using Algorithm = std::function<void(std::size_t)>;
-    const std::vector<std::pair<const char *, Algorithm>> algorithms = {
+    data = pin::Data(model);
+    for (auto *m : {&dh_dq, &dhdot_dq, &dhdot_dv, &dhdot_da}) m->setZero(6, model.nv);
+    // The same work as the Rust side's algorithm of that name (spatial/benches/states/mod.rs).
+    algorithms = {
         {"fk", [&](std::size_t k) {
            pin::forwardKinematics(model, data, s.q[k], s.v[k], s.a[k]);
            do_not_optimize(data.a.back().linear()[0]);
@@ -113,7 +122,24 @@ int main(int argc, char **argv) {
            pin::dccrba(model, data, s.q[k], s.v[k]);
            do_not_optimize(data.dAg(0, 0));
          }},
-        // Not compared: the other convention of crba and aba, to show that the one above is the faster.
+        // dtau_dq, dtau_dv and M (upper triangle) into data.
+        {"rnea_derivatives", [&](std::size_t k) {
+           pin::computeRNEADerivatives(model, data, s.q[k], s.v[k], s.a[k]);
+           do_not_optimize(data.dtau_dq(0, 0));
+         }},
+        // ddq_dq, ddq_dv and Minv (full) into data, from q, v and tau in one call: the faster of
+        // Pinocchio's two forms here (aba_derivatives_after_aba below).
+        {"aba_derivatives", [&](std::size_t k) {
+           pin::computeABADerivatives(model, data, s.q[k], s.v[k], s.tau[k]);
+           do_not_optimize(data.ddq_dq(0, 0));
+         }},
+        {"centroidal_derivatives", [&](std::size_t k) {
+           pin::computeCentroidalDynamicsDerivatives(model, data, s.q[k], s.v[k], s.a[k], dh_dq, dhdot_dq, dhdot_dv,
+                                                     dhdot_da);
+           do_not_optimize(dhdot_dq(0, 0));
+         }},
+        // Not compared: Pinocchio's other forms of crba, aba and aba_derivatives, to show that the
+        // ones above are the faster (time them by hand, bench/README.md).
         {"crba_world", [&](std::size_t k) {
            pin::crba(model, data, s.q[k], pin::Convention::WORLD);
            data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
@@ -122,34 +148,65 @@ int main(int argc, char **argv) {
         {"aba_local", [&](std::size_t k) {
            do_not_optimize(pin::aba(model, data, s.q[k], s.v[k], s.tau[k], pin::Convention::LOCAL)[0]);
          }},
+        // aba in the WORLD convention, then the derivatives from what it left in data.
+        {"aba_derivatives_after_aba", [&](std::size_t k) {
+           pin::aba(model, data, s.q[k], s.v[k], s.tau[k], pin::Convention::WORLD);
+           pin::computeABADerivatives(model, data);
+           do_not_optimize(data.ddq_dq(0, 0));
+         }},
     };
-
-    std::printf("%s\n  \"%s\": {", first_robot ? "" : ",", robot);
-    first_robot = false;
-    bool first_algorithm = true;
-    for (const auto &[name, algorithm] : algorithms) {
-      std::size_t k = 0;
-      auto batch = [&] {
-        const auto start = std::chrono::steady_clock::now();
-        for (int i = 0; i < calls; ++i) {
-          algorithm(k);
-          k = k + 1 == n ? 0 : k + 1;
-        }
-        const std::chrono::duration<double, std::nano> elapsed = std::chrono::steady_clock::now() - start;
-        return elapsed.count() / calls;
-      };
-      for (int i = 0; i < std::max(1, batches / 10); ++i) batch();  // warm-up
-      std::vector<double> means(batches);
-      for (double &mean : means) mean = batch();
-      std::nth_element(means.begin(), means.begin() + batches / 2, means.end());
-      double median = means[batches / 2];
-      if (batches % 2 == 0) median = (median + *std::max_element(means.begin(), means.begin() + batches / 2)) / 2;
-      std::fprintf(stderr, "%-8s %-10s %10.1f ns\n", robot, name, median);
-      std::printf("%s\"%s\": %.1f", first_algorithm ? "" : ", ", name, median);
-      first_algorithm = false;
-    }
-    std::printf("}");
   }
-  std::printf("\n}\n");
+
+  // The mean CPU ns per call over `calls` calls, after a warm-up of calls / 10.
+  double time(const std::function<void(std::size_t)> &algorithm, long calls) const {
+    const std::size_t n = s.q.size();
+    std::size_t k = 0;
+    auto run = [&](long count) {
+      for (long i = 0; i < count; ++i) {
+        algorithm(k);
+        k = k + 1 == n ? 0 : k + 1;
+      }
+    };
+    run(std::max(1L, calls / 10));
+    k = 0;
+    const double start = thread_ns();
+    run(calls);
+    return (thread_ns() - start) / calls;
+  }
+};
+
+int main(int argc, char **argv) {
+  if (argc != 2) {
+    std::cerr << "usage: harness STATES_DIR, then `time <robot> <algorithm> <calls>` lines on stdin\n";
+    return 2;
+  }
+  std::map<std::string, std::unique_ptr<Robot>> robots;
+  try {
+    for (const char *name : {"solo12", "hyq", "anymal_c", "talos", "vehicle"})
+      robots[name] = std::make_unique<Robot>(std::string(argv[1]) + "/" + name + ".txt");
+  } catch (const std::exception &e) {
+    std::cerr << "harness: " << e.what() << "\n";
+    return 1;
+  }
+
+  std::cout << "ready";
+  for (const auto &entry : robots.begin()->second->algorithms) std::cout << " " << entry.first;
+  std::cout << std::endl;
+  for (std::string line; std::getline(std::cin, line);) {
+    std::istringstream words(line);
+    std::string command, robot, algorithm;
+    long calls = 0;
+    if (!(words >> command >> robot >> algorithm >> calls) || command != "time" || calls <= 0) {
+      std::cout << "error: expected `time <robot> <algorithm> <calls>`, got `" << line << "`" << std::endl;
+    } else if (!robots.count(robot)) {
+      std::cout << "error: no robot " << robot << std::endl;
+    } else if (!robots[robot]->algorithms.count(algorithm)) {
+      std::cout << "error: no algorithm " << algorithm << std::endl;
+    } else {
+      const Robot &r = *robots[robot];
+      std::printf("%.3f\n", r.time(r.algorithms.at(algorithm), calls));
+      std::fflush(stdout);
+    }
+  }
   return 0;
 }

@@ -1,39 +1,22 @@
-//! Criterion benchmarks of the algorithms that bench/pinocchio/harness.cpp times in Pinocchio,
-//! on the same states (`target/bench/states/<robot>.txt`, written by the `write_states` bench).
-//! Each iteration is one call on the next of the 100 states. scripts/bench-compare runs both
-//! sides and sets them side by side; the benchmark ids are `<robot>/<algorithm>`.
+//! Criterion benchmarks of the algorithms of the side-by-side comparison (`states::ALGORITHMS`),
+//! on its states (`target/bench/states/<robot>.txt`, written by the `write_states` bench), for
+//! working on one algorithm with criterion's history and change reports:
 //!
-//! `dccrba` is `spatial::dccrba`, the whole matrix `dAg` (with `Ag` and `hg`), as Pinocchio's.
+//! ```text
+//! cargo bench -p spatial --bench algorithms -- talos/aba
+//! ```
 //!
-//! `BENCH_QUICK=1` shortens the measurement, for iterating on the benchmark itself.
+//! Each iteration is one call on the next of the 100 states; the ids are `<robot>/<algorithm>`.
+//! The comparison with Pinocchio is scripts/bench-compare's (`interleaved.rs`), not this.
+//! `BENCH_QUICK=1` shortens the measurement.
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use spatial::{Data, Model};
+use spatial::Data;
 
 mod states;
-use states::State;
-
-type Algorithm = fn(&Model, &mut Data, &State) -> f64;
-
-/// Each runs one algorithm and returns one number of its output, for `black_box`.
-const ALGORITHMS: [(&str, Algorithm); 7] = [
-    ("fk", |m, d, s| {
-        spatial::forward_kinematics_acceleration(m, d, &s.q, &s.v, &s.a).unwrap();
-        d.joint_accelerations().last().unwrap().linear.x
-    }),
-    ("rnea", |m, d, s| spatial::rnea(m, d, &s.q, &s.v, &s.a).unwrap()[0]),
-    ("crba", |m, d, s| spatial::crba(m, d, &s.q).unwrap()[(0, 0)]),
-    ("aba", |m, d, s| spatial::aba(m, d, &s.q, &s.v, &s.tau).unwrap()[0]),
-    ("ccrba", |m, d, s| {
-        spatial::ccrba(m, d, &s.q, &s.v).unwrap();
-        d.centroidal_momentum().linear.x
-    }),
-    ("jacobians", |m, d, s| spatial::compute_joint_jacobians(m, d, &s.q).unwrap()[(0, 0)]),
-    ("dccrba", |m, d, s| spatial::dccrba(m, d, &s.q, &s.v).unwrap()[(0, 0)]),
-];
 
 fn algorithms(c: &mut Criterion) {
     for (robot, _) in states::ROBOTS {
@@ -45,7 +28,7 @@ fn algorithms(c: &mut Criterion) {
         .unwrap();
         let mut data = Data::new(&model);
         let mut group = c.benchmark_group(robot);
-        for (name, algorithm) in ALGORITHMS {
+        for &(name, algorithm) in states::ALGORITHMS {
             let mut k = 0;
             group.bench_function(name, |b| {
                 b.iter(|| {

@@ -1,5 +1,6 @@
-//! Writes the benchmark states, `target/bench/states/<robot>.txt`, that the criterion benchmarks
-//! (`algorithms.rs`) and the Pinocchio harness (`bench/pinocchio/harness.cpp`) both read.
+//! Writes the benchmark states, `target/bench/states/<robot>.txt`, that both timing servers
+//! (`interleaved.rs` and `bench/pinocchio/harness.cpp`) and the criterion benchmarks
+//! (`algorithms.rs`) read.
 //! scripts/bench-compare runs it first:
 //!
 //! ```text

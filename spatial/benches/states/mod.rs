@@ -1,16 +1,53 @@
-//! The benchmark states shared with the Pinocchio harness (bench/pinocchio/harness.cpp).
+//! The benchmark states shared with the Pinocchio harness (bench/pinocchio/harness.cpp), and the
+//! algorithms timed on them (`ALGORITHMS`, the harness's of the same names).
 //!
 //! `target/bench/states/<robot>.txt` (under `CARGO_TARGET_DIR` when set): a first line `<urdf path> <nq> <nv> <count>` (the path
 //! relative to the repository root), then one line per state holding q, v, a and tau, separated
 //! by spaces. q comes from `spatial::random_configuration` and v, a, tau are uniform in [-1, 1],
 //! all from a fixed seed, so the file is the same on every run and every machine.
 
-#![allow(dead_code)] // each of the bench and the example uses half of it
+#![allow(dead_code)] // write_states writes the states; the timing benches read them
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
+use spatial::{Data, Model};
+
+/// One algorithm on one state, returning one number of its output (for `black_box`).
+pub type Algorithm = fn(&Model, &mut Data, &State) -> f64;
+
+/// The algorithms timed on both sides, by the keys of bench/README.md's table: each does the same
+/// work as bench/pinocchio/harness.cpp's algorithm of that name.
+pub const ALGORITHMS: &[(&str, Algorithm)] = &[
+    ("fk", |m, d, s| {
+        spatial::forward_kinematics_acceleration(m, d, &s.q, &s.v, &s.a).unwrap();
+        d.joint_accelerations().last().unwrap().linear.x
+    }),
+    ("rnea", |m, d, s| spatial::rnea(m, d, &s.q, &s.v, &s.a).unwrap()[0]),
+    ("crba", |m, d, s| spatial::crba(m, d, &s.q).unwrap()[(0, 0)]),
+    ("aba", |m, d, s| spatial::aba(m, d, &s.q, &s.v, &s.tau).unwrap()[0]),
+    ("ccrba", |m, d, s| {
+        spatial::ccrba(m, d, &s.q, &s.v).unwrap();
+        d.centroidal_momentum().linear.x
+    }),
+    ("jacobians", |m, d, s| spatial::compute_joint_jacobians(m, d, &s.q).unwrap()[(0, 0)]),
+    // The whole matrix dAg (with Ag and hg), as Pinocchio's.
+    ("dccrba", |m, d, s| spatial::dccrba(m, d, &s.q, &s.v).unwrap()[(0, 0)]),
+    // d tau / dq and d tau / dv; Pinocchio's also fills the upper triangle of M (d tau / da).
+    ("rnea_derivatives", |m, d, s| {
+        spatial::rnea_derivatives(m, d, &s.q, &s.v, &s.a, None).unwrap().0[(0, 0)]
+    }),
+    // d ddq / dq, d ddq / dv and the full M^-1 (and ddq), as Pinocchio's.
+    ("aba_derivatives", |m, d, s| {
+        spatial::aba_derivatives(m, d, &s.q, &s.v, &s.tau, None).unwrap().0[(0, 0)]
+    }),
+    // d hg / dq, d hdot / dq, d hdot / dv and Ag (and hg), as Pinocchio's.
+    ("centroidal_derivatives", |m, d, s| {
+        spatial::centroidal_dynamics_derivatives(m, d, &s.q, &s.v, &s.a).unwrap();
+        d.dhdot_dq()[(0, 0)]
+    }),
+];
 
 /// The robots (free-flyer root) and their URDFs, relative to the repository root (Talos
 /// through the venv's link to the wheels' prefix, made by scripts/venv).
