@@ -2,18 +2,20 @@
 """Pinocchio oracle for the `spatial` rigid-body dynamics library.
 
 The oracle evaluates Pinocchio (pin 4.1.0) on random states of the models in
-MODELS and writes one JSON file per model.  Two subcommands share one code path:
+MODELS and writes two JSON files per model.  Two subcommands share one code path:
 
     oracle.py fixtures
         Writes the committed fixtures oracle-tests/fixtures/<name>.json with the
-        fixed seed FIXTURE_SEED and FIXTURE_STATES states per model.
+        fixed seed FIXTURE_SEED and FIXTURE_STATES states per model, and
+        <name>_derivatives.json with the first FIXTURE_DERIVATIVE_STATES of them.
 
-    oracle.py live [--seed N] --out DIR [--states K]
+    oracle.py live [--seed N] --out DIR [--states K] [--derivative-states D]
         Draws fresh states from seed N (a random one from os.urandom if omitted),
-        prints `oracle live seed: N` on stdout and writes DIR/<name>.json for the
-        models in MODELS and for every other URDF of example-robot-data that
-        Pinocchio loads (the sweep, with a free-flyer root and frames picked from
-        the model: see `sweep_specs`).
+        prints `oracle live seed: N` on stdout and writes DIR/<name>.json and
+        DIR/<name>_derivatives.json (the first D states, LIVE_DERIVATIVE_STATES by
+        default; none with 0) for the models in MODELS and for every other URDF of
+        example-robot-data that Pinocchio loads (the sweep, with a free-flyer root
+        and frames picked from the model: see `sweep_specs`).
 
 File format (paths are relative to the repository root; matrices are lists of
 rows; every six-dimensional vector or Jacobian row block is LINEAR first, then
@@ -22,7 +24,9 @@ angular, i.e. Pinocchio's Motion/Force `.vector` order):
     {"input": {"urdf": "oracle-tests/urdf/solo12.urdf",
                "root": "free_flyer" | "fixed",
                "frames": [frame names],
-               "states": [{"q": [nq], "v": [nv], "a": [nv], "tau": [nv]}, ...]},
+               "derivatives": true (only in <name>_derivatives.json),
+               "states": [{"q": [nq], "v": [nv], "a": [nv], "tau": [nv],
+                           "fext": [[6] per joint] (optional)}, ...]},
      "expected": {"nq": int, "nv": int, "total_mass": float,
                   "joint_names": model.names[1:] (without "universe"),
                   "results": [one object per state, see `evaluate_state`]}}
@@ -38,6 +42,29 @@ integrate (q (+) v, a configuration after a unit time at v), difference
 frame, its world placement (4x4), its Jacobians in the WORLD, LOCAL and
 LOCAL_WORLD_ALIGNED conventions (6 x nv), and its spatial velocity and classical
 acceleration in LOCAL_WORLD_ALIGNED.
+
+A derivatives request ("derivatives": true) adds to each result (see
+`evaluate_derivatives`): rnea_dq, rnea_dv (computeRNEADerivatives at (q, v, a)),
+aba_dq, aba_dv, aba_dtau (computeABADerivatives at (q, v, tau); aba_dtau = M^-1 with
+both triangles), dh_dq, dhdot_dq, dhdot_dv, dhdot_da
+(computeCentroidalDynamicsDerivatives), integrate_dq, integrate_dv (dIntegrate(q, v,
+ARG0 / ARG1)), difference_dq0, difference_dq1 (dDifference(neutral, q, ARG0 / ARG1)),
+regressor (computeJointTorqueRegressor, nv x 10 (njoints - 1)) and, per frame, in
+LOCAL_WORLD_ALIGNED: velocity_dq, velocity_dv (getFrameVelocityDerivatives),
+acceleration_dq, acceleration_dv, acceleration_da (the last three outputs of
+getFrameAccelerationDerivatives: the spatial acceleration's) and
+jacobian_dot_local_world_aligned (getFrameJacobianTimeVariation). A state's "fext"
+(one force per joint, linear first, in the joint's frame; Pinocchio's fext[1:], with
+fext[0] = 0 for the universe) applies to rnea, aba and their derivatives.
+
+Which states carry derivatives and fext (the fixture-size rule): a model's derivatives
+request holds the first FIXTURE_DERIVATIVE_STATES (2) of its states in the fixtures
+(4.4 MB for the 14 models; at 10 states the nv x nv matrices would make Talos' file
+alone 6 MB) and the first --derivative-states (default LIVE_DERIVATIVE_STATES: all 10)
+in the live run, at the same q, v, a; every odd-indexed one of them carries fext (see
+`derivative_states`), so each request checks the derivatives both with and without
+external forces. Its results hold the base quantities too (those that do not depend on
+fext are the base request's, computed once).
 
 Random states (reproducible from the seed alone, independently for every model):
 pin.seed(seed) and numpy.random.default_rng(seed) are reset before each model;
@@ -63,6 +90,13 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 FIXTURE_DIR = REPO_ROOT / "oracle-tests" / "fixtures"
 FIXTURE_SEED = 20240917
 FIXTURE_STATES = 10
+# States of each model that a derivatives request carries (see the module's docstring): the
+# first FIXTURE_DERIVATIVE_STATES in the fixtures, LIVE_DERIVATIVE_STATES (the default) in the
+# live run. Every odd-indexed one carries fext.
+FIXTURE_DERIVATIVE_STATES = 2
+LIVE_DERIVATIVE_STATES = 10
+# The stream of the external forces: numpy.random.default_rng([seed, FEXT_STREAM]).
+FEXT_STREAM = 1
 
 # Position limits with a magnitude at or above this are treated as unbounded
 # (Pinocchio uses +-DBL_MAX for the free flyer).
@@ -216,8 +250,38 @@ def draw_states(model, seed, count):
         a = rng.standard_normal(model.nv)
         u = rng.standard_normal(model.nv)
         tau = pin.rnea(model, model.createData(), q, v, u)
-        states.append({"q": q, "v": v, "a": a, "tau": tau})
+        states.append({"q": q, "v": v, "a": a, "tau": tau, "u": u})
     return states
+
+
+def derivative_states(model, seed, states):
+    """The states of a derivatives request: `states` (from `draw_states`), every odd-indexed one
+    with external forces. Each fext is (njoints - 1) x 6, N(0, 1), drawn from
+    numpy.random.default_rng([seed, FEXT_STREAM]) (a stream of its own, so that the states of
+    `draw_states` stay those of the seed), and its state's tau becomes rnea(q, v, u, fext), so
+    that aba(q, v, tau, fext) is u again."""
+    rng = np.random.default_rng([seed, FEXT_STREAM])
+    out = []
+    for k, state in enumerate(states):
+        state = dict(state)
+        if k % 2 == 1:
+            fext = rng.standard_normal((model.njoints - 1, 6))
+            state["fext"] = fext
+            state["tau"] = pin.rnea(model, model.createData(), state["q"], state["v"],
+                                    state["u"], pin_forces(fext))
+        out.append(state)
+    return out
+
+
+def pin_forces(fext):
+    """Pinocchio's fext argument for the protocol's per-joint forces: a pin.Force per joint,
+    with the universe's (index 0) zero."""
+    return [pin.Force.Zero()] + [pin.Force(np.asarray(f, dtype=float)) for f in fext]
+
+
+def owned(array):
+    """A float copy of a numpy array, which may be a view into a Data that is about to go."""
+    return np.array(array, dtype=float, copy=True)
 
 
 def as_list(array):
@@ -226,27 +290,57 @@ def as_list(array):
 
 
 def evaluate_frame(model, frame_id, q, v, a):
-    """Kinematic quantities of one frame at state (q, v, a), in the protocol's layout."""
+    """Kinematic quantities of one frame at state (q, v, a), as numpy arrays."""
     data = model.createData()
     pin.forwardKinematics(model, data, q, v, a)
     pin.updateFramePlacements(model, data)
     lwa = pin.LOCAL_WORLD_ALIGNED
     result = {
-        "placement": as_list(data.oMf[frame_id].homogeneous),
-        "velocity_local_world_aligned":
-            as_list(pin.getFrameVelocity(model, data, frame_id, lwa).vector),
+        "placement": data.oMf[frame_id].homogeneous,
+        "velocity_local_world_aligned": pin.getFrameVelocity(model, data, frame_id, lwa).vector,
         "classical_acceleration_local_world_aligned":
-            as_list(pin.getFrameClassicalAcceleration(model, data, frame_id, lwa).vector),
+            pin.getFrameClassicalAcceleration(model, data, frame_id, lwa).vector,
     }
     for key, reference in (("J_world", pin.WORLD), ("J_local", pin.LOCAL),
                            ("J_local_world_aligned", lwa)):
-        jacobian = pin.computeFrameJacobian(model, model.createData(), q, frame_id, reference)
-        result[key] = as_list(jacobian)
-    return result
+        result[key] = pin.computeFrameJacobian(model, model.createData(), q, frame_id, reference)
+    return {key: owned(value) for key, value in result.items()}
+
+
+def frame_derivatives(model, frame_names, q, v, a):
+    """Per frame, the derivatives of its twist and spatial acceleration and its Jacobian's time
+    variation, all in LOCAL_WORLD_ALIGNED: one forward pass of each kind serves every frame."""
+    lwa = pin.LOCAL_WORLD_ALIGNED
+    kinematics, time_variation = model.createData(), model.createData()
+    pin.computeForwardKinematicsDerivatives(model, kinematics, q, v, a)
+    pin.computeJointJacobiansTimeVariation(model, time_variation, q, v)
+    frames = {}
+    for name in frame_names:
+        frame_id = model.getFrameId(name)
+        dv_dq, dv_dv = pin.getFrameVelocityDerivatives(model, kinematics, frame_id, lwa)
+        _, da_dq, da_dv, da_da = pin.getFrameAccelerationDerivatives(model, kinematics,
+                                                                     frame_id, lwa)
+        frames[name] = {
+            "velocity_dq": owned(dv_dq),
+            "velocity_dv": owned(dv_dv),
+            "acceleration_dq": owned(da_dq),
+            "acceleration_dv": owned(da_dv),
+            "acceleration_da": owned(da_da),
+            "jacobian_dot_local_world_aligned":
+                owned(pin.getFrameJacobianTimeVariation(model, time_variation, frame_id, lwa)),
+        }
+    return frames
+
+
+def symmetric_from_upper(matrix):
+    """The symmetric matrix whose upper triangle is `matrix`'s (computeMinverse and
+    computeABADerivatives' ddq_dtau fill only that triangle and leave junk below)."""
+    return np.triu(matrix) + np.triu(matrix, 1).T
 
 
 def evaluate_state(model, frame_names, state):
-    """All protocol quantities at one state; every algorithm runs on its own fresh Data."""
+    """The protocol's quantities at one state without fext (numpy arrays and floats); every
+    algorithm runs on its own fresh Data."""
     q, v, a, tau = state["q"], state["v"], state["a"], state["tau"]
 
     def fresh():
@@ -266,91 +360,160 @@ def evaluate_state(model, frame_names, state):
     dccrba_data = fresh()
     pin.dccrba(model, dccrba_data, q, v)
 
-    # computeMinverse fills the upper triangle only.
-    minv = pin.computeMinverse(model, fresh(), q)
-    minv = np.triu(minv) + np.triu(minv, 1).T
-
-    return finite_only({
-        "M": as_list(mass_matrix),
-        "nle": as_list(pin.nonLinearEffects(model, fresh(), q, v)),
-        "gravity": as_list(pin.computeGeneralizedGravity(model, fresh(), q)),
-        "rnea": as_list(pin.rnea(model, fresh(), q, v, a)),
-        "aba": as_list(pin.aba(model, fresh(), q, v, tau)),
-        "com": as_list(com_data.com[0]),
-        "vcom": as_list(com_data.vcom[0]),
-        "Jcom": as_list(pin.jacobianCenterOfMass(model, fresh(), q)),
-        "Ag": as_list(ag),
-        "hg": as_list(hg),
-        "dAg_v": as_list(dccrba_data.dAg @ v),
-        "dAg": as_list(dccrba_data.dAg),
+    quantities = {
+        "M": mass_matrix,
+        "nle": pin.nonLinearEffects(model, fresh(), q, v),
+        "gravity": pin.computeGeneralizedGravity(model, fresh(), q),
+        "rnea": pin.rnea(model, fresh(), q, v, a),
+        "aba": pin.aba(model, fresh(), q, v, tau),
+        "com": com_data.com[0],
+        "vcom": com_data.vcom[0],
+        "Jcom": pin.jacobianCenterOfMass(model, fresh(), q),
+        "Ag": ag,
+        "hg": hg,
+        "dAg_v": dccrba_data.dAg @ v,
+        "dAg": dccrba_data.dAg,
         "kinetic_energy": float(pin.computeKineticEnergy(model, fresh(), q, v)),
         "potential_energy": float(pin.computePotentialEnergy(model, fresh(), q)),
-        "Minv": as_list(minv),
-        "integrate": as_list(pin.integrate(model, q, v)),
-        "difference": as_list(pin.difference(model, pin.neutral(model), q)),
-        "frames": {name: evaluate_frame(model, model.getFrameId(name), q, v, a)
-                   for name in frame_names},
+        "Minv": symmetric_from_upper(pin.computeMinverse(model, fresh(), q)),
+        "integrate": pin.integrate(model, q, v),
+        "difference": pin.difference(model, pin.neutral(model), q),
+    }
+    # Some results are views into a Data (com, hg, ...): copy each before its Data goes.
+    quantities = {key: value if isinstance(value, float) else owned(value)
+                  for key, value in quantities.items()}
+    quantities["frames"] = {name: evaluate_frame(model, model.getFrameId(name), q, v, a)
+                            for name in frame_names}
+    return quantities
+
+
+def evaluate_derivatives(model, frame_names, state, base):
+    """The quantities of a derivatives request at `state`: those of `base` (evaluate_state's,
+    at the same q, v, a), rnea and aba again with the state's fext and tau if it has fext, and
+    the derivative quantities, with fext for RNEA's and ABA's."""
+    q, v, a, tau = state["q"], state["v"], state["a"], state["tau"]
+    fext = () if state.get("fext") is None else (pin_forces(state["fext"]),)
+    result = dict(base)
+    if fext:
+        result["rnea"] = owned(pin.rnea(model, model.createData(), q, v, a, *fext))
+        result["aba"] = owned(pin.aba(model, model.createData(), q, v, tau, *fext))
+    # Several of these return views into their Data: copy each before its Data goes.
+    rnea_data, aba_data = model.createData(), model.createData()
+    rnea_dq, rnea_dv, _ = (owned(m) for m in
+                           pin.computeRNEADerivatives(model, rnea_data, q, v, a, *fext))
+    aba_dq, aba_dv, aba_dtau = (owned(m) for m in
+                                pin.computeABADerivatives(model, aba_data, q, v, tau, *fext))
+    centroidal_data = model.createData()
+    dh_dq, dhdot_dq, dhdot_dv, dhdot_da = (owned(m) for m in
+                                           pin.computeCentroidalDynamicsDerivatives(
+                                               model, centroidal_data, q, v, a))
+    neutral = pin.neutral(model)
+    result.update({
+        "rnea_dq": rnea_dq,
+        "rnea_dv": rnea_dv,
+        "aba_dq": aba_dq,
+        "aba_dv": aba_dv,
+        "aba_dtau": symmetric_from_upper(aba_dtau),
+        "dh_dq": dh_dq,
+        "dhdot_dq": dhdot_dq,
+        "dhdot_dv": dhdot_dv,
+        "dhdot_da": dhdot_da,
+        "integrate_dq": owned(pin.dIntegrate(model, q, v, pin.ARG0)),
+        "integrate_dv": owned(pin.dIntegrate(model, q, v, pin.ARG1)),
+        "difference_dq0": owned(pin.dDifference(model, neutral, q, pin.ARG0)),
+        "difference_dq1": owned(pin.dDifference(model, neutral, q, pin.ARG1)),
+        "regressor": owned(pin.computeJointTorqueRegressor(model, model.createData(), q, v, a)),
     })
+    derivatives = frame_derivatives(model, frame_names, q, v, a)
+    result["frames"] = {name: {**base["frames"][name], **derivatives[name]}
+                        for name in frame_names}
+    return result
 
 
-def finite_only(result):
-    """`result` without the quantities that hold a NaN or an infinity, each named in the
-    result's "errors" instead (json.dump with allow_nan=False refuses them)."""
-    errors = {}
-    for key in [key for key, value in result.items() if key != "frames"]:
-        if not np.all(np.isfinite(np.asarray(result[key], dtype=float))):
+def protocol_result(quantities):
+    """One state's result in the protocol's layout (lists), without the quantities that hold a
+    NaN or an infinity, each named in the result's "errors" instead (json.dump with
+    allow_nan=False refuses them)."""
+    result, errors = {}, {}
+    for key, value in quantities.items():
+        if key == "frames":
+            continue
+        if np.all(np.isfinite(np.asarray(value, dtype=float))):
+            result[key] = value if isinstance(value, float) else as_list(value)
+        else:
             errors[key] = "Pinocchio returned values that are not finite"
-            del result[key]
-    for name, frame in result["frames"].items():
+    result["frames"] = {}
+    for name, frame in quantities["frames"].items():
         for key, value in frame.items():
             if not np.all(np.isfinite(np.asarray(value, dtype=float))):
                 raise ValueError(f"frame {name}: {key} is not finite")
+        result["frames"][name] = {key: as_list(value) for key, value in frame.items()}
     if errors:
         result["errors"] = errors
     return result
 
 
-def oracle_document(spec, seed, count):
-    """Build the full {"input", "expected"} document of one model, or None if its URDF is missing."""
+STATE_KEYS = ("q", "v", "a", "tau", "fext")
+
+
+def oracle_documents(spec, seed, count, derivative_count):
+    """The documents {"input", "expected"} of one model, keyed by file name: <name> with
+    `count` states, and <name>_derivatives with the first `derivative_count` of them (if any)
+    as `derivative_states` makes them, with "derivatives": true. Empty if its URDF is missing."""
     if not (REPO_ROOT / spec.urdf).exists():
         print(f"warning: {spec.name}: {spec.urdf} does not exist, skipped", file=sys.stderr)
-        return None
+        return {}
     model = build_model(spec)
     frame_names = resolve_frames(model, spec)
     states = draw_states(model, seed, count)
+    base = [evaluate_state(model, frame_names, state) for state in states]
+    documents = {spec.name: oracle_document(model, spec, frame_names, states, base, False)}
+    if derivative_count:
+        with_forces = derivative_states(model, seed, states[:derivative_count])
+        results = [evaluate_derivatives(model, frame_names, state, quantities)
+                   for state, quantities in zip(with_forces, base)]
+        documents[f"{spec.name}_derivatives"] = oracle_document(
+            model, spec, frame_names, with_forces, results, True)
+    return documents
+
+
+def oracle_document(model, spec, frame_names, states, results, derivatives):
+    """The request on `states` and Pinocchio's response to it, of per-state `results`."""
+    request = {
+        "urdf": spec.urdf,
+        "root": spec.root,
+        "frames": frame_names,
+    }
+    if derivatives:
+        request["derivatives"] = True
+    request["states"] = [{key: as_list(state[key]) for key in STATE_KEYS if key in state}
+                         for state in states]
     return {
-        "input": {
-            "urdf": spec.urdf,
-            "root": spec.root,
-            "frames": frame_names,
-            "states": [{key: as_list(value) for key, value in state.items()} for state in states],
-        },
+        "input": request,
         "expected": {
             "nq": model.nq,
             "nv": model.nv,
             "total_mass": float(pin.computeTotalMass(model)),
             "joint_names": list(model.names[1:]),
-            "results": [evaluate_state(model, frame_names, state) for state in states],
+            "results": [protocol_result(quantities) for quantities in results],
         },
     }
 
 
-def write_all(out_dir, seed, specs, count):
-    """Write <out_dir>/<name>.json with `count` states for every model of `specs`; one stderr
-    line per model."""
+def write_all(out_dir, seed, specs, count, derivative_count):
+    """Write <out_dir>/<name>.json with `count` states and <out_dir>/<name>_derivatives.json
+    with `derivative_count` of them for every model of `specs`; one stderr line per file."""
     out_dir.mkdir(parents=True, exist_ok=True)
     for spec in specs:
-        document = oracle_document(spec, seed, count)
-        if document is None:
-            continue
-        path = out_dir / f"{spec.name}.json"
-        with path.open("w") as handle:
-            json.dump(document, handle, separators=(",", ":"), allow_nan=False)
-            handle.write("\n")
-        expected = document["expected"]
-        print(f"{spec.name}: nq={expected['nq']} nv={expected['nv']} states={count} "
-              f"frames={document['input']['frames']} -> {path} "
-              f"({path.stat().st_size / 1024:.0f} KiB)", file=sys.stderr)
+        for name, document in oracle_documents(spec, seed, count, derivative_count).items():
+            path = out_dir / f"{name}.json"
+            # json.dumps, unlike json.dump, runs the C encoder: 5x faster on 150 MB.
+            text = json.dumps(document, separators=(",", ":"), allow_nan=False)
+            path.write_text(text + "\n")
+            expected = document["expected"]
+            print(f"{name}: nq={expected['nq']} nv={expected['nv']} "
+                  f"states={len(expected['results'])} frames={document['input']['frames']} "
+                  f"-> {path} ({path.stat().st_size / 1024:.0f} KiB)", file=sys.stderr)
 
 
 def seed_value(text):
@@ -369,6 +532,14 @@ def positive_int(text):
     return value
 
 
+def non_negative_int(text):
+    """argparse type: an integer >= 0."""
+    value = int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError("must be >= 0")
+    return value
+
+
 def main(argv=None):
     """Command-line entry point (see the module docstring)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -379,14 +550,19 @@ def main(argv=None):
     live.add_argument("--out", type=Path, required=True, help="output directory")
     live.add_argument("--states", type=positive_int, default=FIXTURE_STATES,
                       help=f"states per model (default {FIXTURE_STATES})")
+    live.add_argument("--derivative-states", type=non_negative_int,
+                      default=LIVE_DERIVATIVE_STATES,
+                      help="states per model of the derivatives request, at most --states "
+                           f"(default {LIVE_DERIVATIVE_STATES}; 0: none)")
     args = parser.parse_args(argv)
 
     if args.command == "fixtures":
-        write_all(FIXTURE_DIR, FIXTURE_SEED, MODELS, FIXTURE_STATES)
+        write_all(FIXTURE_DIR, FIXTURE_SEED, MODELS, FIXTURE_STATES, FIXTURE_DERIVATIVE_STATES)
     else:
         seed = args.seed if args.seed is not None else int.from_bytes(os.urandom(4), "little")
         print(f"oracle live seed: {seed}", flush=True)
-        write_all(args.out, seed, [*MODELS, *sweep_specs()], args.states)
+        write_all(args.out, seed, [*MODELS, *sweep_specs()], args.states,
+                  min(args.derivative_states, args.states))
 
 
 if __name__ == "__main__":

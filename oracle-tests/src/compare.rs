@@ -5,12 +5,14 @@
 //! `RELATIVE_TOLERANCE * (1 + largest absolute value of the reference)`. Sizes and names must
 //! match exactly.
 //!
-//! The two quantities that solve with the mass matrix, `aba` and `Minv`, may also differ by
-//! what perturbation theory allows any backward-stable solve: `cond(M) * f64::EPSILON` times
-//! their size, with `cond(M)` the reference M's condition number. For the robots of the
-//! fixtures this is far below the first term; it matters where M is nearly singular (iCub's
-//! reaches 1e12), where Pinocchio's own answer is farther than the first term from the exact
-//! solution.
+//! The quantities that solve with the mass matrix, `aba`, `Minv` and ABA's derivatives
+//! `aba_dq`, `aba_dv` and `aba_dtau` (`-M^-1 d tau / dq`, `-M^-1 d tau / dv` and `M^-1`), may
+//! also differ by what perturbation theory allows any backward-stable solve:
+//! `cond(M) * f64::EPSILON` times their size, with `cond(M)` the reference M's condition number.
+//! For the robots of the fixtures this is far below the first term; it matters where M is
+//! nearly singular (iCub's reaches 1e12), where Pinocchio's own answer is farther than the
+//! first term from the exact solution (for iCub's `aba_dq` and `aba_dtau`, 7 times the first
+//! term, against 0.1 times for ours, both measured against Pinocchio's M inverted in 40 digits).
 //!
 //! A quantity the reference leaves out (Pinocchio returned NaN: its `errors` say so) is not
 //! compared, and is listed in [`Report::not_compared`] with both sides' word on it; a quantity
@@ -25,14 +27,27 @@ use crate::Response;
 /// The tolerance factor of every quantity.
 pub const RELATIVE_TOLERANCE: f64 = 1e-9;
 
+/// The quantity of a kind with the worst ratio of error to tolerance.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Worst {
+    /// Its error divided by its tolerance (infinite for a NaN error).
+    pub ratio: f64,
+    /// Its largest absolute error.
+    pub error: f64,
+    /// Its tolerance.
+    pub tolerance: f64,
+    /// Its path, as `label.results[k].name`.
+    pub path: String,
+}
+
 /// What a comparison found.
 #[derive(Debug, Default)]
 pub struct Report {
     /// Number of quantities compared.
     pub quantities: usize,
-    /// For each kind of quantity (its path without state index or frame name), the worst
-    /// ratio of error to tolerance, with the path where it occurred.
-    pub worst: BTreeMap<String, (f64, String)>,
+    /// For each kind of quantity (its path without state index or frame name), the one of
+    /// worst ratio of error to tolerance.
+    pub worst: BTreeMap<String, Worst>,
     /// Every quantity that failed, with its error and tolerance.
     pub failures: Vec<String>,
     /// Every quantity the reference could not give, with the reference's reason and what the
@@ -51,15 +66,15 @@ impl Report {
         self.quantities += other.quantities;
         self.failures.extend(other.failures);
         self.not_compared.extend(other.not_compared);
-        for (kind, (ratio, path)) in other.worst {
-            self.note(kind, ratio, path);
+        for (kind, worst) in other.worst {
+            self.note(kind, worst);
         }
     }
 
-    fn note(&mut self, kind: String, ratio: f64, path: String) {
-        let entry = self.worst.entry(kind).or_insert((0.0, String::new()));
-        if ratio > entry.0 || entry.1.is_empty() {
-            *entry = (ratio, path);
+    fn note(&mut self, kind: String, worst: Worst) {
+        let entry = self.worst.entry(kind).or_default();
+        if worst.ratio > entry.ratio || entry.path.is_empty() {
+            *entry = worst;
         }
     }
 }
@@ -175,12 +190,15 @@ fn same_shape(a: &Value, b: &Value) -> bool {
     }
 }
 
+/// The kinds of quantity that solve with the mass matrix.
+const SOLVES: [&str; 5] = ["aba", "Minv", "aba_dq", "aba_dv", "aba_dtau"];
+
 fn check(ctx: &Context, path: &str, reference: &[f64], actual: &[f64], report: &mut Report) {
     let label = ctx.label;
     let scale = reference.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let kind = kind_of(path);
-    let solve = match (kind.as_str(), state_index(path)) {
-        ("aba" | "Minv", Some(k)) => ctx.conditioning[k] * f64::EPSILON * scale,
+    let solve = match state_index(path) {
+        Some(k) if SOLVES.contains(&kind.as_str()) => ctx.conditioning[k] * f64::EPSILON * scale,
         _ => 0.0,
     };
     let tolerance = RELATIVE_TOLERANCE * (1.0 + scale) + solve;
@@ -192,11 +210,8 @@ fn check(ctx: &Context, path: &str, reference: &[f64], actual: &[f64], report: &
             .failures
             .push(format!("{label}{path}: max abs error {error:.3e} > tolerance {tolerance:.3e}"));
     }
-    report.note(
-        kind,
-        if error.is_nan() { f64::INFINITY } else { error / tolerance },
-        format!("{label}{path}"),
-    );
+    let ratio = if error.is_nan() { f64::INFINITY } else { error / tolerance };
+    report.note(kind, Worst { ratio, error, tolerance, path: format!("{label}{path}") });
 }
 
 /// `.results[3].aba` -> 3; `.nq` -> `None`.
@@ -245,8 +260,7 @@ mod tests {
                 mass_inverse: Some(vec![vec![1.0 / m00]]),
                 integrate: Some(vec![0.0]),
                 difference: Some(vec![0.0]),
-                frames: Default::default(),
-                errors: Default::default(),
+                ..Default::default()
             }],
         }
     }
@@ -296,20 +310,27 @@ mod tests {
         let nearly_singular = vec![vec![1.0, 0.0], vec![0.0, 1e-12]];
         let mut reference = response(1.0, "j");
         reference.results[0].mass_matrix = Some(nearly_singular.clone());
-        // cond(M) = 1e12: aba and Minv (of size 1) may differ by 1e12 * eps = 2.2e-4.
+        reference.results[0].aba_dtau = Some(vec![vec![1.0]]);
+        reference.results[0].rnea_dq = Some(vec![vec![1.0]]);
+        // cond(M) = 1e12: aba, Minv and aba_dtau (of size 1) may differ by 1e12 * eps = 2.2e-4.
         let off = |reference: &Response, quantity: &str, by: f64| {
             let mut ours = reference.clone();
             let state = &mut ours.results[0];
             match quantity {
                 "aba" => state.aba = Some(vec![1.0 + by]),
                 "Minv" => state.mass_inverse = Some(vec![vec![1.0 + by]]),
+                "aba_dtau" => state.aba_dtau = Some(vec![vec![1.0 + by]]),
+                "rnea_dq" => state.rnea_dq = Some(vec![vec![1.0 + by]]),
                 _ => state.rnea = Some(vec![1.0 + by]),
             }
             compare("r", reference, &ours)
         };
         assert!(off(&reference, "aba", 2e-4).passed());
         assert!(off(&reference, "Minv", 2e-4).passed());
+        assert!(off(&reference, "aba_dtau", 2e-4).passed());
         assert!(!off(&reference, "aba", 3e-4).passed());
+        assert!(!off(&reference, "aba_dtau", 3e-4).passed());
+        assert!(!off(&reference, "rnea_dq", 2e-8).passed(), "rnea_dq does not solve with M");
         assert!(!off(&reference, "rnea", 2e-8).passed(), "rnea does not solve with M");
         // With a well-conditioned M the plain tolerance holds for the solves too.
         reference.results[0].mass_matrix = Some(vec![vec![1.0, 0.0], vec![0.0, 1.0]]);

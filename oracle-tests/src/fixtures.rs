@@ -81,8 +81,12 @@ pub fn check_dir(
     for line in &report.not_compared {
         println!("not compared: {line}");
     }
-    for (kind, (ratio, path)) in &report.worst {
-        println!("{kind:<52} worst error/tolerance {ratio:.2e} at {path}");
+    println!("per kind of quantity, the worst ratio of max abs error to tolerance:");
+    for (kind, w) in &report.worst {
+        println!(
+            "{kind:<46} error/tolerance {:.2e} (error {:.2e}, tolerance {:.2e}) at {}",
+            w.ratio, w.error, w.tolerance, w.path
+        );
     }
     println!(
         "{} quantities compared, {} failed, {} not compared",

@@ -1,7 +1,13 @@
 //! The request and response of the `spatial-eval` protocol, as serde types.
+//!
+//! A request may set `"derivatives": true`: every result then adds the derivative quantities
+//! (the `Option` fields of [`StateResult`] and [`FrameResult`] documented as such). A state may
+//! carry `"fext"`, one spatial force per joint, for `rnea`, `aba` and their derivatives.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
 /// How the URDF's root link is attached to the world.
@@ -26,11 +32,20 @@ pub struct Request {
     /// Frames to report, by URDF link or joint name.
     #[serde(default)]
     pub frames: Vec<String>,
+    /// Whether to add the derivative quantities to every result.
+    #[serde(
+        default,
+        skip_serializing_if = "std::ops::Not::not",
+        deserialize_with = "derivatives_flag"
+    )]
+    pub derivatives: bool,
     /// The states.
+    #[serde(deserialize_with = "states_by_index")]
     pub states: Vec<State>,
 }
 
-/// One state: configuration, velocity, acceleration and joint torques.
+/// One state: configuration, velocity, acceleration, joint torques and, optionally, external
+/// forces.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct State {
@@ -42,6 +57,82 @@ pub struct State {
     pub a: Vec<f64>,
     /// Joint torques (nv), for `aba`.
     pub tau: Vec<f64>,
+    /// External forces for `rnea`, `aba` and their derivatives: one 6-vector per joint, in the
+    /// model's joint order (without the world), linear part first, each in its joint's frame
+    /// (Pinocchio's `fext[1..]`). Absent: no external force.
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "forces")]
+    pub fext: Option<Vec<Vec<f64>>>,
+}
+
+/// `derivatives`: a boolean, with an error naming the field otherwise (serde's own names only
+/// the type it expected).
+fn derivatives_flag<'de, D: Deserializer<'de>>(deserializer: D) -> Result<bool, D::Error> {
+    struct Flag;
+    impl Visitor<'_> for Flag {
+        type Value = bool;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("`derivatives` to be a boolean (true or false)")
+        }
+        fn visit_bool<E: de::Error>(self, value: bool) -> Result<bool, E> {
+            Ok(value)
+        }
+    }
+    deserializer.deserialize_bool(Flag)
+}
+
+/// `fext`: a list of lists of numbers, with an error that names the field (a `null`, a string,
+/// or a number too large for a double inside it).
+fn forces<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<Vec<Vec<f64>>>, D::Error> {
+    Option::<Vec<Vec<f64>>>::deserialize(deserializer).map_err(|e| {
+        de::Error::custom(format_args!(
+            "fext must be one list of 6 finite numbers per joint: {}",
+            without_position(&e.to_string())
+        ))
+    })
+}
+
+/// `states`: a list of states, with an error that names the state it is in.
+fn states_by_index<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<State>, D::Error> {
+    struct States;
+    impl<'de> Visitor<'de> for States {
+        type Value = Vec<State>;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a list of states")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<State>, A::Error> {
+            let mut states = Vec::new();
+            loop {
+                match seq.next_element::<State>() {
+                    Ok(Some(state)) => states.push(state),
+                    Ok(None) => return Ok(states),
+                    Err(e) => {
+                        return Err(de::Error::custom(format_args!(
+                            "state {}: {}",
+                            states.len(),
+                            without_position(&e.to_string())
+                        )));
+                    }
+                }
+            }
+        }
+    }
+    deserializer.deserialize_seq(States)
+}
+
+/// A serde_json message without its trailing ` at line L column C`: the error it is wrapped
+/// into gets the position again, from where the parser stopped.
+fn without_position(message: &str) -> &str {
+    match message.rfind(" at line ") {
+        Some(at)
+            if message[at + 9..]
+                .split(" column ")
+                .map(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+                .eq([true, true]) =>
+        {
+            &message[..at]
+        }
+        _ => message,
+    }
 }
 
 /// The answer: the model's sizes and joints, and the quantities at each state.
@@ -64,7 +155,7 @@ pub struct Response {
 
 /// Every quantity at one state. A quantity that could not be computed at this state (ABA on an
 /// inertia it cannot invert, say) is absent, and `errors` says why.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct StateResult {
     /// Mass matrix, nv x nv.
     #[serde(rename = "M")]
@@ -123,6 +214,52 @@ pub struct StateResult {
     /// The velocity that takes the neutral configuration to q in a unit time (nv).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub difference: Option<Vec<f64>>,
+    /// Derivatives: `d rnea / dq` at `(q, v, a)` with the state's `fext`, nv x nv (q in the
+    /// tangent space, as every `_dq` here). Pinocchio's `computeRNEADerivatives`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rnea_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d rnea / dv`, nv x nv.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rnea_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d aba / dq` at `(q, v, tau)` with the state's `fext`, nv x nv.
+    /// Pinocchio's `computeABADerivatives`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aba_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d aba / dv`, nv x nv.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aba_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d aba / dtau = M^-1`, nv x nv (both triangles).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aba_dtau: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d hg / dq`, 6 x nv. Pinocchio's `computeCentroidalDynamicsDerivatives`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dh_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d hg_dot / dq`, 6 x nv, with `hg_dot = Ag a + dAg v`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dhdot_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d hg_dot / dv`, 6 x nv.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dhdot_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d hg_dot / da = Ag`, 6 x nv.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dhdot_da: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d integrate(q, v) / dq`, nv x nv. Pinocchio's `dIntegrate(.., ARG0)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub integrate_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d integrate(q, v) / dv`, nv x nv. Pinocchio's `dIntegrate(.., ARG1)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub integrate_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d difference(neutral, q) / d neutral`, nv x nv. Pinocchio's
+    /// `dDifference(model, neutral, q, ARG0)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub difference_dq0: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d difference(neutral, q) / dq`, nv x nv (`ARG1`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub difference_dq1: Option<Vec<Vec<f64>>>,
+    /// Derivatives: the joint torque regressor at `(q, v, a)`, nv x 10 njoints (without
+    /// `fext`). Pinocchio's `computeJointTorqueRegressor`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub regressor: Option<Vec<Vec<f64>>>,
     /// Per requested frame.
     pub frames: BTreeMap<String, FrameResult>,
     /// The quantities left out, each with the reason, keyed by the quantity's name.
@@ -148,6 +285,28 @@ pub struct FrameResult {
     pub velocity_local_world_aligned: Vec<f64>,
     /// Classical acceleration in LOCAL_WORLD_ALIGNED at `(q, v, a)`.
     pub classical_acceleration_local_world_aligned: Vec<f64>,
+    /// Derivatives: `d twist / dq` in LOCAL_WORLD_ALIGNED, 6 x nv. Pinocchio's
+    /// `getFrameVelocityDerivatives`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d twist / dv` in LOCAL_WORLD_ALIGNED, 6 x nv.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d acceleration / dq` of the spatial (not classical) acceleration in
+    /// LOCAL_WORLD_ALIGNED, 6 x nv. Pinocchio's `getFrameAccelerationDerivatives` (second of
+    /// its four outputs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration_dq: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d acceleration / dv`, 6 x nv (third output).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration_dv: Option<Vec<Vec<f64>>>,
+    /// Derivatives: `d acceleration / da`, 6 x nv (fourth output).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration_da: Option<Vec<Vec<f64>>>,
+    /// Derivatives: the Jacobian's time variation `dJ/dt` in LOCAL_WORLD_ALIGNED at `(q, v)`,
+    /// 6 x nv. Pinocchio's `getFrameJacobianTimeVariation`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub jacobian_dot_local_world_aligned: Option<Vec<Vec<f64>>>,
 }
 
 #[cfg(test)]

@@ -314,3 +314,239 @@ fn a_model_whose_inertias_are_physical_answers_no_errors_and_no_warnings() {
     assert_eq!(answer["warnings"], json!([]));
     assert!(answer["results"][0].get("errors").is_none());
 }
+
+// ------------------------------------------------------------------------------------------
+// Derivatives and external forces
+// ------------------------------------------------------------------------------------------
+
+/// A UR5 state away from the neutral configuration (nq = nv = 6, six joints).
+fn ur5_state() -> Value {
+    json!({
+        "q": [0.3, -0.8, 1.1, -0.4, 0.9, 0.2],
+        "v": [0.5, -0.2, 0.7, 0.1, -0.6, 0.3],
+        "a": [-0.4, 0.9, 0.2, -0.7, 0.3, 0.5],
+        "tau": [1.0, -20.0, 8.0, 0.5, -0.3, 0.1],
+    })
+}
+
+/// One force per UR5 joint.
+fn ur5_fext() -> Value {
+    json!(
+        (0..6)
+            .map(|j| (0..6).map(|k| 0.1 * (j * 6 + k) as f64 - 1.5).collect())
+            .collect::<Vec<Vec<f64>>>()
+    )
+}
+
+/// A matrix of the answer as rows, after checking its shape.
+#[track_caller]
+fn matrix(value: &Value, rows: usize, columns: usize) -> Vec<Vec<f64>> {
+    let m: Vec<Vec<f64>> = serde_json::from_value(value.clone()).expect("a list of rows");
+    assert_eq!(m.len(), rows, "{value}");
+    assert!(m.iter().all(|r| r.len() == columns && r.iter().all(|x| x.is_finite())), "{value}");
+    m
+}
+
+#[test]
+fn a_request_with_derivatives_and_fext_is_answered_with_every_derivative() {
+    let mut with_forces = ur5_state();
+    with_forces["fext"] = ur5_fext();
+    let request = json!({
+        "urdf": "oracle-tests/urdf/ur5.urdf", "root": "fixed", "frames": ["tool0", "elbow_joint"],
+        "derivatives": true, "states": [ur5_state(), with_forces],
+    });
+    let out = run(&request.to_string());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty());
+    let answer: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    let results = answer["results"].as_array().expect("results is a list");
+    assert_eq!(results.len(), 2);
+    for state in results {
+        assert!(state.get("errors").is_none(), "{state}");
+        for name in [
+            "rnea_dq",
+            "rnea_dv",
+            "aba_dq",
+            "aba_dv",
+            "aba_dtau",
+            "integrate_dq",
+            "integrate_dv",
+            "difference_dq0",
+            "difference_dq1",
+            "dh_dq",
+            "dhdot_dq",
+            "dhdot_dv",
+            "dhdot_da",
+        ] {
+            matrix(&state[name], 6, 6);
+        }
+        matrix(&state["regressor"], 6, 60);
+        for frame in ["tool0", "elbow_joint"] {
+            for name in [
+                "velocity_dq",
+                "velocity_dv",
+                "acceleration_dq",
+                "acceleration_dv",
+                "acceleration_da",
+                "jacobian_dot_local_world_aligned",
+            ] {
+                matrix(&state["frames"][frame][name], 6, 6);
+            }
+        }
+        // d aba / d tau is the inverse of M, and d hdot / da is Ag.
+        let dense = |name| {
+            let rows = matrix(&state[name], 6, 6);
+            nalgebra::DMatrix::from_fn(6, 6, |i, j| rows[i][j])
+        };
+        let identity = nalgebra::DMatrix::<f64>::identity(6, 6);
+        assert!((dense("M") * dense("aba_dtau") - identity).amax() < 1e-9);
+        assert_eq!(state["dhdot_da"], state["Ag"]);
+        // The frame's acceleration derivative with respect to a is its Jacobian.
+        let tool0 = &state["frames"]["tool0"];
+        assert_eq!(tool0["acceleration_da"], tool0["J_local_world_aligned"]);
+    }
+    // The forces change rnea, aba and their derivatives in q, and nothing else (rnea is linear
+    // in a, so its and aba's derivatives in v do not see them).
+    let (plain, forced) = (&results[0], &results[1]);
+    for name in ["rnea", "rnea_dq", "aba", "aba_dq"] {
+        assert_ne!(plain[name], forced[name], "{name}");
+    }
+    for name in ["M", "rnea_dv", "aba_dv", "aba_dtau", "dh_dq", "dhdot_dq", "regressor", "frames"] {
+        let (a, b) = (numbers(&plain[name]), numbers(&forced[name]));
+        assert!(
+            a.len() == b.len() && a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-12),
+            "{name}"
+        );
+    }
+}
+
+/// Every number in a JSON value, depth first.
+fn numbers(value: &Value) -> Vec<f64> {
+    match value {
+        Value::Number(x) => vec![x.as_f64().expect("a double")],
+        Value::Array(items) => items.iter().flat_map(numbers).collect(),
+        Value::Object(fields) => fields.values().flat_map(numbers).collect(),
+        _ => Vec::new(),
+    }
+}
+
+#[test]
+fn without_derivatives_the_answer_has_none() {
+    let mut state = ur5_state();
+    state["fext"] = ur5_fext();
+    let request = json!({
+        "urdf": "oracle-tests/urdf/ur5.urdf", "root": "fixed", "frames": ["tool0"],
+        "derivatives": false, "states": [state],
+    });
+    let out = run(&request.to_string());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let answer: Value = serde_json::from_slice(&out.stdout).expect("the answer is JSON");
+    let state = &answer["results"][0];
+    assert!(state["rnea"].is_array());
+    for name in ["rnea_dq", "aba_dtau", "dh_dq", "integrate_dq", "difference_dq1", "regressor"] {
+        assert!(state.get(name).is_none(), "{name}");
+    }
+    assert!(state["frames"]["tool0"].get("velocity_dq").is_none());
+}
+
+#[test]
+fn a_derivatives_value_that_is_not_a_boolean_is_named() {
+    for value in [json!(1), json!("true"), json!(null), json!([true]), json!({"on": true})] {
+        let mut request = ur5_request();
+        request["derivatives"] = value;
+        assert_fails_naming(&request.to_string(), &["invalid request", "`derivatives`", "boolean"]);
+    }
+}
+
+#[test]
+fn fext_with_the_wrong_number_of_forces_is_named() {
+    let mut request = ur5_request();
+    request["derivatives"] = json!(true);
+    let mut short = ur5_state();
+    short["fext"] = json!(vec![vec![0.0; 6]; 5]);
+    request["states"] = json!([ur5_state(), short]);
+    assert_fails_naming(
+        &request.to_string(),
+        &["state 1", "fext has 5 forces", "the model has 6 joints"],
+    );
+    let mut empty = ur5_state();
+    empty["fext"] = json!([]);
+    request["states"] = json!([empty]);
+    assert_fails_naming(&request.to_string(), &["state 0", "fext has 0 forces"]);
+}
+
+#[test]
+fn a_force_that_is_not_a_six_vector_is_named() {
+    for length in [5, 7, 0] {
+        let mut state = ur5_state();
+        state["fext"] = ur5_fext();
+        state["fext"][2] = json!(vec![1.0; length]);
+        let mut request = ur5_request();
+        request["states"] = json!([state]);
+        assert_fails_naming(
+            &request.to_string(),
+            &["state 0", "fext[2] (joint 'elbow_joint')", &format!("has {length} entries")],
+        );
+    }
+}
+
+#[test]
+fn a_force_with_a_non_finite_entry_is_named() {
+    // JSON has no NaN: a number too large for a double, or a null, stands for one.
+    for bad in ["1e999", "-1e400", "null"] {
+        let mut state = ur5_state();
+        state["fext"] = ur5_fext();
+        state["fext"][3][4] = json!("BAD");
+        let mut request = ur5_request();
+        request["derivatives"] = json!(true);
+        request["states"] = json!([ur5_state(), state]);
+        let input = request.to_string().replace("\"BAD\"", bad);
+        let line = assert_fails_naming(&input, &["invalid request", "state 1", "fext", "finite"]);
+        assert_eq!(line.matches(" at line ").count(), 1, "one position: {line}");
+    }
+    // A list that is not one of forces.
+    for bad in [json!(3), json!("none"), json!([1.0, 2.0]), json!({"tool0": vec![0.0; 6]})] {
+        let mut state = ur5_state();
+        state["fext"] = bad;
+        let mut request = ur5_request();
+        request["states"] = json!([state]);
+        assert_fails_naming(&request.to_string(), &["invalid request", "state 0", "fext"]);
+    }
+}
+
+#[test]
+fn an_unknown_frame_is_named_with_derivatives_too() {
+    let mut request = ur5_request();
+    request["derivatives"] = json!(true);
+    request["frames"] = json!(["tool0", "FL_foot"]);
+    assert_fails_naming(&request.to_string(), &["no frame named 'FL_foot'"]);
+}
+
+#[test]
+fn a_nan_in_fext_given_through_the_library_is_a_typed_error() {
+    // The library's API takes what JSON cannot carry.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the repository");
+    let mut state: oracle_tests::State = serde_json::from_value(ur5_state()).unwrap();
+    let mut fext = vec![vec![0.0; 6]; 6];
+    fext[4][1] = f64::NAN;
+    state.fext = Some(fext);
+    let request = oracle_tests::Request {
+        urdf: "oracle-tests/urdf/ur5.urdf".into(),
+        root: oracle_tests::Root::Fixed,
+        frames: vec![],
+        derivatives: true,
+        states: vec![serde_json::from_value(ur5_state()).unwrap(), state],
+    };
+    let error = oracle_tests::evaluate(&request, root).expect_err("a NaN force is refused");
+    assert!(matches!(
+        &error,
+        oracle_tests::EvalError::Fext {
+            state: 1,
+            error: oracle_tests::FextError::NonFinite { index: 4, component: 1, .. },
+        }
+    ));
+    assert_eq!(
+        error.to_string(),
+        "state 1: fext[4][1] (joint 'wrist_2_joint') is not finite (NaN)"
+    );
+}
