@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use controller::models::{BUILTIN, Description, UrdfSource};
 
 use crate::demo::{Demo, DemoState, TerrainChoice, parse_kind};
-use crate::dynamics::Dynamics;
+use crate::dynamics::{AbaDerivatives, Dynamics, RneaDerivatives};
 use crate::kernels::KernelBench;
 
 #[wasm_bindgen]
@@ -35,7 +35,8 @@ fn error(message: String) -> JsError {
 }
 
 /// A URDF model and its workspace: the dynamics library for JavaScript. Matrices come back
-/// row-major in a `Float64Array`.
+/// row-major in a `Float64Array`. External forces `fext` are flat: 6 numbers per joint
+/// (`jointCount`, in `jointNames()` order), the force then the moment, in that joint's frame.
 #[wasm_bindgen(js_name = RobotModel)]
 pub struct JsRobotModel(Dynamics);
 
@@ -77,6 +78,13 @@ impl JsRobotModel {
         self.0.neutral()
     }
 
+    /// The number of joints, `jointNames().length` (the free-flyer `root_joint` counted, the
+    /// universe not): `fext` holds `6 * jointCount` numbers.
+    #[wasm_bindgen(getter, js_name = jointCount)]
+    pub fn joint_count(&self) -> usize {
+        self.0.joint_count()
+    }
+
     /// Joint names in model order.
     #[wasm_bindgen(js_name = jointNames)]
     pub fn joint_names(&self) -> Vec<String> {
@@ -95,9 +103,38 @@ impl JsRobotModel {
         self.0.mass_matrix(q).map_err(error)
     }
 
-    /// Inverse dynamics tau(q, v, a) (RNEA).
-    pub fn rnea(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> Result<Vec<f64>, JsError> {
-        self.0.rnea(q, v, a).map_err(error)
+    /// Inverse dynamics tau(q, v, a) (RNEA). `fext` (optional; `undefined` or `null` for none):
+    /// external forces on the bodies, 6 numbers per joint (`jointCount`), the force then the
+    /// moment, each in its joint's frame; then tau = M a + C v + g - sum J_i^T fext_i.
+    pub fn rnea(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        fext: Option<Vec<f64>>,
+    ) -> Result<Vec<f64>, JsError> {
+        match fext {
+            Some(fext) => self.0.rnea_with_external_forces(q, v, a, &fext),
+            None => self.0.rnea(q, v, a),
+        }
+        .map_err(error)
+    }
+
+    /// The derivatives of inverse dynamics at (q, v, a), with the external forces `fext` when
+    /// given (as `rnea`): `{tau, dtauDq, dtauDv}`, `tau` of length nv and the two nv x nv
+    /// row-major (`dtauDq[i * nv + j]` = d tau_i / dq_j, q's tangent direction j, the index of
+    /// v). d tau / da is `massMatrix(q)`.
+    #[wasm_bindgen(js_name = rneaDerivatives)]
+    pub fn rnea_derivatives(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        fext: Option<Vec<f64>>,
+    ) -> Result<Object, JsError> {
+        let RneaDerivatives { tau, dtau_dq, dtau_dv } =
+            self.0.rnea_derivatives(q, v, a, fext.as_deref()).map_err(error)?;
+        Ok(arrays([("tau", tau), ("dtauDq", dtau_dq), ("dtauDv", dtau_dv)]))
     }
 
     /// C(q, v) v + g(q).
@@ -106,9 +143,37 @@ impl JsRobotModel {
         self.0.nonlinear_effects(q, v).map_err(error)
     }
 
-    /// Forward dynamics a(q, v, tau) (ABA).
-    pub fn aba(&mut self, q: &[f64], v: &[f64], tau: &[f64]) -> Result<Vec<f64>, JsError> {
-        self.0.aba(q, v, tau).map_err(error)
+    /// Forward dynamics a(q, v, tau) (ABA), with the external forces `fext` when given (as
+    /// `rnea`).
+    pub fn aba(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        fext: Option<Vec<f64>>,
+    ) -> Result<Vec<f64>, JsError> {
+        match fext {
+            Some(fext) => self.0.aba_with_external_forces(q, v, tau, &fext),
+            None => self.0.aba(q, v, tau),
+        }
+        .map_err(error)
+    }
+
+    /// The derivatives of forward dynamics at (q, v, tau), with the external forces `fext` when
+    /// given (as `rnea`): `{ddq, ddqDq, ddqDv, ddqDtau}`, `ddq` (what `aba` returns) of length
+    /// nv and the three nv x nv row-major (`ddqDq[i * nv + j]` = d ddq_i / dq_j, q's tangent
+    /// direction j). `ddqDtau` is M^-1.
+    #[wasm_bindgen(js_name = abaDerivatives)]
+    pub fn aba_derivatives(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        fext: Option<Vec<f64>>,
+    ) -> Result<Object, JsError> {
+        let AbaDerivatives { ddq, ddq_dq, ddq_dv, ddq_dtau } =
+            self.0.aba_derivatives(q, v, tau, fext.as_deref()).map_err(error)?;
+        Ok(arrays([("ddq", ddq), ("ddqDq", ddq_dq), ("ddqDv", ddq_dv), ("ddqDtau", ddq_dtau)]))
     }
 
     /// The centroidal momentum matrix Ag(q), 6 x nv row-major, linear rows first (CCRBA).
@@ -145,6 +210,15 @@ pub struct Simulation {
 fn set(object: &Object, key: &str, value: JsValue) {
     // Setting a property on a plain new object cannot fail.
     let _ = Reflect::set(object, &JsValue::from_str(key), &value);
+}
+
+/// A plain object of `Float64Array`s.
+fn arrays<const N: usize>(entries: [(&str, Vec<f64>); N]) -> Object {
+    let o = Object::new();
+    for (key, values) in entries {
+        set(&o, key, js_sys::Float64Array::from(values.as_slice()).into());
+    }
+    o
 }
 
 fn state_object(s: &DemoState, fault: Option<&str>) -> Object {

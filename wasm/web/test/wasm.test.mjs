@@ -1,6 +1,8 @@
 // The WebAssembly build under Node: the dynamics library against Pinocchio's committed answers
-// (oracle-tests/fixtures, the tolerance of the Rust conformance tests), errors as exceptions
-// with the library's message, the panic hook, the simulation and the kernel benchmark.
+// (oracle-tests/fixtures, the tolerance of the Rust conformance tests), external forces and the
+// RNEA and ABA derivatives (against Pinocchio, and against finite differences taken here), errors
+// as exceptions with the library's message, the panic hook, the simulation and the kernel
+// benchmark.
 //
 // Needs `npm run build` (or `node build.mjs --wasm-only`) first: it loads pkg/.
 
@@ -38,6 +40,7 @@ const fixtures = fs
 
 test('the wasm dynamics agree with Pinocchio on every committed fixture robot', () => {
   assert.ok(fixtures.length >= 9, `${fixtures.length} fixtures`);
+  let derivatives = 0;
   for (const { input, expected } of fixtures) {
     const name = path.basename(input.urdf);
     const model = new RobotModel(fs.readFileSync(path.join(workspace, input.urdf), 'utf8'), input.root === 'free_flyer');
@@ -46,9 +49,12 @@ test('the wasm dynamics agree with Pinocchio on every committed fixture robot', 
     assert.deepEqual(model.jointNames(), expected.joint_names, name);
     assert.ok(Math.abs(model.totalMass - expected.total_mass) < 1e-9 * expected.total_mass, name);
     const frames = model.frameNames();
-    input.states.forEach(({ q, v, a, tau }, k) => {
+    input.states.forEach(({ q, v, a, tau, fext: forces }, k) => {
       const r = expected.results[k];
       const at = `${name} state ${k}`;
+      // A derivatives fixture's odd states carry external forces, one [6] per joint: there
+      // Pinocchio's rnea and aba (and their derivatives) are with them.
+      const fext = forces === undefined ? undefined : forces.flat();
       // A quantity Pinocchio returned as NaN (ABA on Romeo's inertias) is left out of the
       // fixture and named in its errors: there the wasm must refuse it, naming the joint.
       const check = (key, compute) => {
@@ -60,9 +66,23 @@ test('the wasm dynamics agree with Pinocchio on every committed fixture robot', 
         }
       };
       check('M', () => model.massMatrix(q));
-      check('rnea', () => model.rnea(q, v, a));
+      check('rnea', () => model.rnea(q, v, a, fext));
       check('nle', () => model.nonlinearEffects(q, v));
-      check('aba', () => model.aba(q, v, tau));
+      check('aba', () => model.aba(q, v, tau, fext));
+      if (input.derivatives) {
+        const rnea = model.rneaDerivatives(q, v, a, fext);
+        close(rnea.tau, r.rnea, `${at} rneaDerivatives tau`);
+        check('rnea_dq', () => rnea.dtauDq);
+        check('rnea_dv', () => rnea.dtauDv);
+        // Computed once; where Pinocchio's ABA gave NaN (Romeo) every call throws.
+        let found;
+        const aba = () => (found ??= model.abaDerivatives(q, v, tau, fext));
+        check('aba_dq', () => aba().ddqDq);
+        check('aba_dv', () => aba().ddqDv);
+        check('aba_dtau', () => aba().ddqDtau);
+        if (found) close(found.ddq, r.aba, `${at} abaDerivatives ddq`);
+        derivatives += 1;
+      }
       check('Ag', () => model.centroidalMap(q));
       check('hg', () => model.centroidalMomentum(q, v));
       check('com', () => model.centerOfMass(q));
@@ -76,6 +96,8 @@ test('the wasm dynamics agree with Pinocchio on every committed fixture robot', 
     });
     model.free();
   }
+  // The derivatives fixtures (<name>_derivatives.json) are checked where they exist.
+  if (fixtures.some((f) => f.input.derivatives)) assert.ok(derivatives > 0);
 });
 
 test('typed arrays and plain arrays both go in; results are Float64Arrays', () => {
@@ -107,6 +129,205 @@ test('bad input is a JavaScript Error with the library\'s message', () => {
   }
   // The model still works after refusing.
   assert.equal(vehicle.massMatrix(vehicle.neutral()).length, 324);
+});
+
+// External forces and the RNEA and ABA derivatives, against finite differences taken here.
+
+const HOPPER = 'spatial/examples/hopper.urdf';
+const urdf = (file) => fs.readFileSync(path.join(workspace, file), 'utf8');
+
+/** max |got - expected| <= tolerance (1 + max |expected|). */
+function near(got, expected, tolerance, what) {
+  const [g, e] = [Array.from(got), Array.from(expected)];
+  assert.equal(g.length, e.length, `${what}: ${g.length} values for ${e.length}`);
+  const scale = 1 + Math.max(0, ...e.map(Math.abs));
+  const worst = Math.max(0, ...g.map((x, i) => Math.abs(x - e[i])));
+  assert.ok(worst <= tolerance * scale, `${what}: error ${worst} over ${tolerance * scale}`);
+}
+
+/** The row-major product of two row-major n x n matrices. */
+function product(x, y, n) {
+  const out = new Float64Array(n * n);
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < n; k++) {
+      for (let j = 0; j < n; j++) out[i * n + j] += x[i * n + k] * y[k * n + j];
+    }
+  }
+  return out;
+}
+
+const identity = (n) => Float64Array.from({ length: n * n }, (_, i) => (i % (n + 1) === 0 ? 1 : 0));
+
+/** The row-major n x n Jacobian of f by central differences: column k is
+ * (f(step(k, h)) - f(step(k, -h))) / 2h. */
+function centralDifference(f, step, n, h = 1e-6) {
+  const out = new Float64Array(n * n);
+  for (let k = 0; k < n; k++) {
+    const [plus, minus] = [f(step(k, h)), f(step(k, -h))];
+    for (let i = 0; i < n; i++) out[i * n + k] = (plus[i] - minus[i]) / (2 * h);
+  }
+  return out;
+}
+
+/** x + h e_k. */
+const along = (x) => (k, h) => {
+  const out = Float64Array.from(x);
+  out[k] += h;
+  return out;
+};
+
+/** q moved by h along tangent direction k, for a free-flyer whose base has the identity
+ * orientation followed by 1-dof joints: translation, then rotation about the base's axis k - 3
+ * (the quaternion (sin(h/2) e, cos(h/2)), translation unchanged), then q[k + 1]. */
+const tangent = (q) => {
+  assert.deepEqual(Array.from(q.slice(3, 7)), [0, 0, 0, 1], 'the base orientation is the identity');
+  return (k, h) => {
+    const out = Float64Array.from(q);
+    if (k < 3) out[k] += h;
+    else if (k < 6) {
+      out[k] = Math.sin(h / 2);
+      out[6] = Math.cos(h / 2);
+    } else out[k + 1] += h;
+    return out;
+  };
+};
+
+/** A state of a free-flyer with 1-dof joints: the base at p with the identity orientation,
+ * the joints bent, a velocity and an acceleration in every direction, and external forces on
+ * every body. */
+function state(model) {
+  const q = model.neutral();
+  q.set([0.1, -0.2, 0.4]);
+  for (let i = 7; i < model.nq; i++) q[i] = 0.6 * Math.sin(1.7 * i) - 0.3;
+  const v = Float64Array.from({ length: model.nv }, (_, i) => Math.cos(2.3 * i + 0.5));
+  const a = Float64Array.from({ length: model.nv }, (_, i) => 0.8 * Math.sin(1.1 * i + 0.2));
+  const fext = Float64Array.from({ length: 6 * model.jointCount }, (_, i) => 4 * Math.sin(0.9 * i + 1));
+  return { q, v, a, fext };
+}
+
+test('jointCount sizes fext: jointNames().length, the free-flyer counted', () => {
+  const hopper = new RobotModel(urdf(HOPPER));
+  assert.equal(hopper.jointCount, 3);
+  assert.deepEqual(hopper.jointNames(), ['root_joint', 'hip', 'knee']);
+  assert.equal(new RobotModel(urdf(HOPPER), false).jointCount, 2);
+  const vehicle = new RobotModel(urdf('models/vehicle.urdf'));
+  assert.equal(vehicle.jointCount, vehicle.jointNames().length);
+  assert.equal(vehicle.jointCount, 13);
+});
+
+test('fext: a force on the free-flyer base changes its 6 torques by minus that force', () => {
+  const model = new RobotModel(urdf(HOPPER));
+  const zero = new Float64Array(model.nv);
+  const f = [3, -2, 5, 0.4, -0.7, 0.2];
+  const fext = [...f, ...Array(12).fill(0)];
+  const bent = model.neutral();
+  bent.set([0.5, -0.8], 7);
+  for (const q of [model.neutral(), bent]) {
+    for (const [v, a] of [[zero, zero], [state(model).v, state(model).a]]) {
+      const free = model.rnea(q, v, a);
+      const pushed = model.rnea(q, v, a, fext);
+      // J^T f on the base body is f itself (the free-flyer's velocity is in the base's frame);
+      // the joints below it feel nothing.
+      near(Array.from(pushed, (x, i) => x - free[i]), [...f.map((x) => -x), 0, 0], 1e-12, 'tau(fext) - tau');
+    }
+    // No forces, and null or undefined, are the same as none.
+    near(model.rnea(q, zero, zero, new Float64Array(18)), model.rnea(q, zero, zero), 1e-15, 'zero fext');
+    near(model.rnea(q, zero, zero, null), model.rnea(q, zero, zero), 0, 'null fext');
+    near(model.rnea(q, zero, zero, undefined), model.rnea(q, zero, zero), 0, 'undefined fext');
+  }
+  // Holding the whole hopper up by its base, at the centre of mass: no torque is left for the
+  // base to need (the base frame is the world's at neutral).
+  const q = model.neutral();
+  const weight = model.totalMass * 9.81;
+  const [cx, cy] = model.centerOfMass(q);
+  const held = model.rnea(q, zero, zero, [0, 0, weight, cy * weight, -cx * weight, 0, ...Array(12).fill(0)]);
+  near(held.slice(0, 6), new Float64Array(6), 1e-12, 'held by the base');
+  // ABA with the same forces inverts RNEA with them; a plain array is the same as a typed one.
+  const { v, a, fext: forces } = state(model);
+  const tau = model.rnea(bent, v, a, forces);
+  near(model.aba(bent, v, tau, Array.from(forces)), a, 1e-9, 'aba(rnea(a, fext), fext)');
+  assert.deepEqual(Array.from(model.rnea(bent, v, a, Array.from(forces))), Array.from(tau));
+});
+
+test('rneaDerivatives agree with central differences of rnea, with and without fext', () => {
+  for (const file of [HOPPER, 'models/vehicle.urdf']) {
+    const model = new RobotModel(urdf(file));
+    const { nv } = model;
+    const { q, v, a, fext: forces } = state(model);
+    for (const fext of [undefined, forces]) {
+      const at = `${path.basename(file)} ${fext ? 'with' : 'without'} fext`;
+      const d = model.rneaDerivatives(q, v, a, fext);
+      assert.deepEqual(Object.keys(d).sort(), ['dtauDq', 'dtauDv', 'tau']);
+      assert.ok(d.dtauDq instanceof Float64Array && d.dtauDq.length === nv * nv && d.dtauDv.length === nv * nv);
+      near(d.tau, model.rnea(q, v, a, fext), 1e-12, `${at}: tau`);
+      const dv = centralDifference((x) => model.rnea(q, x, a, fext), along(v), nv);
+      near(d.dtauDv, dv, 1e-6, `${at}: dtauDv`);
+      const dq = centralDifference((x) => model.rnea(x, v, a, fext), tangent(q), nv);
+      near(d.dtauDq, dq, 1e-6, `${at}: dtauDq`);
+      // d tau / da is the mass matrix.
+      near(centralDifference((x) => model.rnea(q, v, x, fext), along(a), nv), model.massMatrix(q), 1e-6, `${at}: dtau/da`);
+    }
+    model.free();
+  }
+});
+
+test('abaDerivatives: ddqDtau times the mass matrix is the identity, and central differences of aba', () => {
+  for (const file of [HOPPER, 'models/vehicle.urdf']) {
+    const model = new RobotModel(urdf(file));
+    const { nv } = model;
+    const { q, v, a, fext: forces } = state(model);
+    for (const fext of [undefined, forces]) {
+      const at = `${path.basename(file)} ${fext ? 'with' : 'without'} fext`;
+      const tau = model.rnea(q, v, a, fext);
+      const d = model.abaDerivatives(q, v, tau, fext);
+      assert.deepEqual(Object.keys(d).sort(), ['ddq', 'ddqDq', 'ddqDtau', 'ddqDv']);
+      near(d.ddq, a, 1e-9, `${at}: ddq`);
+      near(d.ddq, model.aba(q, v, tau, fext), 1e-12, `${at}: ddq is aba's`);
+      const m = model.massMatrix(q);
+      near(product(d.ddqDtau, m, nv), identity(nv), 1e-9, `${at}: ddqDtau M`);
+      near(product(m, d.ddqDtau, nv), identity(nv), 1e-9, `${at}: M ddqDtau`);
+      near(d.ddqDtau, centralDifference((x) => model.aba(q, v, x, fext), along(tau), nv), 1e-6, `${at}: ddqDtau`);
+      near(d.ddqDv, centralDifference((x) => model.aba(q, x, tau, fext), along(v), nv), 1e-6, `${at}: ddqDv`);
+      near(d.ddqDq, centralDifference((x) => model.aba(x, v, tau, fext), tangent(q), nv), 1e-6, `${at}: ddqDq`);
+      // d ddq / dv = -M^-1 d tau / dv at the accelerations ABA gives.
+      const { dtauDv } = model.rneaDerivatives(q, v, d.ddq, fext);
+      near(d.ddqDv, product(d.ddqDtau, dtauDv, nv).map((x) => -x), 1e-9, `${at}: ddqDv = -M^-1 dtauDv`);
+    }
+    model.free();
+  }
+});
+
+test('a bad fext, or a bad state for the derivatives, is an Error naming it', () => {
+  const model = new RobotModel(urdf(HOPPER));
+  const { q, v, a, fext } = state(model);
+  const tau = model.rnea(q, v, a);
+  const spoiled = (k, x) => {
+    const out = Float64Array.from(fext);
+    out[k] = x;
+    return out;
+  };
+  const cases = [
+    [() => model.rnea(q, v, a, new Float64Array(5)), /^fext has length 5, but the model needs 18$/],
+    [() => model.rnea(q, v, a, []), /^fext has length 0, but the model needs 18$/],
+    [() => model.aba(q, v, tau, Array(24).fill(0)), /^fext has length 24, but the model needs 18$/],
+    [() => model.rneaDerivatives(q, v, a, fext.slice(0, 12)), /^fext has length 12, but the model needs 18$/],
+    [() => model.abaDerivatives(q, v, tau, [...fext, 0]), /^fext has length 19, but the model needs 18$/],
+    [() => model.rnea(q, v, a, spoiled(7, NaN)), /^fext\[7\] is not finite \(NaN\)$/],
+    [() => model.aba(q, v, tau, spoiled(0, NaN)), /^fext\[0\] is not finite \(NaN\)$/],
+    [() => model.rneaDerivatives(q, v, a, spoiled(17, Infinity)), /^fext\[17\] is not finite \(inf\)$/],
+    [() => model.abaDerivatives(q, v, tau, spoiled(9, -Infinity)), /^fext\[9\] is not finite \(-inf\)$/],
+    [() => model.rnea(q, v, a, ['x', ...Array(17).fill(0)]), /^fext\[0\] is not finite \(NaN\)$/],
+    [() => model.rneaDerivatives(new Float64Array(3), v, a), /^q has length 3, but the model needs 9$/],
+    [() => model.rneaDerivatives(q, v, a.slice(1)), /^a has length 7, but the model needs 8$/],
+    [() => model.abaDerivatives(q, [NaN, ...v.slice(1)], tau), /^v\[0\] is not finite \(NaN\)$/],
+    [() => model.abaDerivatives(q, v, tau.slice(2)), /^tau has length 6, but the model needs 8$/],
+    [() => model.abaDerivatives(new Float64Array(9), v, tau), /norm 0, which should be 1/],
+  ];
+  for (const [f, pattern] of cases) {
+    assert.throws(f, (e) => e instanceof Error && pattern.test(e.message), String(pattern));
+  }
+  // The model still works after refusing.
+  near(model.abaDerivatives(q, v, tau, fext).ddq, model.aba(q, v, tau, fext), 1e-12, 'after errors');
 });
 
 test('the simulation refuses out-of-range values with a message and keeps running', () => {
