@@ -97,6 +97,9 @@ pub struct Diagnostics {
     pub foot_targets: [FootTarget; LEGS],
     /// Whether any torque was clamped to its effort limit.
     pub saturated: bool,
+    /// How much the clamping took from the stance feet's push along the terrain normal (N):
+    /// the next tick's mass estimate holds while it exceeds `smc.disturbance_bound`.
+    pub actuator_deficit: f64,
 }
 
 /// A tick's result.
@@ -239,7 +242,7 @@ impl Controller {
         self.free_legs(state, &frame, command, &previous, &stance);
         let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
         self.stance_legs(state, &frame, &rotation, wrench, &stance);
-        self.clamp_torques();
+        self.clamp_torques(&frame.normal(), &stance);
         Ok(&self.output)
     }
 
@@ -409,8 +412,13 @@ impl Controller {
                         desired: command.height,
                         ..Default::default()
                     };
-                    d.height_control =
-                        self.smc.update(&tracking, state.terrain.slope, gravity.norm(), dt);
+                    d.height_control = self.smc.update(
+                        &tracking,
+                        state.terrain.slope,
+                        gravity.norm(),
+                        dt,
+                        d.actuator_deficit,
+                    );
                     set_force_along(&mut wrench, &frame.normal(), d.height_control.force);
                     self.torso.set_mass(self.smc.mass())?;
                 }
@@ -469,19 +477,40 @@ impl Controller {
 
     /// Clamps to the model's effort limits, as `spatial` reads them and the plant applies
     /// them: an infinite limit (a URDF `<limit>` without `effort`, or no `<limit>`) means
-    /// none, and a limit of 0 holds the torque at 0.
-    fn clamp_torques(&mut self) {
+    /// none, and a limit of 0 holds the torque at 0. Measures what the clamping took from the
+    /// stance feet's force along `normal`.
+    fn clamp_torques(&mut self, normal: &Vector3<f64>, stance: &[bool; LEGS]) {
         let mut saturated = false;
+        let mut deficit = 0.0;
         if self.params.robot.clamp_torques {
+            let requested = self.output.torques;
             for (tau, &limit) in self.output.torques.iter_mut().zip(self.robot.effort()) {
                 if tau.abs() > limit {
                     *tau = tau.clamp(-limit, limit);
                     saturated = true;
                 }
             }
+            for leg in (0..LEGS).filter(|&l| stance[l]) {
+                let joints = &self.robot.joint_v()[leg];
+                let withheld = Vector3::from_fn(|k, _| {
+                    requested[joints[k] - 6] - self.output.torques[joints[k] - 6]
+                });
+                deficit += withheld_push(&self.robot.legs()[leg].jacobian, &withheld, normal);
+            }
         }
-        self.output.diagnostics.saturated = saturated;
+        let d = &mut self.output.diagnostics;
+        (d.saturated, d.actuator_deficit) = (saturated, deficit);
     }
+}
+
+/// The push along `normal` that a stance leg loses when `withheld` is taken from its joint
+/// torques: the torques `-J^T f` give the force `f` on the robot (eq. 16), so the force lost
+/// is `-J^-T withheld`. Zero for a singular leg, whose force the torques do not determine.
+fn withheld_push(jacobian: &Matrix3<f64>, withheld: &Vector3<f64>, normal: &Vector3<f64>) -> f64 {
+    if *withheld == Vector3::zeros() {
+        return 0.0;
+    }
+    jacobian.transpose().lu().solve(withheld).map_or(0.0, |gained| -gained.dot(normal))
 }
 
 /// Writes one leg's three torques at its joints' places in model order (`joint_v`, the
@@ -528,5 +557,6 @@ fn initial_diagnostics(mass: f64) -> Diagnostics {
         height_control: HeightControl::default(),
         foot_targets: [FootTarget::default(); LEGS],
         saturated: false,
+        actuator_deficit: 0.0,
     }
 }

@@ -17,6 +17,12 @@
 //! `s_delta = 0` and the estimate is frozen, which is what stops it drifting.
 //!
 //! The estimate is integrated by explicit Euler at each tick and clamped to a positive range.
+//!
+//! The argument assumes the plant gets eq. 38's force up to `d_z`. When the actuators' limits
+//! take more than `D` from it (a load's impact drives the knees into their limits), the torso
+//! sinks for want of torque rather than for a wrong mass, and eq. 39 would wind the estimate up
+//! to its ceiling; the estimate then holds (conditional integration, the usual anti-windup) and
+//! adapts again once the force is delivered.
 
 use crate::params::SmcParams;
 use crate::{Error, Result};
@@ -96,13 +102,16 @@ impl HeightSmc {
     }
 
     /// Eq. 38's force for the current estimate, then eq. 39 integrated over `dt` seconds on a
-    /// slope of `slope` rad with gravity `gravity` (m/s^2, positive).
+    /// slope of `slope` rad with gravity `gravity` (m/s^2, positive). `actuator_deficit` is how
+    /// much of the last force the actuators' limits withheld (N, along the normal): above `D`
+    /// the estimate holds.
     pub fn update(
         &mut self,
         z: &HeightTracking,
         slope: f64,
         gravity: f64,
         dt: f64,
+        actuator_deficit: f64,
     ) -> HeightControl {
         let p = &self.params;
         let (error, error_rate) = (z.height - z.desired, z.rate - z.desired_rate);
@@ -110,8 +119,13 @@ impl HeightSmc {
         let regressor = p.lambda * error_rate - z.desired_acceleration - gravity * slope.cos();
         let force = -regressor * self.mass - p.eta * surface;
         let distance = boundary_distance(surface, self.boundary_layer());
-        let [low, high] = p.mass_range;
-        self.mass = (self.mass + dt * p.gamma * regressor * distance).clamp(low, high);
+        let [low, mut high] = p.mass_range;
+        if actuator_deficit > p.disturbance_bound {
+            // The integrator clamp of anti-windup: no higher than the weight the feet carry.
+            let carried = (force - actuator_deficit) / (gravity * slope.cos());
+            high = high.min(carried.max(self.mass));
+        }
+        self.mass = (self.mass + dt * p.gamma * regressor * distance).clamp(low, high.max(low));
         HeightControl { force, surface, distance, mass: self.mass }
     }
 }

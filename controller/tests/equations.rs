@@ -65,7 +65,7 @@ fn tracking(height: f64, rate: f64) -> HeightTracking {
 #[test]
 fn a_sinking_vehicle_raises_the_estimate_and_a_rising_one_lowers_it() {
     let mut smc = HeightSmc::new(smc_params()).unwrap();
-    let step = smc.update(&tracking(0.65, -0.1), 0.0, G, 0.001);
+    let step = smc.update(&tracking(0.65, -0.1), 0.0, G, 0.001, 0.0);
     assert!(step.surface < 0.0 && step.distance < 0.0);
     assert!(step.mass > 150.0, "sinking: {}", step.mass);
     // Eq. 39 by hand: gamma * (lambda z~' - g) * s_delta * dt.
@@ -73,7 +73,30 @@ fn a_sinking_vehicle_raises_the_estimate_and_a_rising_one_lowers_it() {
     let expected = 150.0 + 0.001 * 150.0 * (30.0 * -0.1 - G) * (s + 0.02);
     assert!((step.mass - expected).abs() < 1e-9, "{} vs {expected}", step.mass);
     let mut smc = HeightSmc::new(smc_params()).unwrap();
-    assert!(smc.update(&tracking(0.72, 0.1), 0.0, G, 0.001).mass < 150.0, "rising");
+    assert!(smc.update(&tracking(0.72, 0.1), 0.0, G, 0.001, 0.0).mass < 150.0, "rising");
+}
+
+#[test]
+fn while_the_actuators_withhold_force_the_estimate_rises_no_higher_than_the_carried_weight() {
+    let params = smc_params();
+    let bound = params.disturbance_bound;
+    let sinking = tracking(0.62, -0.4);
+    let fresh = || HeightSmc::new(params.clone()).unwrap();
+    // Eq. 38's force at the initial 150 kg (dt = 0 leaves the estimate alone).
+    let force = fresh().update(&sinking, 0.0, G, 0.0, 0.0).force;
+    let (dt, carrying) = (0.01, |kg: f64| force - kg * G);
+    let free = fresh().update(&sinking, 0.0, G, dt, 0.0).mass;
+    assert!(free > 200.0, "eq. 39 alone: {free}");
+    // A deficit up to D is the disturbance eq. 34 allows for: eq. 39 as it is.
+    assert_eq!(fresh().update(&sinking, 0.0, G, dt, bound).mass, free);
+    // The feet carry the weight of 155 kg: the estimate rises that far and no further.
+    let capped = fresh().update(&sinking, 0.0, G, dt, carrying(155.0)).mass;
+    assert!((capped - 155.0).abs() < 1e-9, "{capped}");
+    // They carry less than the estimate's weight: it holds.
+    assert_eq!(fresh().update(&sinking, 0.0, G, dt, carrying(140.0)).mass, 150.0);
+    // Held high above the layer, the estimate still falls while the actuators withhold force.
+    let high = fresh().update(&tracking(0.75, 0.0), 0.0, G, dt, 1e9).mass;
+    assert!(high < 150.0, "{high}");
 }
 
 #[test]
@@ -82,7 +105,7 @@ fn the_estimate_is_frozen_inside_the_boundary_layer() {
     assert!((smc.boundary_layer() - 0.02).abs() < 1e-15, "phi = D / eta = 30 / 1500");
     // s = z~' + 30 z~ = 0.01 - 0.006 = 0.004, inside |s| < 0.02.
     for _ in 0..1000 {
-        let step = smc.update(&tracking(0.6868, 0.01), 0.0, G, 0.001);
+        let step = smc.update(&tracking(0.6868, 0.01), 0.0, G, 0.001, 0.0);
         assert_eq!(step.distance, 0.0);
     }
     assert_eq!(smc.mass(), 150.0);
@@ -92,10 +115,10 @@ fn the_estimate_is_frozen_inside_the_boundary_layer() {
 fn at_the_desired_height_the_force_is_the_estimated_weight_along_the_normal() {
     let mut smc = HeightSmc::new(SmcParams { initial_mass: 200.0, ..smc_params() }).unwrap();
     let slope: f64 = 0.2;
-    let step = smc.update(&tracking(0.687, 0.0), slope, G, 0.001);
+    let step = smc.update(&tracking(0.687, 0.0), slope, G, 0.001, 0.0);
     assert!((step.force - 200.0 * G * slope.cos()).abs() < 1e-9);
     // Eq. 38 away from it: F_z = -(lambda z~' - g) m_e - eta s.
-    let step = smc.update(&tracking(0.68, 0.05), 0.0, G, 0.0);
+    let step = smc.update(&tracking(0.68, 0.05), 0.0, G, 0.0, 0.0);
     let (e, de) = (0.68 - 0.687, 0.05);
     let expected = -(30.0 * de - G) * 200.0 - 1500.0 * (de + 30.0 * e);
     assert!((step.force - expected).abs() < 1e-9);
@@ -106,12 +129,12 @@ fn the_estimate_stays_in_its_range() {
     let params = SmcParams { mass_range: [100.0, 300.0], ..smc_params() };
     let mut smc = HeightSmc::new(params).unwrap();
     for _ in 0..100 {
-        smc.update(&tracking(0.2, -5.0), 0.0, G, 0.02);
+        smc.update(&tracking(0.2, -5.0), 0.0, G, 0.02, 0.0);
     }
     assert_eq!(smc.mass(), 300.0);
     // Too high and rising slowly (lambda z~' < g, so the regressor is still about -g).
     for _ in 0..100 {
-        smc.update(&tracking(1.5, 0.1), 0.0, G, 0.02);
+        smc.update(&tracking(1.5, 0.1), 0.0, G, 0.02, 0.0);
     }
     assert_eq!(smc.mass(), 100.0);
     assert!(
@@ -137,7 +160,7 @@ fn on_a_point_mass_the_height_and_the_mass_converge() {
     for k in 0..20000 {
         let t = k as f64 * dt;
         let disturbance = 20.0 * (7.0 * t).sin();
-        let step = smc.update(&tracking(z, dz), 0.0, G, dt);
+        let step = smc.update(&tracking(z, dz), 0.0, G, dt, 0.0);
         let ddz = (step.force - mass * G - disturbance) / mass;
         dz += ddz * dt;
         z += dz * dt;
