@@ -2,13 +2,14 @@
 //! external forces applied to its bodies, and the semi-implicit Euler step on the
 //! configuration manifold.
 //!
-//! The step is `a = ABA(q, v, tau + sum J_c^T f_c)`, `v += dt a`, `q = integrate(q, v dt)`:
+//! The step is `a = ABA(q, v, tau, f_ext)`, `v += dt a`, `q = integrate(q, v dt)`, where `f_ext`
+//! are the applied forces, one per body, as `spatial`'s external forces:
 //! symplectic Euler, first order, with the velocity updated first so that the position moves
 //! with the new velocity. It is the scheme MuJoCo calls `Euler`. A higher-order scheme would
 //! not pay for itself here: the step is set by the contact stiffness (see the crate
 //! documentation), not by accuracy, and contacts are not smooth.
 
-use spatial::{Data, Force, Model, Motion, SE3, Vector3};
+use spatial::{Data, Force, Model, SE3, Vector3};
 
 use crate::error::{Result, check_finite};
 
@@ -21,13 +22,12 @@ pub(crate) struct Articulation {
     pub q: Vec<f64>,
     /// Velocity, Pinocchio's layout (free-flyer twist in the base frame).
     pub v: Vec<f64>,
-    /// Generalized force of the coming steps, set by the caller; it stays as set
-    /// ([`Articulation::advance`] adds the external forces to a copy).
+    /// Generalized force of the coming steps, set by the caller; it stays as set.
     pub tau: Vec<f64>,
     /// External force on each joint's body, in the world frame about the world origin.
     wrenches: Vec<Force>,
-    /// `tau` plus the external forces, for the step being taken.
-    total_force: Vec<f64>,
+    /// The same forces in each joint's frame, as `spatial`'s `fext`, for the step being taken.
+    fext: Vec<Force>,
     q_next: Vec<f64>,
     displacement: Vec<f64>,
     /// How errors name the velocity (`"v"`, `"load v"`).
@@ -43,7 +43,7 @@ impl Articulation {
             v: vec![0.0; nv],
             tau: vec![0.0; nv],
             wrenches: vec![Force::zero(); nj],
-            total_force: vec![0.0; nv],
+            fext: vec![Force::zero(); nj],
             q_next: q.clone(),
             displacement: vec![0.0; nv],
             label,
@@ -101,9 +101,16 @@ impl Articulation {
     /// One semi-implicit Euler step of `dt` with the generalized force `tau` plus the applied
     /// external forces, which are then cleared. Kinematics must be current.
     pub fn advance(&mut self, dt: f64, time: f64) -> Result<()> {
-        self.total_force.copy_from_slice(&self.tau);
-        self.add_external_forces();
-        let a = spatial::aba(&self.model, &mut self.data, &self.q, &self.v, &self.total_force)?;
+        for ((local, wrench), x) in
+            self.fext.iter_mut().zip(&mut self.wrenches).zip(self.data.joint_placements())
+        {
+            *local = x.act_inv_force(wrench);
+            *wrench = Force::zero();
+        }
+        let (model, data) = (&self.model, &mut self.data);
+        let a = spatial::aba_with_external_forces(
+            model, data, &self.q, &self.v, &self.tau, &self.fext,
+        )?;
         for ((v, a), d) in self.v.iter_mut().zip(a.iter()).zip(&mut self.displacement) {
             *v += dt * a;
             *d = dt * *v;
@@ -125,32 +132,15 @@ impl Articulation {
         std::mem::swap(&mut self.q, &mut self.q_next);
         Ok(())
     }
-
-    /// `total_force += J^T f` for all applied forces: the world force on each subtree, projected
-    /// on the world motion subspace of its root joint (one pass from the leaves, no Jacobian).
-    fn add_external_forces(&mut self) {
-        for (i, joint) in self.model.joints().iter().enumerate().rev() {
-            let wrench = self.wrenches[i];
-            let placement = &self.data.joint_placements()[i];
-            for (k, column) in joint.kind.subspace().enumerate() {
-                let axis: Motion = placement.act_motion(&column);
-                self.total_force[joint.idx_v + k] += axis.dot(&wrench);
-            }
-            if let Some(parent) = joint.parent {
-                self.wrenches[parent] += wrench;
-            }
-            self.wrenches[i] = Force::zero();
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// `J^T f` by the subtree pass equals the frame Jacobian's transpose applied to `f`.
+    /// A force applied at a foot moves the body as `J^T f` added to the joint torques would.
     #[test]
-    fn external_forces_map_through_the_jacobian_transpose() {
+    fn applied_forces_act_through_the_jacobian_transpose() {
         let xml = models::vehicle::URDF;
         let model = spatial::urdf::from_str(xml, spatial::urdf::Root::FreeFlyer).unwrap();
         let mut q = vec![0.0; model.nq()];
@@ -164,7 +154,9 @@ mod tests {
         let p = (body.placement(joint) * &model.frames()[foot].placement).translation;
         let f = Vector3::new(10.0, -20.0, 300.0);
         body.apply_force(joint, &p, &f);
-        body.add_external_forces();
+        let dt = 1e-3;
+        body.advance(dt, 0.0).unwrap();
+
         let mut data = Data::new(&model);
         let mut jac = nalgebra::Matrix6xX::zeros(model.nv());
         spatial::compute_frame_jacobian(
@@ -176,9 +168,15 @@ mod tests {
             &mut jac,
         )
         .unwrap();
-        let expected = jac.fixed_rows::<3>(0).transpose() * f;
-        for (k, (a, b)) in body.total_force.iter().zip(expected.iter()).enumerate() {
-            assert!((a - b).abs() < 1e-9, "dof {k}: {a} vs {b}");
+        let tau = jac.fixed_rows::<3>(0).transpose() * f;
+        let v = vec![0.0; model.nv()];
+        let a = spatial::aba(&model, &mut data, &q, &v, tau.as_slice()).unwrap();
+        for (k, (got, a)) in body.v.iter().zip(a.iter()).enumerate() {
+            let expected = dt * a;
+            assert!(
+                (got - expected).abs() < 1e-9 * (1.0 + expected.abs()),
+                "dof {k}: {got} vs {expected}"
+            );
         }
     }
 }
