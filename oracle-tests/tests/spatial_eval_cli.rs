@@ -400,7 +400,10 @@ fn a_request_with_derivatives_and_fext_is_answered_with_every_derivative() {
         };
         let identity = nalgebra::DMatrix::<f64>::identity(6, 6);
         assert!((dense("M") * dense("aba_dtau") - identity).amax() < 1e-9);
-        assert_eq!(state["dhdot_da"], state["Ag"]);
+        // Two code paths (the derivatives' and ccrba's, Pinocchio's local-frame one): equal to
+        // rounding.
+        let ag = dense("Ag");
+        assert!((dense("dhdot_da") - &ag).amax() < 1e-12 * (1.0 + ag.amax()));
         // The frame's acceleration derivative with respect to a is its Jacobian.
         let tool0 = &state["frames"]["tool0"];
         assert_eq!(tool0["acceleration_da"], tool0["J_local_world_aligned"]);

@@ -67,6 +67,14 @@ impl Inertia {
         self.rotational + cx * cx * self.mass
     }
 
+    /// Adds the moments of another inertia in the same frame.
+    #[inline(always)]
+    pub(crate) fn add_moments(&mut self, mass: f64, first_moment: &Vector3, rotational: &Matrix3) {
+        self.mass += mass;
+        self.first_moment += first_moment;
+        self.rotational += rotational;
+    }
+
     /// The momentum `I v` of the body moving with the twist `v`.
     pub fn mul_motion(&self, v: &Motion) -> Force {
         let h = &self.first_moment;

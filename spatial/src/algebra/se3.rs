@@ -104,15 +104,32 @@ impl SE3 {
     /// Expresses in `a` a spatial inertia given in `b`.
     pub fn act_inertia(&self, inertia: &Inertia) -> Inertia {
         let (r, p) = (&self.rotation, &self.translation);
+        let rh = r * inertia.first_moment();
+        let rotated = rotate_symmetric(r, &inertia.rotational_at_origin());
+        shifted_inertia(inertia.mass(), rh, rotated, p)
+    }
+
+    /// `act_inertia` of a pure translation by `p`: the same numbers without the rotation.
+    pub(crate) fn translate_inertia(p: &Vector3, inertia: &Inertia) -> Inertia {
+        let (m, h) = (inertia.mass(), inertia.first_moment());
+        shifted_inertia(m, h, inertia.rotational_at_origin(), p)
+    }
+
+    /// Adds to `target` (in `a`) the spatial inertia `inertia` given in `b`: `act_inertia`
+    /// summed in place, without the round trip of the returned value through memory.
+    #[inline(never)]
+    pub(crate) fn add_act_inertia(&self, inertia: &Inertia, target: &mut Inertia) {
+        let (r, p) = (&self.rotation, &self.translation);
         let m = inertia.mass();
         let rh = r * inertia.first_moment();
-        // The shift of the origin by p: I' = R I R^T - ([Rh]x [p]x + [p]x [Rh]x + m [p]x^2),
-        // written with [a]x [b]x = b a^T - (a . b) 1 to avoid the 3x3 products.
-        let outer = p * rh.transpose();
-        let shift = outer + outer.transpose() + p * p.transpose() * m
-            - Matrix3::from_diagonal_element(2.0 * rh.dot(p) + m * p.norm_squared());
-        let rotational = rotate_symmetric(r, &inertia.rotational_at_origin()) - shift;
-        Inertia::from_moments(m, rh + p * m, rotational)
+        // act_inertia's shift is p s^T + s p^T - 2 (s . p) 1 with s = Rh + m p / 2.
+        let s = rh + p * (0.5 * m);
+        let (d, t) = (2.0 * s.dot(p), rotate_composite(r, &inertia.rotational_at_origin()));
+        let entry = |a: usize, b: usize| t[(a, b)] - (p[a] * s[b] + s[a] * p[b]);
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        let rotational =
+            Matrix3::new(entry(0, 0) + d, xy, xz, xy, entry(1, 1) + d, yz, xz, yz, entry(2, 2) + d);
+        target.add_moments(m, &(rh + p * m), &rotational);
     }
 
     /// Expresses in `a` a symmetric 6x6 inertia operator (an articulated-body inertia,
@@ -183,6 +200,17 @@ impl Mul<&SE3> for &SE3 {
     }
 }
 
+/// The inertia of mass `m`, first moment `rh` and rotational inertia `rotated` about the origin
+/// of frame `b` (in `a`'s axes), about `a`'s origin, `b`'s being at `p`:
+/// `I' = I - ([Rh]x [p]x + [p]x [Rh]x + m [p]x^2)`, written with `[a]x [b]x = b a^T - (a . b) 1`
+/// to avoid the 3x3 products.
+fn shifted_inertia(m: f64, rh: Vector3, rotated: Matrix3, p: &Vector3) -> Inertia {
+    let outer = p * rh.transpose();
+    let shift = outer + outer.transpose() + p * p.transpose() * m
+        - Matrix3::from_diagonal_element(2.0 * rh.dot(p) + m * p.norm_squared());
+    Inertia::from_moments(m, rh + p * m, rotated - shift)
+}
+
 /// `R S R^T` for a symmetric `S`, computing only its six distinct entries: 45 products instead
 /// of the two matrix products' 54, in the inner loop of CRBA.
 fn rotate_symmetric(r: &Matrix3, s: &Matrix3) -> Matrix3 {
@@ -192,6 +220,29 @@ fn rotate_symmetric(r: &Matrix3, s: &Matrix3) -> Matrix3 {
     let (xx, xy, xz, yy, yz, zz) =
         (entry(0, 0), entry(0, 1), entry(0, 2), entry(1, 1), entry(1, 2), entry(2, 2));
     Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+}
+
+/// `R S R^T` for a symmetric `S` and a rotation `R`, as Pinocchio's `Symmetric3::rotate`: with
+/// `S = zz 1 + S'`, the rotation leaves `zz 1` alone, and the orthonormality of R gives the
+/// rest from rows 1 and 2 of R and the trace: 28 products instead of [`rotate_symmetric`]'s
+/// 45, in the inner loop of CRBA. Its differences of entries overflow sooner, which only
+/// matters for inertias near the largest float (the checks of a URDF's inertias meet those).
+fn rotate_composite(r: &Matrix3, s: &Matrix3) -> Matrix3 {
+    let (xx, xy, yy, xz, yz, zz) =
+        (s[(0, 0)], s[(0, 1)], s[(1, 1)], s[(0, 2)], s[(1, 2)], s[(2, 2)]);
+    // L (3 x 2) of S', and Y = R[1..3, :] L.
+    let l = [[xx - zz, xy], [xy, yy - zz], [2.0 * xz, yz + yz]];
+    let y = |a: usize, b: usize| r[(a, 0)] * l[0][b] + r[(a, 1)] * l[1][b] + r[(a, 2)] * l[2][b];
+    let (y00, y01, y10, y11) = (y(1, 0), y(1, 1), y(2, 0), y(2, 1));
+    let r_xy = y00 * r[(0, 0)] + y01 * r[(0, 1)];
+    let r_yy = y00 * r[(1, 0)] + y01 * r[(1, 1)];
+    let r_xz = y10 * r[(0, 0)] + y11 * r[(0, 1)];
+    let r_yz = y10 * r[(1, 0)] + y11 * r[(1, 1)];
+    let r_zz = y10 * r[(2, 0)] + y11 * r[(2, 1)];
+    let v = |a: usize| -r[(a, 0)] * yz + r[(a, 1)] * xz;
+    let r_xx = l[0][0] + l[1][1] - r_yy - r_zz;
+    let (out_xy, out_xz, out_yz) = (r_xy + v(2), r_xz - v(1), r_yz + v(0));
+    Matrix3::new(r_xx + zz, out_xy, out_xz, out_xy, r_yy + zz, out_yz, out_xz, out_yz, r_zz + zz)
 }
 
 #[cfg(test)]
@@ -215,6 +266,23 @@ mod tests {
         assert!((x.act_inertia_matrix(&m) - expected).amax() < 1e-13);
         // On a rigid body's inertia it agrees with act_inertia.
         assert!((x.act_inertia(&inertia).to_matrix() - expected).amax() < 1e-13);
+    }
+
+    #[test]
+    fn the_composite_sum_adds_what_act_inertia_gives() {
+        let inertia = Inertia::new(
+            2.5,
+            Vector3::new(0.1, -0.3, 0.2),
+            Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.4),
+        );
+        let base = Inertia::new(1.5, Vector3::new(-0.2, 0.1, 0.4), Matrix3::identity() * 0.1);
+        let x = placement();
+        let mut sum = base;
+        x.add_act_inertia(&inertia, &mut sum);
+        let expected = base + x.act_inertia(&inertia);
+        assert!((sum.to_matrix() - expected.to_matrix()).amax() < 1e-13);
+        let translated = SE3::translate_inertia(&x.translation, &inertia);
+        assert_eq!(translated, SE3::from_translation(x.translation).act_inertia(&inertia));
     }
 
     #[test]

@@ -12,7 +12,7 @@ use super::input::{check_forces, check_vector};
 use super::kinematics::{Frames, check_state, placements};
 use super::kinematics_derivatives::motion_derivatives;
 use super::rnea::{Output, newton_euler};
-use super::rnea_derivatives::{project_force_derivatives, subtree_force_derivatives};
+use super::rnea_derivatives::{project_into, subtree_force_derivatives};
 use crate::{Data, Force, Model, Result};
 
 /// The partial derivatives `d ddq / dq` (in the tangent space), `d ddq / dv` and
@@ -59,17 +59,19 @@ pub fn aba_derivatives<'d>(
     motion_derivatives(model, data, v, Some(ddq.as_slice()), &model.gravity_bias());
     data.ddq = ddq;
     subtree_force_derivatives(model, data, fext);
-    project_force_derivatives(model, data);
-    // Column c of the rows to solve: e_c, then row c of dtau_dq and of dtau_dv.
+    // Column c of the rows to solve: e_c, then row c of dtau_dq and of dtau_dv, written there
+    // by the projection itself.
     let (nv, n) = (model.nv(), 3 * model.nv());
-    let (dq, dv) = (data.dtau_dq.as_slice(), data.dtau_dv.as_slice());
-    for (c, column) in data.minv_rows.as_mut_slice().chunks_exact_mut(n).enumerate() {
-        column[..nv].fill(0.0);
-        column[c] = 1.0;
-        for k in 0..nv {
-            (column[nv + k], column[2 * nv + k]) = (dq[c + nv * k], dv[c + nv * k]);
-        }
+    let mut rows = std::mem::take(&mut data.minv_rows);
+    let x = rows.as_mut_slice();
+    x.fill(0.0);
+    for c in 0..nv {
+        x[c * n + c] = 1.0;
     }
+    project_into(model, data, |r, k, dq, dv| {
+        (x[r * n + nv + k], x[r * n + 2 * nv + k]) = (dq, dv);
+    });
+    data.minv_rows = rows;
     solve_rows(model, &data.mass_factor, &mut data.minv_rows);
     let (minv, ddq_dq, ddq_dv) =
         (data.mass_inverse.as_mut_slice(), data.ddq_dq.as_mut_slice(), data.ddq_dv.as_mut_slice());

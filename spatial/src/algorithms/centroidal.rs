@@ -4,6 +4,7 @@
 use super::input::check_vector;
 use super::jacobians::world_columns;
 use super::kinematics::{forward, velocities};
+use super::kinematics_derivatives::set;
 use crate::algebra::{Force, Inertia, InertiaRate, Motion, SE3, Vector3, Vector6};
 use crate::{Data, Model, Result};
 
@@ -79,6 +80,47 @@ pub fn ccrba<'d>(
 ) -> Result<&'d nalgebra::Matrix6xX<f64>> {
     check_vector("v", model.nv(), v)?;
     forward(model, data, q, None, None)?;
+    // From the leaves in, as CRBA: the composite inertias in the joints' own frames, and each
+    // joint's momentum columns `Ic_i S_i` there; the roots' subtrees summed in the world.
+    let joints = model.joints();
+    for (i, joint) in joints.iter().enumerate() {
+        data.composite[i] = joint.inertia;
+    }
+    let mut total = Inertia::zero();
+    for (i, joint) in joints.iter().enumerate().rev() {
+        match joint.parent {
+            Some(p) => {
+                let (head, tail) = data.composite.split_at_mut(i);
+                data.li_m_i[i].add_act_inertia(&tail[0], &mut head[p]);
+            }
+            None => data.o_m_i[i].add_act_inertia(&data.composite[i], &mut total),
+        }
+        for k in 0..joint.nv() {
+            data.column_forces[joint.idx_v + k] = joint.kind.inertia_column(&data.composite[i], k);
+        }
+    }
+    // Each column then moves straight to the centre of mass with world axes: one action each.
+    let com = total.com();
+    let mut hg = Force::zero();
+    for (i, joint) in joints.iter().enumerate() {
+        let to_com = SE3::new(data.o_m_i[i].rotation, data.o_m_i[i].translation - com);
+        let dofs = joint.idx_v..joint.idx_v + joint.nv();
+        for (c, vc) in dofs.clone().zip(&v[dofs]) {
+            let column = to_com.act_force(&data.column_forces[c]);
+            set(&mut data.ag, c, &column);
+            hg += column * *vc;
+        }
+    }
+    data.hg = hg;
+    data.com = com;
+    data.ig = SE3::translate_inertia(&-com, &total);
+    Ok(&data.ag)
+}
+
+/// [`ccrba`]'s quantities from the world momentum columns, which [`dccrba`] reads too: also
+/// leaves the world Jacobian columns in `data.jacobian`, the momentum columns about the world
+/// origin in `data.momentum` and the subtrees' world inertias in `data.composite`.
+fn world_ccrba(model: &Model, data: &mut Data, v: &[f64]) {
     let total = momentum_columns(model, data);
     let com = total.com();
     for (mut col, at_origin) in data.ag.column_iter_mut().zip(data.momentum.column_iter()) {
@@ -93,7 +135,6 @@ pub fn ccrba<'d>(
     data.hg = Force::from_vector(&hg);
     data.com = com;
     data.ig = SE3::from_translation(-com).act_inertia(&total);
-    Ok(&data.ag)
 }
 
 /// The time variation `dAg(q, v)` of the centroidal momentum matrix (6 x nv), so that
@@ -109,7 +150,9 @@ pub fn dccrba<'d>(
     q: &[f64],
     v: &[f64],
 ) -> Result<&'d nalgebra::Matrix6xX<f64>> {
-    ccrba(model, data, q, v)?;
+    check_vector("v", model.nv(), v)?;
+    forward(model, data, q, None, None)?;
+    world_ccrba(model, data, v);
     velocities(model, data, Some(v), None, &Motion::zero());
     let joints = model.joints();
     for i in 0..joints.len() {

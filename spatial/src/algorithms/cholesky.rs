@@ -78,7 +78,9 @@ pub fn mass_matrix_inverse<'d>(
 /// triangle is left at zero). The solve of [`cholesky_solve`] on all rows at once: each of
 /// its steps on one coordinate becomes a step on a column of `x`, which is contiguous. In the
 /// identity rows, column i holds non-zeros only in the rows of i's subtree after the first
-/// pass, and only the rows from i down are wanted after the second.
+/// pass, and only the rows from i down are wanted after the second. Elsewhere each column
+/// gathers what the steps of the others bring it, up to four columns in one sweep: the
+/// stores of one sweep per term had bounded the solve (a third of ABA's derivatives on Talos).
 pub(crate) fn solve_rows(
     model: &Model,
     factor: &nalgebra::DMatrix<f64>,
@@ -91,10 +93,24 @@ pub(crate) fn solve_rows(
         for i in (joint.idx_v..joint.idx_v + joint.nv()).rev() {
             let mut ancestor = parent[i];
             while let Some(a) = ancestor {
-                let l = factor[(i, a)];
-                subtract_column(columns, n, a, i, l, i..subtree_end);
-                subtract_column(columns, n, a, i, l, nv..n);
+                subtract_column(columns, n, a, i, factor[(i, a)], i..subtree_end);
                 ancestor = parent[a];
+            }
+            // The other rows gather from the descendants (the rest of the subtree), whose
+            // columns are complete, four at a time as in the second pass.
+            let (head, done) = columns.split_at_mut((i + 1) * n);
+            let target = &mut head[i * n + nv..i * n + n];
+            let column = |d: usize| &done[(d - i - 1) * n + nv..(d - i - 1) * n + n];
+            let mut d = i + 1;
+            while d + 4 <= subtree_end {
+                let l =
+                    [factor[(d, i)], factor[(d + 1, i)], factor[(d + 2, i)], factor[(d + 3, i)]];
+                gather_four(target, [column(d), column(d + 1), column(d + 2), column(d + 3)], l);
+                d += 4;
+            }
+            for d in d..subtree_end {
+                let l = factor[(d, i)];
+                target.iter_mut().zip(column(d)).for_each(|(t, s)| *t -= l * s);
             }
         }
     }
@@ -103,12 +119,38 @@ pub(crate) fn solve_rows(
         let d_inv = 1.0 / factor[(i, i)];
         column.iter_mut().for_each(|v| *v *= d_inv);
     }
+    // The second pass gathers into column i from its ancestors' final columns, four at a time:
+    // a quarter of the stores of one subtraction per ancestor.
     for i in 0..nv {
+        let (done, rest) = columns.split_at_mut(i * n);
+        let target = &mut rest[..n];
+        let column = |a: usize| &done[a * n..a * n + n];
+        let (mut group, mut len) = ([(0, 0.0); 4], 0);
         let mut ancestor = parent[i];
         while let Some(a) = ancestor {
-            subtract_column(columns, n, i, a, factor[(i, a)], i..n);
+            group[len] = (a, factor[(i, a)]);
+            len += 1;
+            if len == 4 {
+                let [(a0, l0), (a1, l1), (a2, l2), (a3, l3)] = group;
+                let sources =
+                    [&column(a0)[i..], &column(a1)[i..], &column(a2)[i..], &column(a3)[i..]];
+                gather_four(&mut target[i..], sources, [l0, l1, l2, l3]);
+                len = 0;
+            }
             ancestor = parent[a];
         }
+        for &(a, l) in &group[..len] {
+            target[i..].iter_mut().zip(&column(a)[i..]).for_each(|(t, s)| *t -= l * s);
+        }
+    }
+}
+
+/// `target -= l[0] sources[0] + ... + l[3] sources[3]`, entry by entry.
+fn gather_four(target: &mut [f64], sources: [&[f64]; 4], l: [f64; 4]) {
+    let [s0, s1, s2, s3] = sources;
+    let pairs = s0.iter().zip(s1).zip(s2.iter().zip(s3));
+    for (t, ((a, b), (c, d))) in target.iter_mut().zip(pairs) {
+        *t -= (l[0] * a + l[1] * b) + (l[2] * c + l[3] * d);
     }
 }
 

@@ -3,7 +3,7 @@
 use nalgebra::DMatrix;
 
 use super::kinematics::{Frames, check_state, placements};
-use crate::{Data, Model, Result};
+use crate::{Data, Force, JointKind, Model, Result};
 
 /// The full symmetric joint-space mass matrix `M(q)`.
 ///
@@ -49,27 +49,71 @@ pub(crate) fn composite_mass_matrix(model: &Model, data: &mut Data) {
     }
     for (i, joint) in model.joints().iter().enumerate().rev() {
         let subtree = model.subtree_dofs(i);
+        // The parent's composite inertia first: it is the chain that the next joints wait on.
+        if let Some(p) = joint.parent {
+            let (head, tail) = data.composite.split_at_mut(i);
+            data.li_m_i[i].add_act_inertia(&tail[0], &mut head[p]);
+        }
         for k in 0..joint.nv() {
             data.column_forces[joint.idx_v + k] = joint.kind.inertia_column(&data.composite[i], k);
         }
-        let rows = joint.idx_v..joint.idx_v + joint.nv();
-        joint.kind.project_forces(&data.column_forces[subtree.clone()], |k, values| {
-            let col = subtree.start + k;
-            m[col * nv + rows.start..col * nv + rows.end].copy_from_slice(values);
-            // The same numbers in row `col`. Inside the joint's own block a later column
-            // overwrites what an earlier one wrote across the diagonal, so the block ends
-            // symmetric with the upper triangle's values.
-            for (row, &value) in rows.clone().zip(values) {
-                m[row * nv + col] = value;
-            }
-        });
-        if let Some(p) = joint.parent {
+        write_blocks(
+            m,
+            nv,
+            &joint.kind,
+            joint.idx_v,
+            subtree.start,
+            &data.column_forces[subtree.clone()],
+        );
+        if joint.parent.is_some() {
             let x = &data.li_m_i[i];
             for force in &mut data.column_forces[subtree] {
                 *force = x.act_force(force);
             }
-            let carried = x.act_inertia(&data.composite[i]);
-            data.composite[p] += carried;
+        }
+    }
+}
+
+/// Writes `S^T F` for the joint of kind `kind` whose coordinates start at `row`, over the
+/// subtree columns `forces` (starting at column `start`): row block `row..row + nv` of M, and
+/// the same numbers as column block `row`.
+fn write_blocks(
+    m: &mut [f64],
+    nv: usize,
+    kind: &JointKind,
+    row: usize,
+    start: usize,
+    forces: &[Force],
+) {
+    let mut one = |project: &dyn Fn(&Force) -> f64| {
+        for (k, f) in forces.iter().enumerate() {
+            let value = project(f);
+            m[(start + k) * nv + row] = value;
+            m[row * nv + start + k] = value;
+        }
+    };
+    match kind {
+        JointKind::Revolute { axis } | JointKind::RevoluteUnbounded { axis } => {
+            one(&|f| axis.dot(&f.angular))
+        }
+        JointKind::Prismatic { axis } => one(&|f| axis.dot(&f.linear)),
+        JointKind::FreeFlyer => {
+            for (k, f) in forces.iter().enumerate() {
+                let col = (start + k) * nv + row;
+                m[col..col + 3].copy_from_slice(f.linear.as_slice());
+                m[col + 3..col + 6].copy_from_slice(f.angular.as_slice());
+            }
+            // The same numbers in rows `row..row + 6`, one contiguous run each. Inside the
+            // joint's own block (its first six columns) only the lower triangle is written
+            // again, so the block ends symmetric with the upper triangle's values.
+            for r in 0..6 {
+                let from = r + 1;
+                let out =
+                    &mut m[(row + r) * nv + start + from..(row + r) * nv + start + forces.len()];
+                for (value, f) in out.iter_mut().zip(&forces[from..]) {
+                    *value = if r < 3 { f.linear[r] } else { f.angular[r - 3] };
+                }
+            }
         }
     }
 }

@@ -20,6 +20,7 @@ pub fn compute_joint_jacobians<'d>(
     Ok(&data.jacobian)
 }
 
+#[inline]
 pub(crate) fn world_columns(model: &Model, data: &mut Data) {
     for (i, joint) in model.joints().iter().enumerate() {
         for k in 0..joint.nv() {

@@ -20,7 +20,7 @@ use nalgebra::DMatrix;
 use super::input::check_forces;
 use super::kinematics::{Frames, check_state, placements};
 use super::kinematics_derivatives::{get, motion_derivatives, set};
-use crate::algebra::InertiaRate;
+use crate::algebra::{Inertia, InertiaRate};
 use crate::{Data, Force, Model, Result};
 
 /// The partial derivatives `d tau / dq` (in the tangent space) and `d tau / dv` of inverse
@@ -63,7 +63,9 @@ pub fn rnea_derivatives<'d>(
 /// `dF_j / dv_k` (`data.dfdv`) and the momentum columns `Ic_j J_k` (`data.momentum`).
 pub(crate) fn subtree_force_derivatives(model: &Model, data: &mut Data, fext: Option<&[Force]>) {
     for (i, joint) in model.joints().iter().enumerate() {
-        let body = data.o_m_i[i].act_inertia(&joint.inertia);
+        // act_inertia, by the sum of the composite recursions: it is cheaper.
+        let mut body = Inertia::zero();
+        data.o_m_i[i].add_act_inertia(&joint.inertia, &mut body);
         let (twist, acceleration) = (data.world_twist[i], data.world_acceleration[i]);
         let momentum = body.mul_motion(&twist);
         let mut force = body.mul_motion(&acceleration) + twist.cross_force(&momentum);
@@ -103,6 +105,9 @@ pub(crate) fn subtree_force_derivatives(model: &Model, data: &mut Data, fext: Op
 
 /// `tau`, `d tau / dq` and `d tau / dv` from the subtree quantities: for each coordinate c of
 /// joint i, the entries with the coordinates of its own joint and of its ancestors, both ways.
+/// With a free-flyer root, the columns of its translation stay zero (a rigid translation of the
+/// whole tree changes no torque). The same entries as [`project_into`], written straight into
+/// the matrices: through its closure, this was 5 % slower.
 pub(crate) fn project_force_derivatives(model: &Model, data: &mut Data) {
     let nv = model.nv();
     let Data {
@@ -126,6 +131,7 @@ pub(crate) fn project_force_derivatives(model: &Model, data: &mut Data) {
     let (dtau_dq, dtau_dv) = (dtau_dq.as_mut_slice(), dtau_dv.as_mut_slice());
     dtau_dq.fill(0.0);
     dtau_dv.fill(0.0);
+    let translation = if model.has_floating_base() { 3 } else { 0 };
     for (i, joint) in model.joints().iter().enumerate() {
         let (rate, subtree_momentum) = (composite_rate[i], subtree_momentum[i]);
         for c in joint.idx_v..joint.idx_v + joint.nv() {
@@ -141,12 +147,72 @@ pub(crate) fn project_force_derivatives(model: &Model, data: &mut Data) {
             let ancestors =
                 std::iter::successors(model.dof_parent()[joint.idx_v], |&k| model.dof_parent()[k]);
             for k in own.chain(ancestors) {
-                dtau_dq[c + nv * k] = dot(inertia_row, six(dadq, k)) + dot(rate_row, six(dvdq, k));
+                if k >= translation {
+                    dtau_dq[c + nv * k] =
+                        dot(inertia_row, six(dadq, k)) + dot(rate_row, six(dvdq, k));
+                }
                 dtau_dv[c + nv * k] =
                     dot(inertia_row, six(dadv, k)) + dot(rate_row, six(columns, k));
                 if k < joint.idx_v {
                     dtau_dq[k + nv * c] = dot(six(columns, k), dfdq_c);
                     dtau_dv[k + nv * c] = dot(six(columns, k), dfdv_c);
+                }
+            }
+        }
+    }
+}
+
+/// `tau` into `data.tau`, and every structurally non-zero entry `(r, k)` of `d tau / dq` and
+/// `d tau / dv` handed to `put(r, k, dtau_dq[r, k], dtau_dv[r, k])`: for each coordinate c of
+/// joint i, the entries with the coordinates of its own joint and of its ancestors, both ways.
+/// With a free-flyer root, the columns of its translation are zero (a rigid translation of the
+/// whole tree changes no torque) and are left out.
+#[inline(always)]
+pub(crate) fn project_into(
+    model: &Model,
+    data: &mut Data,
+    mut put: impl FnMut(usize, usize, f64, f64),
+) {
+    let Data {
+        ref jacobian,
+        ref dvdq,
+        ref dadq,
+        ref dadv,
+        ref dfdq,
+        ref dfdv,
+        ref momentum,
+        ref composite_rate,
+        ref subtree_momentum,
+        ref subtree_force,
+        ref mut tau,
+        ..
+    } = *data;
+    let (columns, dvdq, dadq, dadv) =
+        (jacobian.as_slice(), dvdq.as_slice(), dadq.as_slice(), dadv.as_slice());
+    let translation = if model.has_floating_base() { 3 } else { 0 };
+    for (i, joint) in model.joints().iter().enumerate() {
+        let (rate, subtree_momentum) = (composite_rate[i], subtree_momentum[i]);
+        for c in joint.idx_v..joint.idx_v + joint.nv() {
+            let column = get(jacobian, c);
+            tau[c] = column.dot(&subtree_force[i]);
+            // J_c^T Ic_i and J_c^T Bc_i as rows (Ic is symmetric, Bc^T y = dIc y - y x* H).
+            let inertia_row = six(momentum.as_slice(), c);
+            let rate_row =
+                (rate.mul_motion(&column) - column.cross_force(&subtree_momentum)).to_vector();
+            let rate_row: &[f64; 6] = rate_row.as_slice().try_into().expect("six entries");
+            let (dfdq_c, dfdv_c) = (six(dfdq.as_slice(), c), six(dfdv.as_slice(), c));
+            let own = joint.idx_v..joint.idx_v + joint.nv();
+            let ancestors =
+                std::iter::successors(model.dof_parent()[joint.idx_v], |&k| model.dof_parent()[k]);
+            for k in own.chain(ancestors) {
+                let dq = if k < translation {
+                    0.0
+                } else {
+                    dot(inertia_row, six(dadq, k)) + dot(rate_row, six(dvdq, k))
+                };
+                put(c, k, dq, dot(inertia_row, six(dadv, k)) + dot(rate_row, six(columns, k)));
+                if k < joint.idx_v {
+                    put(k, c, dot(six(columns, k), dfdq_c), dot(six(columns, k), dfdv_c));
                 }
             }
         }
