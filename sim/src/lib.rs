@@ -8,8 +8,9 @@
 //! - [`Scenario`]: everything a run needs, as JSON data (serde, unknown fields refused); its
 //!   [`Robot`] is a built-in robot, a [`models::Description`] or a bare URDF.
 //! - [`Plant`]: built from a scenario; [`Plant::observe`] gives what a state estimator would
-//!   give (foot contacts in leg order FL, FR, RL, RR), [`Plant::step`] advances one control
-//!   period with the controller's joint torques.
+//!   give (foot contacts in leg order FL, FR, RL, RR) and the raw sensors such an estimator
+//!   reads (an [`Imu`] on the torso, [`Encoders`] on the joints: [`Observation`]),
+//!   [`Plant::step`] advances one control period with the controller's joint torques.
 //! - The step: contact forces and joint-limit torques at the current state become generalized
 //!   forces, the articulated-body algorithm gives the accelerations, and a semi-implicit Euler
 //!   step on the configuration manifold advances the state (`v += dt a`,
@@ -116,7 +117,9 @@ pub use scenario::{
     ContactSpec, Event, ExtraSphere, Gravity, InitialState, Integration, JointDynamics, LoadDrop,
     LoadRemoval, ModelSpec, Push, Robot, Scenario,
 };
-pub use sensor::{Noise, Observation, SensorModel};
+pub use sensor::{
+    Accelerometer, Encoders, Gyroscope, Imu, ImuReading, Noise, Observation, SensorModel,
+};
 /// spatial, whose `Model`, `SE3` and `Vector3` this API takes and returns.
 pub use spatial;
 pub use terrain::Terrain;

@@ -2,7 +2,7 @@
 //! period at a time with the torques a controller gives.
 
 use models::Description;
-use spatial::{Data, JointKind, Model, Vector3};
+use spatial::{Data, JointKind, Model, SE3, Vector3};
 
 use crate::contact::{ContactLaw, ContactPoint, ContactReport, GroundContacts};
 use crate::error::{Result, SimError, check_finite, invalid};
@@ -142,7 +142,8 @@ impl Plant {
         robot.forward_kinematics()?;
         let loads = load_schedule(scenario, setup.face.as_ref())?;
         let (effort, damping, friction) = joint_parameters(robot.model(), scenario, actuated);
-        let (nq, nv) = (robot.model().nq(), robot.model().nv());
+        let nv = robot.model().nv();
+        let sensor = Sensor::new(&scenario.sensor, robot.model(), setup.feet.len(), "sensor")?;
         let mut plant = Plant {
             actuated_names: actuated_names(robot.model()),
             report: Report {
@@ -154,7 +155,7 @@ impl Plant {
             },
             robot,
             description,
-            sensor: Sensor::new(scenario.sensor, floating, nq, nv, setup.feet.len()),
+            sensor,
             feet: setup.feet,
             face: setup.face,
             limits,
@@ -390,9 +391,16 @@ impl Plant {
         self.sensor.measure(time, &self.robot.q, &self.robot.v, feet);
     }
 
-    /// What the controller sees now (after the sensor's noise and delay).
+    /// What the controller sees now (after the sensor's noise and delay): the state as an
+    /// estimator would give it, the IMU's last sample, the joint encoders, the foot contacts.
     pub fn observe(&self) -> &Observation {
         self.sensor.latest()
+    }
+
+    /// Where the IMU is: its frame's placement in the base body's frame (the scenario's
+    /// `sensor.imu.frame`, identity when absent; in the world for a fixed base).
+    pub fn imu_placement(&self) -> &SE3 {
+        self.sensor.imu_placement()
     }
 
     /// The report of the last control period.

@@ -11,7 +11,8 @@ static ALLOCATOR: CountingAllocator = CountingAllocator;
 fn a_step_allocates_nothing() {
     let scenario = Scenario::from_json(
         r#"{"terrain": {"type": "flat_then_slope", "start": 0.3, "angle": 0.1}, "joints": {"friction": 1.0},
-            "sensor": {"noise": {"joint_position": 0.001, "base_orientation": 0.001}, "delay_ticks": 2},
+            "sensor": {"noise": {"joint_position": 0.001, "base_orientation": 0.001}, "delay_ticks": 2,
+                       "imu": {"frame": "torso", "rate_hz": 500}, "encoders": {"noise": 1e-4, "velocity_noise": 1e-3}},
             "events": [{"type": "load_drop", "time": 0.0, "mass": 60, "size": [0.6, 0.3, 0.2], "drop_height": 0.05},
                        {"type": "push", "time": 0.1, "duration": 0.1, "force": [100, 0, 0]},
                        {"type": "load_removal", "time": 0.3}]}"#,
@@ -24,7 +25,7 @@ fn a_step_allocates_nothing() {
     let mut step = |plant: &mut Plant| {
         let obs = plant.observe();
         for (k, t) in tau.iter_mut().enumerate() {
-            *t = 2000.0 * (standing[k] - obs.q[7 + k]) - 50.0 * obs.v[6 + k];
+            *t = 2000.0 * (standing[k] - obs.joint_positions[k]) - 50.0 * obs.joint_velocities[k];
         }
         plant.step(&tau).unwrap();
     };
@@ -35,7 +36,7 @@ fn a_step_allocates_nothing() {
     }
     let made = thread_allocations() - before;
     println!(
-        "1000 control periods (load resting, a push, lift-off and removal, noisy sensor): {made} allocations"
+        "1000 control periods (load resting, a push, lift-off and removal, noisy sensor, IMU and encoders): {made} allocations"
     );
     assert_eq!(made, 0);
 }
