@@ -27,8 +27,8 @@ mod sample;
 
 pub use fall::fall;
 pub use ramp::SpeedRamp;
-pub use rig::{Rig, SetupError, Stop, hip_half_base};
-pub use sample::{Asked, Sample, heading_frame, heading_velocity, orientation};
+pub use rig::{Rig, SetupError, StateSource, Stop, hip_half_base};
+pub use sample::{Asked, Believed, Sample, heading_frame, heading_velocity, orientation};
 
 /// controller, whose `Command`, `ControllerKind` and `Params` this API takes.
 pub use controller;

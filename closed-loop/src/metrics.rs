@@ -80,6 +80,52 @@ pub fn errors(trace: &[Sample], from: f64, to: f64) -> Option<Errors> {
     })
 }
 
+/// The largest `f` over the samples from `settle` seconds after each change of the true mass
+/// (and after the start) to the next change: how a figure holds once a landing's or a
+/// lift-off's transient is over. The changes are as they happened, not as scheduled (a load
+/// touches the torso a few milliseconds before its scheduled landing). None for an empty
+/// trace or a window without samples.
+pub fn worst_after_changes(
+    trace: &[Sample],
+    settle: f64,
+    f: impl Fn(&Sample) -> f64,
+) -> Option<f64> {
+    let mut changes = vec![0.0];
+    changes.extend(trace.windows(2).filter(|w| w[1].mass_true != w[0].mass_true).map(|w| w[1].t));
+    changes.push(f64::INFINITY);
+    changes
+        .windows(2)
+        .map(|w| max_over(trace, w[0] + settle, w[1], &f))
+        .try_fold(f64::NEG_INFINITY, |worst, window| window.map(|w| worst.max(w)))
+}
+
+/// How far the state the controller was given ([`Sample::est`]) strayed from the truth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EstimationErrors {
+    /// RMS of the horizontal velocity error, forward and lateral together (m/s).
+    pub velocity_rms: f64,
+    /// RMS of the height error (m).
+    pub height_rms: f64,
+    /// Horizontal distance between the believed and the true position at the end (m).
+    pub position_drift: f64,
+    /// True horizontal distance travelled over the whole trace (m).
+    pub distance: f64,
+}
+
+/// The estimate's errors over `[from, to)`; the drift is at the last sample before `to`.
+pub fn estimation_errors(trace: &[Sample], from: f64, to: f64) -> Option<EstimationErrors> {
+    let velocity = |s: &Sample| (s.est.vx - s.vx).powi(2) + (s.est.vy - s.vy).powi(2);
+    let last = trace.iter().rev().find(|s| s.t < to)?;
+    let distance =
+        trace.windows(2).filter(|w| w[1].t < to).map(|w| (w[1].x - w[0].x).hypot(w[1].y - w[0].y));
+    Some(EstimationErrors {
+        velocity_rms: mean_over(trace, from, to, velocity)?.sqrt(),
+        height_rms: mean_over(trace, from, to, |s| (s.est.z - s.z).powi(2))?.sqrt(),
+        position_drift: (last.est.x - last.x).hypot(last.est.y - last.y),
+        distance: distance.sum(),
+    })
+}
+
 /// Contact gaps of the load shorter than this are bounces: the load still rests on the
 /// robot (s).
 pub const BOUNCE: f64 = 0.15;

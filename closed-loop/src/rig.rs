@@ -1,6 +1,8 @@
 //! A robot in the loop: the plant's observation becomes the controller's state, the
 //! controller's torques drive the plant, and the one fall rule watches the result.
 
+use controller::estimation::{Estimation, EstimationParams, Readings};
+use controller::estimator::{ImuMount, ImuSample};
 use controller::{Command, Controller, ControllerKind, Output, Params, RobotState, Terrain};
 use models::Description;
 use sim::spatial::Model;
@@ -8,6 +10,29 @@ use sim::{Plant, Scenario};
 
 use crate::fall::fall;
 use crate::sample::{Asked, Sample, orientation};
+
+/// Where the controller's state comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum StateSource {
+    /// The plant's state as its sensor model reports it (perfect unless it adds noise): what
+    /// the paper's simulation gave its controller.
+    #[default]
+    #[serde(rename = "truth")]
+    Truth,
+    /// The robot's own estimate from its IMU and joint encoders ([`Rig::use_estimator`]).
+    #[serde(rename = "kf")]
+    Estimator,
+}
+
+impl StateSource {
+    /// Its name on the command line: `truth` or `kf`.
+    pub fn name(self) -> &'static str {
+        match self {
+            StateSource::Truth => "truth",
+            StateSource::Estimator => "kf",
+        }
+    }
+}
 
 /// Why a run stopped.
 #[derive(Debug)]
@@ -68,6 +93,10 @@ pub struct Rig {
     /// measures the ground.
     hip_half_base: f64,
     contact_flags: bool,
+    /// The robot's own state estimator, when the controller is given its estimate.
+    estimation: Option<Estimation>,
+    /// The state the controller was last given.
+    given: Option<RobotState>,
 }
 
 impl std::fmt::Debug for Rig {
@@ -103,7 +132,15 @@ impl Rig {
         let controller = Controller::with_model(robot, plant.model().clone(), params, kind)
             .map_err(|e| SetupError(format!("the controller: {e}")))?;
         let hip_half_base = hip_half_base(robot, &model)?;
-        Ok(Rig { robot: robot.clone(), plant, controller, hip_half_base, contact_flags })
+        Ok(Rig {
+            robot: robot.clone(),
+            plant,
+            controller,
+            hip_half_base,
+            contact_flags,
+            estimation: None,
+            given: None,
+        })
     }
 
     /// The robot.
@@ -148,22 +185,86 @@ impl Rig {
         self.plant.model().total_mass()
     }
 
-    /// The state the controller is given now: the plant's observation, the foot contact flags
+    /// Where the controller's state comes from now.
+    pub fn state_source(&self) -> StateSource {
+        match self.estimation {
+            Some(_) => StateSource::Estimator,
+            None => StateSource::Truth,
+        }
+    }
+
+    /// From now on the controller is given the robot's own estimate, from its IMU and joint
+    /// encoders ([`controller::estimation`]), instead of the plant's observed state. The
+    /// estimator starts from the plant's state now, which must be at rest.
+    pub fn use_estimator(&mut self, params: EstimationParams) -> Result<(), SetupError> {
+        let q = self.plant.q();
+        let imu = self.plant.imu_placement();
+        let mount = ImuMount { rotation: imu.rotation, position: imu.translation };
+        let estimation = Estimation::new(
+            &self.robot,
+            self.plant.model(),
+            params,
+            mount,
+            nalgebra::Vector3::new(q[0], q[1], q[2]),
+            orientation(q),
+            &std::array::from_fn(|k| q[7 + k]),
+        )
+        .map_err(|e| SetupError(format!("the state estimator: {e}")))?;
+        self.estimation = Some(estimation);
+        Ok(())
+    }
+
+    /// The state estimator, if the controller is given its estimate.
+    pub fn estimation(&self) -> Option<&Estimation> {
+        self.estimation.as_ref()
+    }
+
+    /// The state the controller is given now: the plant's observation (or, with
+    /// [`Rig::use_estimator`], the estimate from its IMU and encoders), the foot contact flags
     /// if this rig gives them, and the terrain as the robot estimates it from its footholds
     /// (the plane through the ground below its front and rear hips, along its heading).
-    pub fn state(&self) -> Result<RobotState, Stop> {
+    pub fn state(&mut self) -> Result<RobotState, Stop> {
         let obs = self.plant.observe();
-        let mut state =
-            RobotState::from_generalized(obs.time, &obs.q, &obs.v).map_err(Stop::Observation)?;
-        if self.contact_flags
-            && let Ok(flags) = <[bool; 4]>::try_from(obs.foot_contacts.as_slice())
-        {
-            state.contacts = Some(flags);
-        }
-        let (_, _, yaw) = orientation(&obs.q).euler_angles();
-        let (height, slope) =
-            self.plant.terrain().plane_between(obs.q[0], obs.q[1], yaw, self.hip_half_base);
+        let flags = <[bool; 4]>::try_from(obs.foot_contacts.as_slice()).ok();
+        let contacts = if self.contact_flags { flags } else { None };
+        let mut state = match &mut self.estimation {
+            None => {
+                let mut state = RobotState::from_generalized(obs.time, &obs.q, &obs.v)
+                    .map_err(Stop::Observation)?;
+                state.contacts = contacts;
+                state
+            }
+            Some(estimation) => {
+                let imu = ImuSample {
+                    time: obs.imu.time,
+                    accelerometer: obs.imu.accelerometer,
+                    gyroscope: obs.imu.gyroscope,
+                };
+                // The ground below each foot where the last estimate put it: the terrain the
+                // robot knows, as for its torso below.
+                let feet = &estimation.estimate().feet;
+                let radius = self.robot.legs.each_ref().map(|l| l.foot_radius);
+                let terrain = self.plant.terrain();
+                let ground = std::array::from_fn(|leg| {
+                    terrain.height_at(feet[leg].x, feet[leg].y) + radius[leg]
+                });
+                let readings = Readings::new(
+                    obs.time,
+                    imu,
+                    &obs.joint_positions,
+                    &obs.joint_velocities,
+                    contacts,
+                    Some(ground),
+                )
+                .map_err(Stop::Observation)?;
+                estimation.update(&readings, &self.controller).map_err(Stop::Observation)?
+            }
+        };
+        let (_, _, yaw) = state.base_orientation.euler_angles();
+        let p = state.base_position;
+        let (height, slope) = self.plant.terrain().plane_between(p.x, p.y, yaw, self.hip_half_base);
         state.terrain = Terrain { height, slope };
+        self.given = Some(state);
         Ok(state)
     }
 
@@ -191,7 +292,13 @@ impl Rig {
 
     /// The true state now as a trace row, with what was `asked`.
     pub fn sample(&self, asked: &Asked) -> Sample {
-        Sample::record(&self.plant, self.plant.time(), self.robot_mass(), asked)
+        Sample::record(
+            &self.plant,
+            self.plant.time(),
+            self.robot_mass(),
+            asked,
+            self.given.as_ref(),
+        )
     }
 }
 

@@ -52,6 +52,53 @@ pub struct Sample {
     pub saturated: bool,
     /// The slope under the torso (rad).
     pub slope: f64,
+    /// The state the controller was given at the start of the period, measured as the true
+    /// one is: the estimator's estimate, or the plant's observation without one.
+    pub est: Believed,
+}
+
+/// A state as the controller believed it, measured as [`Sample`] measures the true one.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Believed {
+    /// Torso origin in the world (m).
+    pub x: f64,
+    /// (m)
+    pub y: f64,
+    /// Height above the terrain beneath it, along the terrain's normal (m).
+    pub z: f64,
+    /// Velocity in the terrain-heading frame: forward, lateral, normal (m/s).
+    pub vx: f64,
+    /// (m/s)
+    pub vy: f64,
+    /// (m/s)
+    pub vz: f64,
+    /// World roll-pitch-yaw (rad).
+    pub roll: f64,
+    /// (rad)
+    pub pitch: f64,
+    /// (rad)
+    pub yaw: f64,
+}
+
+impl Believed {
+    /// `state` over `terrain`.
+    pub fn of(state: &controller::RobotState, terrain: &sim::Terrain) -> Believed {
+        let p = state.base_position;
+        let (roll, pitch, yaw) = state.base_orientation.euler_angles();
+        let (axes, slope) = heading_axes(terrain, p.x, p.y, yaw);
+        let local = axes.inverse() * state.base_linear_velocity;
+        Believed {
+            x: p.x,
+            y: p.y,
+            z: (p.z - terrain.height_at(p.x, p.y)) * slope.cos(),
+            vx: local.x,
+            vy: local.y,
+            vz: local.z,
+            roll,
+            pitch,
+            yaw,
+        }
+    }
 }
 
 /// What the operator asked for and what the controller reported, for a [`Sample`].
@@ -83,8 +130,13 @@ impl Asked {
 /// it (the yaw-aligned frame on flat ground). Speeds of every front end are measured in it.
 pub fn heading_frame(terrain: &sim::Terrain, q: &[f64]) -> (Rotation3<f64>, f64) {
     let (_, _, yaw) = orientation(q).euler_angles();
+    heading_axes(terrain, q[0], q[1], yaw)
+}
+
+/// The terrain-heading frame at `(x, y)` with heading `yaw`, and the slope there.
+fn heading_axes(terrain: &sim::Terrain, x: f64, y: f64, yaw: f64) -> (Rotation3<f64>, f64) {
     // The slope under the torso: the plane through the ground 0.1 mm either side.
-    let slope = terrain.plane_between(q[0], q[1], yaw, 1e-4).1;
+    let slope = terrain.plane_between(x, y, yaw, 1e-4).1;
     let axes = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
         * Rotation3::from_axis_angle(&Vector3::y_axis(), -slope);
     (axes, slope)
@@ -103,8 +155,15 @@ pub fn orientation(q: &[f64]) -> UnitQuaternion<f64> {
 }
 
 impl Sample {
-    /// The plant's true state now, at time `t`, for a robot of `robot_mass` kg.
-    pub fn record(plant: &Plant, t: f64, robot_mass: f64, asked: &Asked) -> Sample {
+    /// The plant's true state now, at time `t`, for a robot of `robot_mass` kg, and the state
+    /// the controller was `given` (the true one when there is none yet).
+    pub fn record(
+        plant: &Plant,
+        t: f64,
+        robot_mass: f64,
+        asked: &Asked,
+        given: Option<&controller::RobotState>,
+    ) -> Sample {
         let q = plant.q();
         let terrain = plant.terrain();
         let (roll, pitch, yaw) = orientation(q).euler_angles();
@@ -135,6 +194,20 @@ impl Sample {
             load_f: [load_f.x, load_f.y, load_f.z],
             saturated: asked.saturated,
             slope,
+            est: match given {
+                Some(state) => Believed::of(state, terrain),
+                None => Believed {
+                    x: q[0],
+                    y: q[1],
+                    z: height,
+                    vx: local.x,
+                    vy: local.y,
+                    vz: local.z,
+                    roll,
+                    pitch,
+                    yaw,
+                },
+            },
         }
     }
 }

@@ -1,5 +1,6 @@
-//! One control tick of CD+SMC in trot (QP included), the VMC baseline's tick, and the QP
-//! alone, on the paper's vehicle. The goal for CD+SMC is at most 25 us.
+//! One control tick of CD+SMC in trot (QP included), the VMC baseline's tick, the QP alone,
+//! and the state estimator's update that precedes a tick on a robot without a perfect state,
+//! on the paper's vehicle. The goal for CD+SMC is at most 25 us.
 
 use std::hint::black_box;
 
@@ -30,6 +31,44 @@ fn ticks(c: &mut Criterion) {
     }
 }
 
+fn estimation(c: &mut Criterion) {
+    use controller::estimation::{Estimation, EstimationParams, Readings};
+    use controller::estimator::{ImuMount, ImuSample};
+    let command =
+        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::standing(0.687) };
+    let mut controller = vehicle_controller(ControllerKind::CentroidalSmc);
+    let robot = controller::models::Description::builtin("vehicle").unwrap();
+    let mut s = trotting_state(0.0, Terrain::default());
+    let mut estimation = Estimation::new(
+        &robot,
+        controller.model(),
+        EstimationParams::default(),
+        ImuMount::default(),
+        s.base_position,
+        s.base_orientation,
+        &s.joint_positions,
+    )
+    .unwrap();
+    // A level torso's IMU at 1 kHz, the feet on flat ground.
+    let mut imu = ImuSample {
+        time: 0.0,
+        accelerometer: Vector3::new(0.0, 0.0, 9.81),
+        gyroscope: Vector3::zeros(),
+    };
+    let ground = Some([0.0; 4]);
+    c.bench_function("tick CD+SMC trot with the estimator", |b| {
+        b.iter(|| {
+            s.time += 0.001;
+            imu.time = s.time;
+            let readings =
+                Readings::new(s.time, imu, &s.joint_positions, &s.joint_velocities, None, ground)
+                    .unwrap();
+            let state = estimation.update(black_box(&readings), &controller).unwrap();
+            black_box(controller.tick(&state, &command).map(|o| o.torques[0]).unwrap())
+        })
+    });
+}
+
 fn qp(c: &mut Criterion) {
     use centroidal::{ContactProblem, GrfQp};
     // The vehicle's settings, as its description gives them.
@@ -57,5 +96,5 @@ fn qp(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, ticks, qp);
+criterion_group!(benches, ticks, estimation, qp);
 criterion_main!(benches);

@@ -217,6 +217,21 @@ impl Controller {
         Ok(())
     }
 
+    /// Every leg's kinematics at the last tick.
+    pub(crate) fn legs(&self) -> &[crate::robot::LegKinematics; LEGS] {
+        self.robot.legs()
+    }
+
+    /// The v index of each leg's three joints.
+    pub(crate) fn joint_v(&self) -> &[[usize; 3]; LEGS] {
+        self.robot.joint_v()
+    }
+
+    /// How long a stance lasts (s).
+    pub(crate) fn stance_duration(&self) -> f64 {
+        self.gait.stance_duration()
+    }
+
     /// One control step: the joint torques for `state` under `command`. Refuses non-finite
     /// input and a time earlier than the last tick's, leaving the last output in place.
     pub fn tick(&mut self, state: &RobotState, command: &Command) -> Result<&Output> {

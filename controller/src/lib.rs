@@ -15,6 +15,8 @@
 //! - [`smc`]: the adaptive sliding-mode height controller and the mass identification
 //!   (eqs. 21-39).
 //! - [`vmc`]: the baseline: virtual spring-dampers on the torso with a fixed nominal mass.
+//! - [`estimation`]: the robot's own state, from an IMU and joint encoders through
+//!   [`estimator`]'s filter, for a robot (or a plant) that does not report its base pose.
 //! - [`Params`]: every gain and setting, one serde struct; [`Params::for_robot`] derives them
 //!   from a robot's description by the rules of [`rules`] (dynamic similarity), and the paper's
 //!   vehicle's description sets the paper's values where it gives them.
@@ -53,6 +55,7 @@
 
 mod controller;
 mod error;
+pub mod estimation;
 pub mod gait;
 mod params;
 mod robot;
@@ -71,6 +74,8 @@ pub use centroidal;
 pub use centroidal::{QpSettings, QpStatus};
 pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
+/// estimator, the kinematic-inertial state estimator [`estimation`] runs.
+pub use estimator;
 /// models, whose `Description` says which robot a controller drives.
 pub use models;
 /// nalgebra, the version whose vectors, matrices and quaternions this API takes and returns.

@@ -179,7 +179,7 @@ fn first_load(r: &RunResult) -> Option<(f64, f64, f64)> {
 }
 
 /// Mean height error below the desired over a window (positive: lower than desired).
-fn sag(trace: &[Sample], from: f64, to: f64) -> Option<f64> {
+pub fn sag(trace: &[Sample], from: f64, to: f64) -> Option<f64> {
     mean_over(trace, from, to, |s| s.z_des - s.z)
 }
 

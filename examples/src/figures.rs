@@ -1,5 +1,5 @@
 //! The figures: a run's height, mass and speed plots, and the paper's figures 5-8, 10, 11
-//! and 13.
+//! and 13, and figure 14 (ours): the estimate against the truth.
 
 use std::path::Path;
 
@@ -348,6 +348,43 @@ pub fn fig13(path: &Path, cd: &RunResult, vmc: &RunResult, degrees: f64) -> Resu
         panels: vec![height, forward, lateral, lateral_err, mass, forward_err],
         columns: 2,
         panel_size: (900, 470),
+    }
+    .save(path)
+}
+
+/// Figure 14 (ours): the robot's own estimate against the truth in the flat-ground run of
+/// CD+SMC on the estimator: height and forward speed, true and estimated, and their errors.
+pub fn fig14(path: &Path, cd: &RunResult) -> Result<(), PlotError> {
+    let end = cd.trace.last().map_or(1.0, |s| s.t);
+    let blue = colour(cd.spec.controller);
+    let height = Panel::new("(a) Height: true and estimated", "height (m)")
+        .shaded(load_spans(&cd.trace))
+        .with(Series::solid("true", blue, points(&cd.trace, EVERY, |s| s.z)))
+        .with(Series::dashed("estimated", DESIRED, points(&cd.trace, EVERY, |s| s.est.z)))
+        .min_span(0.02)
+        .x_range(0.0, end);
+    let speed = Panel::new("(b) Forward speed: true and estimated", "speed (m/s)")
+        .shaded(load_spans(&cd.trace))
+        .with(Series::solid("true", blue, points(&cd.trace, EVERY, |s| s.vx)))
+        .with(Series::dashed("estimated", DESIRED, points(&cd.trace, EVERY, |s| s.est.vx)))
+        .min_span(0.2)
+        .x_range(0.0, end);
+    let errors = Panel::new("(c) Estimate minus truth", "error (m, m/s)")
+        .shaded(load_spans(&cd.trace))
+        .with(Series::solid("height", blue, points(&cd.trace, EVERY, |s| s.est.z - s.z)))
+        .with(Series::dotted(
+            "forward speed",
+            DESIRED,
+            points(&cd.trace, EVERY, |s| s.est.vx - s.vx),
+        ))
+        .min_span(0.02)
+        .x_range(0.0, end);
+    Figure {
+        title: "Figure 14: the flat-ground run of CD+SMC on its own estimate (IMU and encoders)"
+            .into(),
+        panels: vec![height, speed, errors],
+        columns: 1,
+        panel_size: (1300, 400),
     }
     .save(path)
 }

@@ -7,7 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use controller::ControllerKind;
 use trot::metrics::Summary;
 use trot::run::Ending;
-use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides};
+use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides, StateSource};
 
 /// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
 /// dynamics with adaptive sliding-mode height control, CD+SMC) against virtual model control
@@ -58,6 +58,14 @@ enum ControllerArg {
     CdSmc,
     /// Virtual model control with a fixed nominal mass (the paper's baseline).
     Vmc,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum EstimatorArg {
+    /// The robot's own kinematic-inertial estimator, from its IMU and joint encoders.
+    Kf,
+    /// The plant's true state (with --noise), as the paper's simulation had it.
+    Truth,
 }
 
 #[derive(Args, Debug)]
@@ -121,6 +129,17 @@ struct RunArgs {
     /// base pose, 5 mm/s and 5 mrad/s on its twist, 0.5 mrad and 5 mrad/s on the joints.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     noise: f64,
+    /// Where the controller's state comes from.
+    #[arg(long, value_enum, default_value_t = EstimatorArg::Kf)]
+    estimator: EstimatorArg,
+    /// The IMU's noise densities and bias random walks, in multiples of the plant's defaults
+    /// (0 to 10; see sim/README.md).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    imu_noise: f64,
+    /// The sensors' delay in control periods (1 ms each; 0 to 100): the controller sees the
+    /// measurement this many periods old.
+    #[arg(long, default_value_t = 0)]
+    delay_ticks: usize,
     /// Stop the run as diverged when the kinetic energy exceeds that of the whole robot and
     /// load moving at this speed (m/s, more than 0, at most 1000).
     #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
@@ -183,6 +202,12 @@ impl RunArgs {
             duration: self.duration,
             seed: self.seed,
             noise: self.noise,
+            estimator: match self.estimator {
+                EstimatorArg::Kf => StateSource::Estimator,
+                EstimatorArg::Truth => StateSource::Truth,
+            },
+            imu_noise: self.imu_noise,
+            delay_ticks: self.delay_ticks,
             divergence_speed: self.divergence_speed,
             ..defaults
         })

@@ -6,7 +6,10 @@ use serde::Serialize;
 use crate::run::{Ending, RunResult};
 use crate::spec::{Load, SmcOverrides, TRANSIENT};
 
-pub use closed_loop::metrics::{Errors, SETTLE_BAND, errors, max_over, mean_over, settle_times};
+pub use closed_loop::metrics::{
+    Errors, EstimationErrors, SETTLE_BAND, errors, estimation_errors, max_over, mean_over,
+    settle_times,
+};
 
 /// summary.json. The first twelve fields are the issue's; the rest say more about the run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -72,6 +75,16 @@ pub struct Summary {
     pub robot_mass_kg: f64,
     /// Wall time of the loop (s).
     pub wall_s: f64,
+    /// Where the controller's state came from: `kf` (the robot's estimator) or `truth`.
+    pub estimator: String,
+    /// RMS of the estimate's horizontal velocity error from the end of the first second (m/s).
+    pub est_velocity_rmse_mps: Option<f64>,
+    /// RMS of the estimate's height error from the end of the first second (m).
+    pub est_height_rmse_m: Option<f64>,
+    /// Horizontal distance between the estimated and the true position at the end (m).
+    pub est_position_drift_m: Option<f64>,
+    /// True horizontal distance travelled (m).
+    pub distance_m: Option<f64>,
 }
 
 /// The sliding-mode parameters a run used.
@@ -95,6 +108,7 @@ impl Summary {
         let trace = &r.trace;
         let last = trace.last().copied().unwrap_or_default();
         let e = errors(trace, TRANSIENT, f64::INFINITY);
+        let est = estimation_errors(trace, TRANSIENT, f64::INFINITY);
         let changes = r.spec.load_changes();
         let (ending, reason) = match &r.ending {
             Ending::Completed => ("completed", None),
@@ -143,6 +157,11 @@ impl Summary {
             robot: r.spec.robot.name.clone(),
             robot_mass_kg: r.vehicle_mass,
             wall_s: r.wall_s,
+            estimator: r.spec.estimator.name().into(),
+            est_velocity_rmse_mps: est.map(|e| e.velocity_rms),
+            est_height_rmse_m: est.map(|e| e.height_rms),
+            est_position_drift_m: est.map(|e| e.position_drift),
+            distance_m: est.map(|e| e.distance),
         }
     }
 }

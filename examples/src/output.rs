@@ -48,7 +48,7 @@ pub fn write(path: &Path, text: &str) -> Result<(), OutputError> {
 }
 
 /// The columns of trace.csv, in order.
-pub const COLUMNS: [&str; 22] = [
+pub const COLUMNS: [&str; 31] = [
     "t",
     "x",
     "y",
@@ -71,6 +71,15 @@ pub const COLUMNS: [&str; 22] = [
     "saturated",
     "height_err",
     "load_contact",
+    "x_est",
+    "y_est",
+    "z_est",
+    "vx_est",
+    "vy_est",
+    "vz_est",
+    "roll_est",
+    "pitch_est",
+    "yaw_est",
 ];
 
 /// trace.csv's text: a header of [`COLUMNS`], then one row every `every` samples.
@@ -81,7 +90,7 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     for s in trace.iter().step_by(every.max(1)) {
         let _ = writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{}",
+            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6}",
             s.t,
             s.x,
             s.y,
@@ -104,6 +113,15 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
             u8::from(s.saturated),
             s.z - s.z_des,
             u8::from(s.load_on),
+            s.est.x,
+            s.est.y,
+            s.est.z,
+            s.est.vx,
+            s.est.vy,
+            s.est.vz,
+            s.est.roll,
+            s.est.pitch,
+            s.est.yaw,
         );
     }
     out

@@ -15,7 +15,7 @@ use crate::figures;
 use crate::metrics::Summary;
 use crate::output::{self, OutputError};
 use crate::run::{self, Ending, RunResult, SetupError};
-use crate::spec::{Ground, Load, Profile, RunSpec, SLOPE_START, SmcOverrides};
+use crate::spec::{Ground, Load, Profile, RunSpec, SLOPE_START, SmcOverrides, StateSource};
 
 /// The slope of section 6.4 (degrees): the paper does not give its angle. Ten degrees is a
 /// clear climb (0.17 m of rise per metre) that both controllers can walk up with 30 kg on
@@ -86,7 +86,14 @@ pub fn slope_spec(kind: ControllerKind) -> RunSpec {
     }
 }
 
-/// Every run of the section, each once (the sweeps share their default run).
+/// `spec` with the controller given the robot's own estimate (IMU and encoders) instead of the
+/// plant's state, named `NAME_kf`.
+pub fn on_estimate(spec: RunSpec) -> RunSpec {
+    RunSpec { name: format!("{}_kf", spec.name), estimator: StateSource::Estimator, ..spec }
+}
+
+/// Every run of the section, each once (the sweeps share their default run), and the
+/// flat-ground and slope runs again on the robot's own estimate.
 pub fn all_specs() -> Vec<RunSpec> {
     let mut specs: Vec<RunSpec> = Vec::new();
     for (k, _, _, values) in SWEEPS.iter().enumerate().map(|(k, s)| (k, s.0, s.1, s.3)) {
@@ -104,6 +111,10 @@ pub fn all_specs() -> Vec<RunSpec> {
     }
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         specs.push(slope_spec(kind));
+    }
+    for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
+        specs.push(on_estimate(flat_spec(kind)));
+        specs.push(on_estimate(slope_spec(kind)));
     }
     specs
 }
@@ -278,8 +289,12 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
         .map_err(plot_err)?;
     let mut claims = claims::all(flat, slope);
     claims.extend(sweep_claims);
+    let flat_kf = claims::Pair::new(find("flat_cd-smc_kf"), find("flat_vmc_kf"))?;
+    let slope_kf = claims::Pair::new(find("slope_cd-smc_kf"), find("slope_vmc_kf"))?;
+    figures::fig14(&dir.join("fig14_estimate.png"), flat_kf.cd_smc()).map_err(plot_err)?;
+    let estimate_claims = claims::all(flat_kf, slope_kf);
     let total_s = start.elapsed().as_secs_f64();
-    let report = report(&runs, &claims, runs_s, total_s, threads);
+    let report = report(&runs, &claims, &estimate_claims, runs_s, total_s, threads);
     output::write(&dir.join("report.md"), &report)?;
     Ok(PaperOutcome { runs_s, total_s, claims, threads })
 }
@@ -292,6 +307,7 @@ fn opt(x: Option<f64>, scale: f64, decimals: usize) -> String {
 pub fn report(
     runs: &[RunResult],
     claims: &[Claim],
+    estimate_claims: &[Claim],
     runs_s: f64,
     total_s: f64,
     threads: usize,
@@ -315,6 +331,17 @@ pub fn report(
     for c in claims {
         let _ = writeln!(out, "{}", c.line());
     }
+    let _ = writeln!(out, "\n## The same claims on the robot's own estimate\n");
+    let _ = writeln!(
+        out,
+        "The paper's simulation gave its controller the true state. Here the flat-ground and slope runs are repeated with the \
+         controller given the robot's own estimate (`--estimator kf`): an attitude filter and a linear Kalman filter on leg \
+         kinematics, fed by the plant's IMU (ADIS16448 noise and bias random walk, 1 kHz) and joint encoders (16 bits). \
+         [`fig14_estimate.png`](fig14_estimate.png) shows the estimate against the truth in the flat-ground run of CD+SMC.\n"
+    );
+    for c in estimate_claims {
+        let _ = writeln!(out, "{}", c.line());
+    }
     let _ = writeln!(out, "\n## Figures\n");
     for (file, what) in [
         ("fig05_lambda.png", "section 6.1.1: height and estimated weight for λ = 3, 30, 60"),
@@ -332,6 +359,10 @@ pub fn report(
         (
             "fig13_slope.png",
             "section 6.4: height, forward and lateral speed, lateral and forward errors and weight estimate on the slope",
+        ),
+        (
+            "fig14_estimate.png",
+            "ours: the flat-ground run of CD+SMC on the robot's own estimate, height and forward speed against the truth",
         ),
     ] {
         let _ = writeln!(out, "- [`{file}`]({file}): {what}");

@@ -9,8 +9,9 @@
 use std::time::Instant;
 
 pub use closed_loop::Sample;
-use closed_loop::{Asked, Rig, Stop};
+use closed_loop::{Asked, Rig, StateSource, Stop};
 use controller::Command;
+use controller::estimation::EstimationParams;
 
 use crate::spec::RunSpec;
 
@@ -87,6 +88,9 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     // trot started on that observation finds no stance foot to stand on.)
     let mut rig =
         Rig::new(&spec.robot, spec.scenario(), spec.controller, Some(params.clone()), false)?;
+    if spec.estimator == StateSource::Estimator {
+        rig.use_estimator(EstimationParams::default())?;
+    }
     let vehicle_mass = rig.robot_mass();
     let torso_mass = rig.plant().model().joints()[0].inertia.mass();
     let hip_half_base = rig.hip_half_base();

@@ -4,6 +4,7 @@
 
 use std::fmt;
 
+pub use closed_loop::StateSource;
 use closed_loop::loads;
 pub use closed_loop::loads::Load;
 use controller::models::Description;
@@ -151,6 +152,13 @@ pub struct RunSpec {
     pub seed: u64,
     /// Sensor noise scale: 0 is a perfect sensor, 1 the levels of [`noise_levels`].
     pub noise: f64,
+    /// Where the controller's state comes from: the plant's (the paper's simulation had
+    /// perfect state) or the robot's own estimator.
+    pub estimator: StateSource,
+    /// The IMU's noise and bias random walk, in multiples of the plant's defaults.
+    pub imu_noise: f64,
+    /// The sensors' delay (control periods).
+    pub delay_ticks: usize,
     /// The plant stops the run as diverged when the kinetic energy exceeds that of everything
     /// moving at this speed (m/s); the plant's default is 50.
     pub divergence_speed: f64,
@@ -176,6 +184,9 @@ impl Default for RunSpec {
             duration: 12.0,
             seed: 0,
             noise: 0.0,
+            estimator: StateSource::Truth,
+            imu_noise: 1.0,
+            delay_ticks: 0,
             divergence_speed: sim::Integration::default().divergence_speed,
         }
     }
@@ -328,6 +339,12 @@ impl RunSpec {
         if !(self.noise.is_finite() && (0.0..=10.0).contains(&self.noise)) {
             return Err(bad(format!("--noise {}", self.noise), "must be between 0 and 10"));
         }
+        if self.delay_ticks > 100 {
+            return Err(bad(format!("--delay-ticks {}", self.delay_ticks), "must be at most 100"));
+        }
+        if !(self.imu_noise.is_finite() && (0.0..=10.0).contains(&self.imu_noise)) {
+            return Err(bad(format!("--imu-noise {}", self.imu_noise), "must be between 0 and 10"));
+        }
         // What the controller itself refuses, said with the flag's name.
         self.params()?.validate().map_err(|e| bad("the sliding-mode parameters", e.to_string()))?;
         Ok(())
@@ -426,8 +443,21 @@ impl RunSpec {
                 point: [0.0; 3],
             }));
         }
-        let mut sensor = sim::SensorModel { seed: self.seed, ..sim::SensorModel::default() };
+        let mut sensor = sim::SensorModel {
+            seed: self.seed,
+            delay_ticks: self.delay_ticks,
+            ..sim::SensorModel::default()
+        };
         sensor.noise = noise_levels(self.noise);
+        let imu = &mut sensor.imu;
+        for density in [
+            &mut imu.accelerometer.noise_density,
+            &mut imu.accelerometer.bias_random_walk,
+            &mut imu.gyroscope.noise_density,
+            &mut imu.gyroscope.bias_random_walk,
+        ] {
+            *density *= self.imu_noise;
+        }
         let integration = sim::Integration {
             divergence_speed: self.divergence_speed,
             ..sim::Integration::default()

@@ -10,7 +10,7 @@
 //! Release only (about a second of wall time per run):
 //! `cargo test --release -p trot --test robots -- --nocapture`.
 
-use closed_loop::metrics::{max_over, mean_over};
+use closed_loop::metrics::{mean_over, worst_after_changes};
 use controller::models::BUILTIN;
 use trot::run::{Ending, RunResult, run};
 use trot::spec::{self, Load, RunSpec};
@@ -50,21 +50,11 @@ fn check(label: &str, r: &RunResult) -> Vec<String> {
         failures.push(format!("{label}: the load is not on the robot at the end"));
     }
     let desired = r.spec.height;
-    // The changes as they happened: the start, and each time the true mass changed (the load
-    // touches the torso a few milliseconds before its scheduled landing).
-    let mut changes = vec![0.0];
-    changes.extend(trace.windows(2).filter(|w| w[1].mass_true != w[0].mass_true).map(|w| w[1].t));
-    changes.push(DURATION + 1.0);
-    let windows: Vec<(f64, f64)> = changes.windows(2).map(|w| (w[0], w[1])).collect();
-    let mut worst_mass: f64 = 0.0;
-    let mut worst_height: f64 = 0.0;
-    for (from, to) in windows {
-        let mass =
-            max_over(trace, from + 1.5, to, |s| (s.mass_est - s.mass_true).abs() / s.mass_true);
-        let height = max_over(trace, from + 1.0, to, |s| (s.z - desired).abs() / desired);
-        worst_mass = worst_mass.max(mass.unwrap());
-        worst_height = worst_height.max(height.unwrap());
-    }
+    let worst_mass =
+        worst_after_changes(trace, 1.5, |s| (s.mass_est - s.mass_true).abs() / s.mass_true)
+            .unwrap();
+    let worst_height =
+        worst_after_changes(trace, 1.0, |s| (s.z - desired).abs() / desired).unwrap();
     let vx = mean_over(trace, 3.0, DURATION + 1.0, |s| (s.vx - s.vx_des).abs()).unwrap();
     let pitch = mean_over(trace, 3.0, DURATION + 1.0, |s| s.pitch).unwrap();
     println!(
