@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use controller::models::{BUILTIN, Description, UrdfSource};
 
-use crate::demo::{Demo, DemoState, TerrainChoice, parse_kind};
+use crate::demo::{Demo, DemoState, TerrainChoice, parse_estimator, parse_kind};
 use crate::dynamics::{AbaDerivatives, Dynamics, RneaDerivatives};
 use crate::kernels::KernelBench;
 
@@ -238,10 +238,14 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
         ("loadMass", s.load_mass),
         ("x", s.x),
         ("y", s.y),
+        ("zEstimate", s.z_estimate),
+        ("vxEstimate", s.vx_estimate),
+        ("vyEstimate", s.vy_estimate),
     ] {
         set(&o, key, JsValue::from_f64(value));
     }
     set(&o, "controller", JsValue::from_str(s.controller.name()));
+    set(&o, "estimator", JsValue::from_str(s.estimator.name()));
     set(&o, "pendingController", s.pending.map_or(JsValue::NULL, |k| JsValue::from_str(k.name())));
     for (key, value) in [
         ("fallen", s.fallen),
@@ -314,6 +318,21 @@ impl Simulation {
         Ok(())
     }
 
+    /// Where the controller's state comes from: `"kf"` (the robot's own estimate from its IMU
+    /// and joint encoders) or `"truth"` (the plant's true state). Starts the run again on the
+    /// same terrain, as `setTerrain` does: the estimator starts from the robot at rest.
+    #[wasm_bindgen(js_name = setEstimator)]
+    pub fn set_estimator(&mut self, name: &str) -> Result<(), JsError> {
+        let source = parse_estimator(name).map_err(error)?;
+        self.demo.set_estimator(source).map_err(error)
+    }
+
+    /// `"kf"` or `"truth"`.
+    #[wasm_bindgen(getter)]
+    pub fn estimator(&self) -> String {
+        self.demo.estimator().name().to_string()
+    }
+
     /// The sliding-mode parameters lambda, eta, D and gamma_1.
     #[wasm_bindgen(js_name = setSmcParams)]
     pub fn set_smc_params(
@@ -370,8 +389,10 @@ impl Simulation {
     }
 
     /// `{t, z, zDes, vx, vy, vxCommand, vyCommand, vxTarget, vyTarget, massEstimate, massTrue,
-    /// loadMass, x, y, controller, pendingController, fallen, loadPresent, loadCarried, loadOn,
-    /// trotting, contacts, fault}`.
+    /// loadMass, x, y, zEstimate, vxEstimate, vyEstimate, controller, estimator,
+    /// pendingController, fallen, loadPresent, loadCarried, loadOn, trotting, contacts, fault}`.
+    /// `zEstimate`, `vxEstimate` and `vyEstimate` are the state the controller was given (the
+    /// truth under `"truth"`).
     pub fn state(&self) -> Object {
         state_object(&self.demo.state(), self.demo.fault())
     }
@@ -385,7 +406,8 @@ impl Simulation {
     }
 
     /// The plot samples since the last call: a Float64Array of `[t, z, zDes, massEstimate,
-    /// massTrue, vxError, vyError]` rows.
+    /// massTrue, vxError, vyError, zEstimate, vxErrorEstimate]` rows (`sampleWidth` of
+    /// `scene()`), the errors command minus actual and command minus estimate.
     #[wasm_bindgen(js_name = takeSamples)]
     pub fn take_samples(&mut self) -> Vec<f64> {
         self.demo.take_samples()

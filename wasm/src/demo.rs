@@ -14,10 +14,16 @@
 //!   foot is yanked out of its phase. A change of the sliding-mode parameters keeps the current
 //!   mass estimate; switching from VMC to CD+SMC starts the estimate from its initial value,
 //!   as at start.
+//! - **The state estimator** ([`Demo::set_estimator`]): the controller is given the plant's
+//!   true state (`truth`) or the robot's own estimate from its IMU and joint encoders (`kf`,
+//!   [`Rig::use_estimator`]). The estimator starts from the robot at rest, so switching starts
+//!   the run again, as a change of terrain does. The plot samples and the state carry the
+//!   estimate beside the truth.
 //! - **Fallen**: `closed_loop`'s fall rule, or a fault of the plant or the controller (then
 //!   the simulation stops and [`Demo::fault`] says why). It stays set until [`Demo::reset`].
 
-use closed_loop::{Asked, Rig, SpeedRamp, Stop, heading_velocity, loads};
+use closed_loop::{Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads};
+use controller::estimation::EstimationParams;
 use controller::gait::{GaitMode, LegPhase};
 use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Params, SmcParams};
@@ -52,8 +58,12 @@ pub const MAX_ADVANCE: f64 = 600.0;
 /// The simulation records a plot sample this often (s).
 pub const SAMPLE_PERIOD: f64 = 0.01;
 /// Values per plot sample: t, z, z_des, mass estimate, true mass, forward and lateral speed
-/// errors (command minus actual).
-pub const SAMPLE_WIDTH: usize = 7;
+/// errors (command minus actual), then the estimated height and the forward speed error
+/// against the estimated speed (command minus estimate): the state the controller was given,
+/// the truth itself under [`StateSource::Truth`].
+pub const SAMPLE_WIDTH: usize = 9;
+/// Where the controller's state comes from at start and after [`Demo::new`].
+pub const DEFAULT_ESTIMATOR: StateSource = StateSource::Truth;
 
 /// Ranges the demo accepts for the sliding-mode parameters: `(name, min, max)`, the minimum
 /// excluded except for gamma_1. The controller itself takes any positive value; these keep the
@@ -102,12 +112,22 @@ pub fn parse_kind(name: &str) -> Result<ControllerKind, String> {
         .ok_or_else(|| format!("unknown controller '{name}': use \"cd-smc\" or \"vmc\""))
 }
 
+/// From `"kf"` or `"truth"` ([`StateSource::name`]).
+pub fn parse_estimator(name: &str) -> Result<StateSource, String> {
+    match name {
+        "kf" => Ok(StateSource::Estimator),
+        "truth" => Ok(StateSource::Truth),
+        other => Err(format!("unknown estimator '{other}': use \"kf\" or \"truth\"")),
+    }
+}
+
 /// What the page shows of the simulation now.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DemoState {
     /// Simulated time (s).
     pub t: f64,
-    /// Torso height above the terrain along its normal, as the controller measures it (m).
+    /// Torso height above the terrain beneath it along its normal, true (m; `closed_loop`'s
+    /// [`closed_loop::Sample::z`]).
     pub z: f64,
     /// Desired height (m).
     pub z_des: f64,
@@ -127,6 +147,15 @@ pub struct DemoState {
     pub mass_estimate: f64,
     /// The true mass on the feet: the robot's, plus the load while it is on (kg).
     pub mass_true: f64,
+    /// The height the controller was given at the start of the last control period (m): the
+    /// estimate under [`StateSource::Estimator`], the truth then (one period old) otherwise.
+    pub z_estimate: f64,
+    /// The forward speed the controller was given (m/s, terrain-heading frame).
+    pub vx_estimate: f64,
+    /// The lateral speed the controller was given (m/s).
+    pub vy_estimate: f64,
+    /// Where the controller's state comes from.
+    pub estimator: StateSource,
     /// The controller driving now.
     pub controller: ControllerKind,
     /// The controller asked for, which takes over at the next trot cycle.
@@ -161,6 +190,7 @@ struct Pending {
 pub struct Demo {
     robot: Description,
     terrain: TerrainChoice,
+    estimator: StateSource,
     rig: Rig,
     /// The robot's own parameters, the sliding-mode ones as the operator set them.
     params: Params,
@@ -198,7 +228,8 @@ impl Demo {
     pub fn with_robot(robot: Description, terrain: TerrainChoice) -> Result<Self, String> {
         let model = robot.model().map_err(|e| e.to_string())?;
         let params = Params::for_robot(&robot, &model).map_err(|e| e.to_string())?;
-        let rig = new_rig(&robot, terrain, ControllerKind::CentroidalSmc, &params)?;
+        let rig =
+            new_rig(&robot, terrain, ControllerKind::CentroidalSmc, &params, DEFAULT_ESTIMATOR)?;
         let data = Data::new(rig.plant().model());
         let links = rig
             .plant()
@@ -215,6 +246,7 @@ impl Demo {
             command: Command::standing(robot.standing_height),
             robot,
             terrain,
+            estimator: DEFAULT_ESTIMATOR,
             rig,
             params,
             pending: None,
@@ -236,15 +268,16 @@ impl Demo {
         &self.robot
     }
 
-    /// Back to the start on `terrain`, keeping the command, the controller chosen and the
-    /// sliding-mode parameters; the load is gone and the mass estimate starts again.
+    /// Back to the start on `terrain`, keeping the command, the controller chosen, the
+    /// sliding-mode parameters and the estimator; the load is gone and the mass estimate starts
+    /// again.
     pub fn reset(&mut self, terrain: TerrainChoice) -> Result<(), String> {
         let kind = self.pending.as_ref().map_or(self.rig.controller().kind(), |p| p.kind);
         if let Some(p) = self.pending.take() {
             self.params.smc = p.smc;
         }
         self.params.smc.initial_mass = self.initial_mass()?;
-        self.rig = new_rig(&self.robot, terrain, kind, &self.params)?;
+        self.rig = new_rig(&self.robot, terrain, kind, &self.params, self.estimator)?;
         self.terrain = terrain;
         self.fault = None;
         self.fallen = false;
@@ -254,6 +287,24 @@ impl Demo {
         self.ramp.command = (0.0, 0.0);
         self.command = self.next_command(0.0);
         Ok(())
+    }
+
+    /// Where the controller's state comes from: the truth, or the robot's own estimate.
+    pub fn estimator(&self) -> StateSource {
+        self.estimator
+    }
+
+    /// Gives the controller its state from `source` from now on, and starts again on the same
+    /// terrain (as [`Demo::reset`]): the estimator starts from the robot at rest. If the
+    /// estimator refuses the robot, nothing changes.
+    pub fn set_estimator(&mut self, source: StateSource) -> Result<(), String> {
+        let previous = self.estimator;
+        self.estimator = source;
+        let result = self.reset(self.terrain);
+        if result.is_err() {
+            self.estimator = previous;
+        }
+        result
     }
 
     /// The robot's own initial mass estimate.
@@ -474,6 +525,8 @@ impl Demo {
             s.mass_true,
             s.vx_command - s.vx,
             s.vy_command - s.vy,
+            s.z_estimate,
+            s.vx_command - s.vx_estimate,
         ]);
     }
 
@@ -491,12 +544,11 @@ impl Demo {
         let load = plant.load();
         let carried = load.as_ref().is_some_and(|l| !l.lifting);
         let obs = plant.observe();
-        let height = if self.ticks == 0 { plant.base_height().unwrap_or(0.0) } else { d.height };
         let asked = Asked { height: self.command.height, ..Asked::default() };
         let sample = self.rig.sample(&asked);
         DemoState {
             t: plant.time(),
-            z: height,
+            z: sample.z,
             z_des: self.command.height,
             vx: velocity.x,
             vy: velocity.y,
@@ -507,6 +559,10 @@ impl Demo {
             mass_estimate: d.mass_estimate,
             mass_true: self.rig.robot_mass()
                 + if carried { load.as_ref().map_or(0.0, |l| l.mass) } else { 0.0 },
+            z_estimate: sample.est.z,
+            vx_estimate: sample.est.vx,
+            vy_estimate: sample.est.vy,
+            estimator: self.rig.state_source(),
             controller: self.rig.controller().kind(),
             pending: self.pending.as_ref().map(|p| p.kind),
             fallen: self.fallen,
@@ -582,13 +638,19 @@ impl Demo {
 }
 
 /// `robot` standing on `terrain` in the loop with a `kind` controller of `params`, given the
-/// plant's foot contact flags.
+/// plant's foot contact flags, and its state from `estimator`.
 fn new_rig(
     robot: &Description,
     terrain: TerrainChoice,
     kind: ControllerKind,
     params: &Params,
+    estimator: StateSource,
 ) -> Result<Rig, String> {
     let scenario = Scenario { terrain: terrain.terrain(), ..Scenario::default() };
-    Rig::new(robot, scenario, kind, Some(params.clone()), true).map_err(|e| e.to_string())
+    let mut rig =
+        Rig::new(robot, scenario, kind, Some(params.clone()), true).map_err(|e| e.to_string())?;
+    if estimator == StateSource::Estimator {
+        rig.use_estimator(EstimationParams::default()).map_err(|e| e.to_string())?;
+    }
+    Ok(rig)
 }

@@ -1,8 +1,11 @@
 //! The demo's simulation natively, driven as the page drives it (the browser tests run the
 //! same code compiled to WebAssembly).
 
+use closed_loop::StateSource;
 use controller::ControllerKind;
-use trot_wasm::demo::{Demo, LOAD_DROP_FRACTION, SAMPLE_WIDTH, TerrainChoice, parse_kind};
+use trot_wasm::demo::{
+    Demo, LOAD_DROP_FRACTION, SAMPLE_WIDTH, TerrainChoice, parse_estimator, parse_kind,
+};
 use trot_wasm::dynamics::Dynamics;
 
 fn demo() -> Demo {
@@ -187,4 +190,37 @@ fn plot_samples_come_every_10_ms_and_are_taken_once() {
     assert_eq!(times.len(), 10, "{times:?}");
     assert!(times.windows(2).all(|w| (w[1] - w[0] - 0.01).abs() < 1e-9), "{times:?}");
     assert!(d.take_samples().is_empty());
+}
+
+#[test]
+fn with_the_estimator_the_run_restarts_and_the_estimate_follows_the_truth() {
+    let mut d = demo();
+    assert_eq!(d.estimator(), StateSource::Truth);
+    d.advance(0.5).unwrap();
+    d.set_estimator(parse_estimator("kf").unwrap()).unwrap();
+    assert_eq!(
+        (d.estimator(), d.state().estimator),
+        (StateSource::Estimator, StateSource::Estimator)
+    );
+    assert_eq!((d.state().t, d.ticks()), (0.0, 0), "the run starts again");
+    d.advance(3.0).unwrap();
+    let s = d.take_samples();
+    let rows: Vec<&[f64]> = s.chunks(SAMPLE_WIDTH).filter(|r| r[0] > 1.0).collect();
+    let n = rows.len() as f64;
+    // Row: t, z, z_des, mass, true mass, vx error, vy error, z estimate, vx error (estimate).
+    let dz = rows.iter().map(|r| (r[7] - r[1]).abs()).sum::<f64>() / n;
+    let dvx = rows.iter().map(|r| (r[8] - r[5]).abs()).sum::<f64>() / n;
+    assert!(!d.state().fallen && d.state().trotting, "{:?}", d.state());
+    assert!(dz < 0.02 && dvx < 0.1, "mean |z estimate - z| {dz} m, |vx estimate - vx| {dvx} m/s");
+    // Reset keeps it; truth gives the true state again.
+    d.reset(TerrainChoice::Flat).unwrap();
+    assert_eq!(d.estimator(), StateSource::Estimator);
+    d.set_estimator(StateSource::Truth).unwrap();
+    d.advance(0.5).unwrap();
+    let s = d.state();
+    // The state given at the start of the last period: the truth one control period earlier.
+    assert_eq!(s.estimator, StateSource::Truth);
+    assert!((s.z_estimate - s.z).abs() < 1e-3 && (s.vx_estimate - s.vx).abs() < 0.01, "{s:?}");
+    let e = parse_estimator("bogus").unwrap_err();
+    assert!(e.contains("'bogus'") && e.contains("\"kf\"") && e.contains("\"truth\""), "{e}");
 }

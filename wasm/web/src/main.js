@@ -299,8 +299,10 @@ function resize() {
 // ---------------------------------------------------------------- plots
 
 const SAMPLE_WIDTH = sim.scene().sampleWidth;
-const history = { t: [], z: [], zDes: [], mass: [], massTrue: [], vxError: [], vyError: [] };
-const KEYS = ['t', 'z', 'zDes', 'mass', 'massTrue', 'vxError', 'vyError'];
+/** The columns of `takeSamples()`, in order: the estimates are the state the controller was
+ * given (the truth itself without the estimator). */
+const KEYS = ['t', 'z', 'zDes', 'mass', 'massTrue', 'vxError', 'vyError', 'zEstimate', 'vxErrorEstimate'];
+const history = Object.fromEntries(KEYS.map((key) => [key, []]));
 
 function plot(el, series, range) {
   const opts = {
@@ -315,11 +317,23 @@ function plot(el, series, range) {
   return new uPlot(opts, [[], ...series.map(() => [])], el);
 }
 const plots = [
-  { el: $('plot-height'), keys: ['z', 'zDes'], chart: plot($('plot-height'), [{ label: 'z', stroke: '#2f67b1', width: 1.5 }, { label: 'desired', stroke: '#888', dash: [6, 4] }]) },
+  { el: $('plot-height'), keys: ['z', 'zDes', 'zEstimate'], chart: plot($('plot-height'), [{ label: 'z', stroke: '#2f67b1', width: 1.5 }, { label: 'desired', stroke: '#888', dash: [6, 4] }, { label: 'estimate', stroke: '#e67e22', width: 1.2, dash: [4, 3] }]) },
   { el: $('plot-mass'), keys: ['mass', 'massTrue'], chart: plot($('plot-mass'), [{ label: 'estimate', stroke: '#c0392b', width: 1.5 }, { label: 'true', stroke: '#555', dash: [6, 4] }]) },
-  { el: $('plot-vx'), keys: ['vxError'], chart: plot($('plot-vx'), [{ label: 'command − actual', stroke: '#16a085', width: 1.2 }]) },
+  { el: $('plot-vx'), keys: ['vxError', 'vxErrorEstimate'], chart: plot($('plot-vx'), [{ label: 'command − actual', stroke: '#16a085', width: 1.2 }, { label: 'command − estimate', stroke: '#e67e22', width: 1.2, dash: [4, 3] }]) },
   { el: $('plot-vy'), keys: ['vyError'], chart: plot($('plot-vy'), [{ label: 'command − actual', stroke: '#8e44ad', width: 1.2 }]) },
 ];
+/** The series of the state estimate (key `zEstimate`, `vxErrorEstimate`): drawn only with the
+ * estimator, since without it they are the truth itself. */
+const isEstimate = (key) => key.endsWith('Estimate') && key !== 'massEstimate';
+let estimatesShown = true;
+function showEstimates(show) {
+  if (show === estimatesShown) return;
+  estimatesShown = show;
+  for (const p of plots) {
+    p.keys.forEach((key, k) => { if (isEstimate(key)) p.chart.setSeries(k + 1, { show }); });
+  }
+}
+showEstimates(sim.estimator === 'kf');
 
 function takeSamples() {
   const s = sim.takeSamples();
@@ -377,6 +391,8 @@ function syncControls(state) {
   const chosen = state.pendingController ?? state.controller;
   for (const r of document.querySelectorAll('input[name=controller]')) r.checked = r.value === chosen;
   for (const r of document.querySelectorAll('input[name=terrain]')) r.checked = r.value === sim.terrain;
+  for (const r of document.querySelectorAll('input[name=estimator]')) r.checked = r.value === state.estimator;
+  showEstimates(state.estimator === 'kf');
   $('pending').textContent = state.pendingController ? `${state.pendingController === 'vmc' ? 'VMC' : 'CD+SMC'} takes over at the next trot cycle` : '';
   const carried = state.loadCarried;
   $('drop').disabled = carried || state.fallen;
@@ -422,6 +438,12 @@ function afterRestart() {
   $('message').textContent = '';
   resetCamera();
   speed.sim = speed.cpu = speed.wall = 0;
+}
+
+/** Gives the controller its state from `name` ("kf" or "truth"); the run starts again. */
+function setEstimator(name) {
+  sim.setEstimator(name);
+  showEstimates(name === 'kf');
 }
 
 function setCommandFromSliders() {
@@ -470,7 +492,10 @@ function switchTo(make, value) {
   let next;
   try {
     next = make(sim.terrain);
+    // The estimator chosen too (a new simulation starts at rest, as the estimator must).
+    if (next.estimator !== sim.estimator) next.setEstimator(sim.estimator);
   } catch (e) {
+    next?.free();
     say(e.message, 'error');
     $('robot').value = robotValue;
     return false;
@@ -579,6 +604,9 @@ $('vx').addEventListener('input', setCommandFromSliders);
 $('vy').addEventListener('input', setCommandFromSliders);
 for (const r of document.querySelectorAll('input[name=controller]')) {
   r.addEventListener('change', () => attempt(() => sim.setController(r.value)));
+}
+for (const r of document.querySelectorAll('input[name=estimator]')) {
+  r.addEventListener('change', () => { if (attempt(() => setEstimator(r.value))) afterRestart(); });
 }
 for (const r of document.querySelectorAll('input[name=terrain]')) {
   r.addEventListener('change', () => {
@@ -705,6 +733,20 @@ window.trotDemo = {
     $('vy').value = vy;
   },
   setController: (name) => { sim.setController(name); },
+  /** "kf" or "truth", as the estimator control does: the run starts again. */
+  setEstimator: (name) => {
+    setEstimator(name);
+    afterRestart();
+  },
+  /** The plots as drawn: for each, its id and its series (label, shown, dashed, the number of
+   * points and the last value). */
+  plots: () => plots.map((p) => ({
+    id: p.el.id,
+    series: p.chart.series.slice(1).map((s, k) => {
+      const data = p.chart.data[k + 1] ?? [];
+      return { key: p.keys[k], label: s.label, show: s.show, dashed: Array.isArray(s.dash), points: data.length, last: data.at(-1) ?? null };
+    }),
+  })),
   setSmcParams: (lambda, eta, D, gamma) => applySmc([lambda, eta, D, gamma]),
   setTerrain: (name) => {
     sim.setTerrain(name);

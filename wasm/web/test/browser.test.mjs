@@ -181,6 +181,57 @@ test('switching controller mid-trot waits for the next cycle, and the load can b
   assert.equal(s.fallen, false);
 });
 
+/** The plot series whose key is `key` in the plot `id`, as drawn. */
+const plotted = async (id, key) => (await inPage(() => window.trotDemo.plots())).find((p) => p.id === id).series.find((x) => x.key === key);
+/** Whether the legend of the plot `id` shows its series labelled `label` (uPlot greys a
+ * hidden one with the class u-off). */
+const legendShows = (id, label) => inPage(([id, label]) => Array.from(document.querySelectorAll(`#${id} .u-legend .u-series`))
+  .some((el) => el.querySelector('.u-label')?.textContent.trim() === label && !el.classList.contains('u-off')), [id, label]);
+
+test('the estimator control switches to the Kalman filter and back; the plots draw its estimate', async () => {
+  const errors = consoleErrors.length;
+  assert.equal((await state()).estimator, 'truth', 'the default');
+  assert.ok(await page.isChecked('input[name=estimator][value=truth]'));
+  assert.equal((await plotted('plot-height', 'zEstimate')).show, false, 'no estimate drawn with the truth');
+  await advance(0.5);
+  await page.check('input[name=estimator][value=kf]');
+  let s = await state();
+  assert.equal(s.estimator, 'kf');
+  assert.equal(s.t, 0, 'switching starts the run again');
+  await inPage(() => window.trotDemo.setCommand(0.8, -0.2));
+  await advance(2.5);
+  const samples = await trace(1, 0.02);
+  assert.ok(samples.every((x) => !x.fallen && x.estimator === 'kf'), 'trots on its estimate');
+  const dz = mean(samples.map((x) => Math.abs(x.zEstimate - x.z)));
+  const dvx = mean(samples.map((x) => Math.abs(x.vxEstimate - x.vx)));
+  figures.kfHeightError = dz;
+  figures.kfSpeedError = dvx;
+  console.log(`page, kf: mean |z estimate - z| ${(1000 * dz).toFixed(2)} mm, |vx estimate - vx| ${dvx.toFixed(4)} m/s over the 4th second`);
+  assert.ok(dz < 0.02 && dvx < 0.15, `height ${dz} m, speed ${dvx} m/s`);
+  for (const [id, key, label] of [['plot-height', 'zEstimate', 'estimate'], ['plot-vx', 'vxErrorEstimate', 'command − estimate']]) {
+    const series = await plotted(id, key);
+    assert.ok(series.show && series.dashed, `${id}: ${JSON.stringify(series)}`);
+    assert.ok(series.points > 300, `${id}: ${series.points} points`);
+    assert.ok(Number.isFinite(series.last), `${id}: last ${series.last}`);
+    assert.ok(await legendShows(id, label), `${id}: the legend shows "${label}"`);
+  }
+  const z = await plotted('plot-height', 'z');
+  assert.ok(Math.abs(z.last - (await plotted('plot-height', 'zEstimate')).last) < 0.02, 'the estimate beside the truth');
+  await page.screenshot({ path: path.join(artifacts, 'screenshot-kf.png') });
+  // Reset keeps it; back to the truth hides the estimate.
+  await page.click('#reset');
+  assert.equal((await state()).estimator, 'kf');
+  await page.check('input[name=estimator][value=truth]');
+  s = await state();
+  assert.equal(s.estimator, 'truth');
+  assert.equal(s.t, 0);
+  await advance(0.5);
+  assert.equal((await plotted('plot-height', 'zEstimate')).show, false);
+  assert.equal(await legendShows('plot-height', 'estimate'), false);
+  assert.ok(await page.isChecked('input[name=estimator][value=truth]'));
+  assert.deepEqual(consoleErrors.slice(errors), []);
+});
+
 test('bad input from JavaScript is an exception with a message, and the page lives on', async () => {
   const messages = await inPage(() => {
     const d = window.trotDemo;
@@ -203,6 +254,7 @@ test('bad input from JavaScript is an exception with a message, and the page liv
       smc: caught(() => d.setSmcParams(-1, 1500, 30, 150)),
       advance: caught(() => d.advance(-1)),
       terrain: caught(() => d.setTerrain('ice')),
+      estimator: caught(() => d.setEstimator('bogus')),
       urdf: caught(() => new RobotModel('<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>')),
       xml: caught(() => new RobotModel('<robot')),
       q: caught(() => model.massMatrix([1, 2, 3])),
@@ -217,6 +269,7 @@ test('bad input from JavaScript is an exception with a message, and the page liv
     smc: /true: sliding-mode parameter lambda = -1/,
     advance: /true: cannot advance by -1 s/,
     terrain: /true: unknown terrain 'ice'/,
+    estimator: /true: unknown estimator 'bogus': use "kf" or "truth"/,
     urdf: /true: URDF: joint 'j' names link 'b', which does not exist/,
     xml: /true: URDF: malformed XML/,
     q: /true: q has length 3, but the model needs 0/,

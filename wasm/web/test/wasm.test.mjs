@@ -357,7 +357,52 @@ test('the simulation refuses out-of-range values with a message and keeps runnin
   assert.ok(m instanceof Float32Array);
   assert.equal(m.length, 16 * (sim.scene().links.length + 1));
   assert.ok(m.slice(-16).every((x) => x === 0), 'no load: zero matrix');
-  assert.equal(sim.takeSamples().length % 7, 0);
+  assert.equal(sim.scene().sampleWidth, 9);
+  assert.equal(sim.takeSamples().length % 9, 0);
+  sim.free();
+});
+
+test('with the estimator ("kf") the estimated height and speed follow the true ones; a bad name is refused', () => {
+  const sim = new Simulation();
+  assert.equal(sim.estimator, 'truth', 'the default');
+  assert.equal(sim.state().estimator, 'truth');
+  sim.advance(0.5);
+  sim.setEstimator('kf');
+  assert.equal(sim.estimator, 'kf');
+  const s0 = sim.state();
+  assert.equal(s0.estimator, 'kf');
+  assert.equal(s0.t, 0, 'switching starts the run again');
+  assert.equal(sim.takeSamples().length, 0, 'and its plot samples');
+  sim.advance(4);
+  const width = sim.scene().sampleWidth;
+  const flat = sim.takeSamples();
+  const rows = [];
+  for (let i = 0; i + width <= flat.length; i += width) rows.push(flat.subarray(i, i + width));
+  // [t, z, zDes, massEstimate, massTrue, vxError, vyError, zEstimate, vxErrorEstimate]; the
+  // trot has started from 1 s on. The speed errors are against the same command, so their
+  // difference is estimated minus true speed.
+  const trot = rows.filter((r) => r[0] > 1);
+  assert.ok(trot.length > 290, `${trot.length} samples`);
+  const mean = (f) => trot.reduce((a, r) => a + f(r), 0) / trot.length;
+  const dz = mean((r) => Math.abs(r[7] - r[1]));
+  const dvx = mean((r) => Math.abs(r[8] - r[5]));
+  const maxDz = Math.max(...trot.map((r) => Math.abs(r[7] - r[1])));
+  console.log(`kf on the vehicle, 1 to 4 s of trot: mean |z estimate - z| ${(1000 * dz).toFixed(2)} mm (max ${(1000 * maxDz).toFixed(2)} mm), mean |vx estimate - vx| ${dvx.toFixed(4)} m/s`);
+  assert.ok(dz < 0.02, `mean height error ${dz} m`);
+  assert.ok(maxDz < 0.02, `largest height error ${maxDz} m`);
+  assert.ok(dvx < 0.1, `mean forward speed error ${dvx} m/s`);
+  assert.ok(dz > 0, 'the estimate is not the truth itself');
+  const s = sim.state();
+  assert.ok(!s.fallen && s.trotting && s.fault === null, JSON.stringify(s));
+  assert.ok(Math.abs(s.zEstimate - s.z) < 0.02 && Math.abs(s.vxEstimate - s.vx) < 0.2, JSON.stringify(s));
+  assert.throws(() => sim.setEstimator('bogus'), (e) => e instanceof Error && /^unknown estimator 'bogus': use "kf" or "truth"$/.test(e.message));
+  assert.equal(sim.estimator, 'kf', 'a refused name changes nothing');
+  assert.ok(sim.state().t > 3.9, 'and does not start again');
+  sim.reset();
+  assert.equal(sim.estimator, 'kf', 'reset keeps it');
+  sim.setEstimator('truth');
+  sim.advance(1);
+  assert.equal(sim.state().estimator, 'truth');
   sim.free();
 });
 
