@@ -83,10 +83,22 @@ pub struct Believed {
 impl Believed {
     /// `state` over `terrain`.
     pub fn of(state: &controller::RobotState, terrain: &sim::Terrain) -> Believed {
-        let p = state.base_position;
-        let (roll, pitch, yaw) = state.base_orientation.euler_angles();
+        let velocity = &state.base_linear_velocity;
+        Believed::at(&state.base_position, &state.base_orientation, velocity, terrain)
+    }
+
+    /// The torso at `position` with `orientation` moving at `velocity` (world axes) over
+    /// `terrain`.
+    fn at(
+        position: &Vector3<f64>,
+        orientation: &UnitQuaternion<f64>,
+        velocity: &Vector3<f64>,
+        terrain: &sim::Terrain,
+    ) -> Believed {
+        let p = position;
+        let (roll, pitch, yaw) = orientation.euler_angles();
         let (axes, slope) = heading_axes(terrain, p.x, p.y, yaw);
-        let local = axes.inverse() * state.base_linear_velocity;
+        let local = axes.inverse() * velocity;
         Believed {
             x: p.x,
             y: p.y,
@@ -164,27 +176,27 @@ impl Sample {
         asked: &Asked,
         given: Option<&controller::RobotState>,
     ) -> Sample {
-        let q = plant.q();
+        let (q, v) = (plant.q(), plant.v());
         let terrain = plant.terrain();
-        let (roll, pitch, yaw) = orientation(q).euler_angles();
+        let rotation = orientation(q);
+        let velocity = rotation * Vector3::new(v[0], v[1], v[2]);
+        let truth = Believed::at(&Vector3::new(q[0], q[1], q[2]), &rotation, &velocity, terrain);
         let (axes, slope) = heading_frame(terrain, q);
-        let local = heading_velocity(plant);
-        let height = (q[2] - terrain.height_at(q[0], q[1])) * slope.cos();
         let report = plant.report();
         let load_mass = plant.load_mass().unwrap_or(0.0);
         let load_f = axes.inverse() * report.load_force;
         Sample {
             t,
-            x: q[0],
-            y: q[1],
-            z: height,
+            x: truth.x,
+            y: truth.y,
+            z: truth.z,
             z_des: asked.height,
-            roll,
-            pitch,
-            yaw,
-            vx: local.x,
+            roll: truth.roll,
+            pitch: truth.pitch,
+            yaw: truth.yaw,
+            vx: truth.vx,
             vx_des: asked.speed.0,
-            vy: local.y,
+            vy: truth.vy,
             vy_des: asked.speed.1,
             mass_est: asked.mass_estimate,
             mass_true: robot_mass + if report.load_on { load_mass } else { 0.0 },
@@ -194,20 +206,7 @@ impl Sample {
             load_f: [load_f.x, load_f.y, load_f.z],
             saturated: asked.saturated,
             slope,
-            est: match given {
-                Some(state) => Believed::of(state, terrain),
-                None => Believed {
-                    x: q[0],
-                    y: q[1],
-                    z: height,
-                    vx: local.x,
-                    vy: local.y,
-                    vz: local.z,
-                    roll,
-                    pitch,
-                    yaw,
-                },
-            },
+            est: given.map_or(truth, |state| Believed::of(state, terrain)),
         }
     }
 }
