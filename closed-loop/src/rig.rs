@@ -97,6 +97,8 @@ pub struct Rig {
     estimation: Option<Estimation>,
     /// The state the controller was last given.
     given: Option<RobotState>,
+    /// Set by [`Rig::inject_imu_fault`]: corrupt the next IMU sample.
+    imu_fault: bool,
 }
 
 impl std::fmt::Debug for Rig {
@@ -140,6 +142,7 @@ impl Rig {
             contact_flags,
             estimation: None,
             given: None,
+            imu_fault: false,
         })
     }
 
@@ -214,6 +217,13 @@ impl Rig {
         Ok(())
     }
 
+    /// Corrupts the next IMU sample the estimator is given with a NaN, as a failing sensor
+    /// would (one tick; nothing without the estimator). The estimator rejects it and says so
+    /// in its estimate ([`controller::estimator::Estimate::rejected`] and `last_rejection`).
+    pub fn inject_imu_fault(&mut self) {
+        self.imu_fault = true;
+    }
+
     /// The state estimator, if the controller is given its estimate.
     pub fn estimation(&self) -> Option<&Estimation> {
         self.estimation.as_ref()
@@ -235,11 +245,14 @@ impl Rig {
                 state
             }
             Some(estimation) => {
-                let imu = ImuSample {
+                let mut imu = ImuSample {
                     time: obs.imu.time,
                     accelerometer: obs.imu.accelerometer,
                     gyroscope: obs.imu.gyroscope,
                 };
+                if std::mem::take(&mut self.imu_fault) {
+                    imu.gyroscope.x = f64::NAN;
+                }
                 // The ground below each foot where the last estimate put it: the terrain the
                 // robot knows, as for its torso below.
                 let feet = &estimation.estimate().feet;
