@@ -6,9 +6,11 @@
 //! (the model's kinematics with the torso held at the origin). How far the filter trusts each
 //! foot to stand still on the ground comes from the gait schedule combined with the force the
 //! foot bears, as the last tick's torques give it: `f = -J^-T (tau - b)` (eq. 16 turned
-//! round). A foot is in contact while it bears more than `contact_force` of the robot's weight
-//! in its scheduled stance, or past `gait.early_touchdown` of its swing (an early touchdown);
-//! a scheduled stance foot that bears nothing yet (a late touchdown) is not. Trust ramps up
+//! round). A foot's contact begins when it bears more than `contact_force` of the robot's
+//! weight in its scheduled stance, or past `gait.early_touchdown` of its swing (an early
+//! touchdown), and holds until its scheduled lift-off, through the dips of force while the
+//! other pair lands; a scheduled stance foot that bears nothing yet (a late touchdown) is not
+//! in contact. Trust ramps up
 //! over `trust_ramp` of a stance after the contact began and down over the same before the
 //! scheduled lift-off, where the filter's covariance for that foot is raised.
 
@@ -212,7 +214,10 @@ impl Estimation {
             let torques = Vector3::from_fn(|k, _| output.torques[joints[k] - 6]);
             let force = bearing_force(&legs[leg].jacobian, &(torques - legs[leg].bias));
             let phase = output.diagnostics.phases[leg];
-            let bears = force > self.params.contact_force * self.weight;
+            // Contact begins when the foot bears (in its stance, or late in its swing) and
+            // holds until its scheduled lift-off, through the stance's dips in force.
+            let bears = force > self.params.contact_force * self.weight
+                || self.contact_since[leg].is_some();
             let in_contact = bears
                 && match phase {
                     LegPhase::Stance { .. } => true,
