@@ -64,17 +64,7 @@ impl StateEstimator {
         check_initial(initial)?;
         let up = -gravity / g;
         let core = initial_core(initial, &mount, &gravity, &params);
-        let estimate = Estimate {
-            time: 0.0,
-            position: initial.position,
-            orientation: core.attitude.orientation,
-            linear_velocity: Vector3::zeros(),
-            angular_velocity: Vector3::zeros(),
-            feet: initial.feet,
-            gyro_bias: Vector3::zeros(),
-            rejected: 0,
-            last_rejection: None,
-        };
+        let estimate = at_rest(initial, &core);
         Ok(Self { params, mount, gravity, up, core, estimate })
     }
 
@@ -192,17 +182,7 @@ impl StateEstimator {
             return;
         }
         self.core = initial_core(initial, &self.mount, &self.gravity, &self.params);
-        self.estimate = Estimate {
-            time: 0.0,
-            position: initial.position,
-            orientation: self.core.attitude.orientation,
-            linear_velocity: Vector3::zeros(),
-            angular_velocity: Vector3::zeros(),
-            feet: initial.feet,
-            gyro_bias: Vector3::zeros(),
-            rejected: 0,
-            last_rejection: None,
-        };
+        self.estimate = at_rest(initial, &self.core);
     }
 
     /// The Kalman filter's covariance, over `[p, v, p_1, p_2, p_3, p_4]` in world axes
@@ -293,4 +273,19 @@ fn check_initial(initial: &InitialState) -> Result<()> {
         return Err(Error::BadInitialState { field: "feet" });
     }
     Ok(())
+}
+
+/// The estimate of a robot at rest at `initial`, with the attitude `core` starts from.
+fn at_rest(initial: &InitialState, core: &Core) -> Estimate {
+    Estimate {
+        time: 0.0,
+        position: initial.position,
+        orientation: core.attitude.orientation,
+        linear_velocity: Vector3::zeros(),
+        angular_velocity: Vector3::zeros(),
+        feet: initial.feet,
+        gyro_bias: Vector3::zeros(),
+        rejected: 0,
+        last_rejection: None,
+    }
 }

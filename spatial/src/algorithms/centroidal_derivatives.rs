@@ -7,10 +7,9 @@
 //! same way, plus the move of `c` itself: `d (H_ang - c x H_lin) = dH_ang - c x dH_lin -
 //! dc x H_lin`, where `dc / dq_k` is the centre of mass Jacobian's column.
 
-use super::kinematics::{Frames, check_state, placements};
-use super::kinematics_derivatives::{get, get_force, motion_derivatives, set};
+use super::kinematics_derivatives::{forward_kinematics_derivatives, get, get_force, set};
 use super::rnea_derivatives::subtree_force_derivatives;
-use crate::algebra::{Force, Inertia, Motion, SE3};
+use crate::algebra::{Force, Inertia, SE3};
 use crate::{Data, Model, Result};
 
 /// The partial derivatives of the centroidal dynamics at `(q, v, a)`: `d hg / dq`
@@ -38,9 +37,7 @@ pub fn centroidal_dynamics_derivatives(
     v: &[f64],
     a: &[f64],
 ) -> Result<()> {
-    check_state(model, data, q, Some(v), Some(a))?;
-    placements(model, data, q, Frames::World);
-    motion_derivatives(model, data, v, Some(a), &Motion::zero());
+    forward_kinematics_derivatives(model, data, q, v, a)?;
     subtree_force_derivatives(model, data, None);
     let (mut inertia, mut momentum, mut rate) = (Inertia::zero(), Force::zero(), Force::zero());
     for (i, joint) in model.joints().iter().enumerate() {
