@@ -27,7 +27,7 @@ mod sample;
 
 pub use fall::fall;
 pub use ramp::SpeedRamp;
-pub use rig::{Rig, SetupError, StateSource, Stop, hip_half_base};
+pub use rig::{Rig, SetupError, StateSource, Stop, TerrainSource, hip_half_base};
 pub use sample::{Asked, Believed, Sample, heading_frame, heading_velocity, orientation};
 
 /// controller, whose `Command`, `ControllerKind` and `Params` this API takes.

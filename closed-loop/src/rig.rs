@@ -24,6 +24,20 @@ pub enum StateSource {
     Estimator,
 }
 
+/// Where the controller's terrain comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum TerrainSource {
+    /// The plant's ground, as a map: the plane through it below the front and rear hips along
+    /// the heading (what the paper's simulation knew).
+    #[default]
+    #[serde(rename = "map")]
+    Map,
+    /// The plane through the feet's footholds in the robot's own estimate
+    /// ([`controller::terrain::FootholdTerrain`]); needs [`Rig::use_estimator`].
+    #[serde(rename = "footholds")]
+    Footholds,
+}
+
 impl StateSource {
     /// Its name on the command line: `truth` or `kf`.
     pub fn name(self) -> &'static str {
@@ -99,6 +113,8 @@ pub struct Rig {
     given: Option<RobotState>,
     /// Set by [`Rig::inject_imu_fault`]: corrupt the next IMU sample.
     imu_fault: bool,
+    /// Where the controller's terrain comes from.
+    terrain_source: TerrainSource,
 }
 
 impl std::fmt::Debug for Rig {
@@ -143,6 +159,7 @@ impl Rig {
             estimation: None,
             given: None,
             imu_fault: false,
+            terrain_source: TerrainSource::Map,
         })
     }
 
@@ -217,6 +234,18 @@ impl Rig {
         Ok(())
     }
 
+    /// From now on the controller's terrain comes from `source`. The footholds are the
+    /// estimator's: [`TerrainSource::Footholds`] without [`Rig::use_estimator`] is refused.
+    pub fn set_terrain_source(&mut self, source: TerrainSource) -> Result<(), SetupError> {
+        if source == TerrainSource::Footholds && self.estimation.is_none() {
+            return Err(SetupError(
+                "the terrain from the footholds needs the robot's own estimator".into(),
+            ));
+        }
+        self.terrain_source = source;
+        Ok(())
+    }
+
     /// Corrupts the next IMU sample the estimator is given with a NaN, as a failing sensor
     /// would (one tick; nothing without the estimator). The estimator rejects it and says so
     /// in its estimate ([`controller::estimator::Estimate::rejected`] and `last_rejection`).
@@ -231,8 +260,7 @@ impl Rig {
 
     /// The state the controller is given now: the plant's observation (or, with
     /// [`Rig::use_estimator`], the estimate from its IMU and encoders), the foot contact flags
-    /// if this rig gives them, and the terrain as the robot estimates it from its footholds
-    /// (the plane through the ground below its front and rear hips, along its heading).
+    /// if this rig gives them, and the terrain of its [`TerrainSource`].
     pub fn state(&mut self) -> Result<RobotState, Stop> {
         let obs = self.plant.observe();
         let flags = <[bool; 4]>::try_from(obs.foot_contacts.as_slice()).ok();
@@ -273,10 +301,13 @@ impl Rig {
                 estimation.update(&readings, &self.controller).map_err(Stop::Observation)?
             }
         };
-        let (_, _, yaw) = state.base_orientation.euler_angles();
-        let p = state.base_position;
-        let (height, slope) = self.plant.terrain().plane_between(p.x, p.y, yaw, self.hip_half_base);
-        state.terrain = Terrain { height, slope };
+        if self.terrain_source == TerrainSource::Map {
+            let (_, _, yaw) = state.base_orientation.euler_angles();
+            let p = state.base_position;
+            let (height, slope) =
+                self.plant.terrain().plane_between(p.x, p.y, yaw, self.hip_half_base);
+            state.terrain = Terrain { height, slope, roughness: 0.0 };
+        }
         self.given = Some(state);
         Ok(state)
     }

@@ -325,7 +325,7 @@ impl Controller {
                         &self.lift_off[leg],
                         &landing,
                         &frame.normal(),
-                        p.height,
+                        p.height + state.terrain.roughness,
                         progress,
                         self.gait.swing_duration(),
                         p.travel,

@@ -24,7 +24,8 @@ use spatial::{Data, Model, ReferenceFrame};
 use models::Description;
 
 use crate::gait::LegPhase;
-use crate::state::{JOINTS, LEGS, RobotState, Terrain};
+use crate::state::{JOINTS, LEGS, RobotState};
+use crate::terrain::FootholdTerrain;
 use crate::{Controller, Error, Result};
 
 /// What the robot's sensors give at one tick.
@@ -128,6 +129,10 @@ pub struct Estimation {
     weight: f64,
     /// When each foot's current contact began (s), if it is in contact.
     contact_since: [Option<f64>; LEGS],
+    /// The feet's radii (m).
+    foot_radius: [f64; LEGS],
+    /// The ground as the footholds of the estimate show it.
+    terrain: FootholdTerrain,
 }
 
 impl std::fmt::Debug for Estimation {
@@ -176,6 +181,8 @@ impl Estimation {
             feet,
             params,
             contact_since: [None; LEGS],
+            foot_radius: robot.legs.each_ref().map(|l| l.foot_radius),
+            terrain: FootholdTerrain::new(),
         };
         estimation.reset(initial_position, initial_orientation, joints)?;
         Ok(estimation)
@@ -192,6 +199,8 @@ impl Estimation {
         let feet = relative.map(|(r, _)| position + orientation * r);
         self.filter.reset(&InitialState { position, orientation, feet });
         self.contact_since = [None; LEGS];
+        self.terrain = FootholdTerrain::new();
+        self.terrain.update(0.0, 1.0, &feet, &self.foot_radius, &[true; LEGS]);
         Ok(())
     }
 
@@ -200,9 +209,14 @@ impl Estimation {
         self.filter.estimate()
     }
 
+    /// The ground as the estimate's footholds show it ([`FootholdTerrain`]).
+    pub fn terrain(&self) -> &FootholdTerrain {
+        &self.terrain
+    }
+
     /// The state for `controller`'s next tick from `readings`, using its last tick's phases
-    /// and torques to tell which feet stand. The terrain is left flat at height 0: the caller
-    /// sets it.
+    /// and torques to tell which feet stand. The terrain is the plane through the feet's last
+    /// footholds in the estimate.
     pub fn update(&mut self, readings: &Readings, controller: &Controller) -> Result<RobotState> {
         let relative = self.relative_feet(&readings.joint_positions, &readings.joint_velocities)?;
         let time = readings.time;
@@ -241,6 +255,10 @@ impl Estimation {
         } else {
             self.filter.estimate()
         };
+        let standing = self.contact_since.map(|c| c.is_some());
+        let period = controller.params().gait.period;
+        self.terrain.update(time, period, &estimate.feet, &self.foot_radius, &standing);
+        let (_, _, yaw) = estimate.orientation.euler_angles();
         Ok(RobotState {
             time,
             base_position: estimate.position,
@@ -250,7 +268,7 @@ impl Estimation {
             joint_positions: readings.joint_positions,
             joint_velocities: readings.joint_velocities,
             contacts: readings.contacts,
-            terrain: Terrain::default(),
+            terrain: self.terrain.terrain(&estimate.position, yaw),
         })
     }
 

@@ -64,6 +64,7 @@ pub mod smc;
 pub mod stance;
 mod state;
 pub mod swing;
+pub mod terrain;
 pub mod vmc;
 
 /// centroidal, whose `QpSettings`, `QpStatus` and `TorsoAcceleration` this API uses.

@@ -19,6 +19,9 @@ pub struct Terrain {
     /// Slope angle beta (rad) in the heading direction: positive when the ground rises ahead.
     /// The terrain is level across the heading. 0 on flat ground.
     pub slope: f64,
+    /// How far the ground strays from that plane (m, at least 0): the swing feet clear it
+    /// by this much more. 0 on a plane.
+    pub roughness: f64,
 }
 
 /// The robot's state, as a state estimator (or a simulator) reports it.
@@ -88,7 +91,9 @@ impl RobotState {
             && self.base_orientation.coords.iter().all(|x| x.is_finite())
             && self.joint_positions.iter().chain(&self.joint_velocities).all(|x| x.is_finite())
             && self.terrain.height.is_finite()
-            && self.terrain.slope.is_finite();
+            && self.terrain.slope.is_finite()
+            && self.terrain.roughness.is_finite()
+            && self.terrain.roughness >= 0.0;
         if finite { Ok(()) } else { Err(Error::NonFinite { what: "robot state" }) }
     }
 }

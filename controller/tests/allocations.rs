@@ -22,7 +22,7 @@ fn a_tick_allocates_nothing() {
         let (mut worst, mut solves) = (0, 0);
         for k in 0..600 {
             let t = k as f64 * 0.002;
-            let mut s = trotting_state(t, Terrain { height: 0.0, slope: 0.02 });
+            let mut s = trotting_state(t, Terrain { height: 0.0, slope: 0.02, roughness: 0.0 });
             if k % 7 == 0 {
                 s.contacts = Some([true, k % 2 == 0, true, true]);
             }

@@ -375,7 +375,7 @@ fn the_task_space_pd_pushes_back_on_every_error() {
 #[test]
 fn on_a_slope_the_frame_follows_the_ground() {
     let slope: f64 = 0.1;
-    let terrain = Terrain { height: 0.5, slope };
+    let terrain = Terrain { height: 0.5, slope, roughness: 0.0 };
     // A torso pitched parallel to the slope (nose up is a negative pitch about y).
     let r = Rotation3::from_euler_angles(0.0, -slope, 0.0).into_inner();
     let frame = TorsoFrame::new(

@@ -242,7 +242,7 @@ fn joints_are_found_by_name_so_a_renamed_robot_gets_the_same_physical_torques() 
         let (mut worst, mut worst_force, mut wrong_worst) = (0.0, 0.0, 0.0);
         for k in 0..400 {
             let t = k as f64 * 0.002;
-            let mut state = trotting_state(t, Terrain { height: 0.0, slope: 0.02 });
+            let mut state = trotting_state(t, Terrain { height: 0.0, slope: 0.02, roughness: 0.0 });
             if k % 7 == 0 {
                 state.contacts = Some([true, k % 2 == 0, true, true]);
             }

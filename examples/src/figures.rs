@@ -63,7 +63,7 @@ fn mass_panel(title: &str, r: &RunResult, references: bool) -> Panel {
 
 /// When the run reached the slope: the front feet at its foot, and all four feet on it.
 fn slope_marks(r: &RunResult) -> Vec<(f64, String, plot::RGBColor)> {
-    if r.spec.ground == crate::spec::Ground::Flat {
+    if !matches!(r.spec.ground, crate::spec::Ground::Slope(_)) {
         return Vec::new();
     }
     let first = |x: f64| r.trace.iter().find(|s| s.x >= x).map(|s| s.t);
@@ -91,10 +91,17 @@ pub fn run_figures(r: &RunResult, dir: &Path) -> Result<(), PlotError> {
     let subtitle = format!(
         "{} on {}, {:.2} m/s forward, {:.2} m/s lateral",
         name(r),
-        match r.spec.ground {
+        match &r.spec.ground {
             crate::spec::Ground::Flat => "flat ground".to_string(),
             crate::spec::Ground::Slope(deg) =>
                 format!("a {deg} degree slope after a {SLOPE_START} m run-up"),
+            crate::spec::Ground::Steps(steps) => {
+                let each: Vec<String> =
+                    steps.iter().map(|s| format!("{} m at x = {} m", s.height, s.x)).collect();
+                format!("steps of {}", each.join(", "))
+            }
+            crate::spec::Ground::Rough(amplitude) =>
+                format!("rough ground of {amplitude} m after a {SLOPE_START} m run-up"),
         },
         r.spec.vx,
         r.spec.vy

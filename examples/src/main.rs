@@ -7,7 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use controller::ControllerKind;
 use trot::metrics::Summary;
 use trot::run::Ending;
-use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides, StateSource};
+use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides, StateSource, TerrainSource};
 
 /// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
 /// dynamics with adaptive sliding-mode height control, CD+SMC) against virtual model control
@@ -68,6 +68,15 @@ enum EstimatorArg {
     Truth,
 }
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum TerrainEstimateArg {
+    /// The plant's ground, as a map: the plane through it below the front and rear hips.
+    Map,
+    /// The plane through the feet's last footholds in the robot's own estimate (needs
+    /// --estimator kf).
+    Footholds,
+}
+
 #[derive(Args, Debug)]
 struct RunArgs {
     /// The robot: a built-in one (`trot robots` lists them), a URDF file (described on the
@@ -77,10 +86,13 @@ struct RunArgs {
     /// The controller.
     #[arg(long, value_enum, default_value = "cd-smc")]
     controller: ControllerArg,
-    /// The ground: `flat`, or `slope:DEG`, a slope rising at DEG degrees (negative: falling; at
-    /// most 30 either way) that starts 2 m ahead of the torso's start, after a flat run-up.
-    #[arg(long, default_value = "flat", value_parser = spec::parse_ground, value_name = "flat|slope:DEG")]
-    terrain: Ground,
+    /// The ground: `flat`; `slope:DEG`, a slope rising at DEG degrees (negative: falling; at
+    /// most 30 either way) that starts 2 m ahead of the torso's start, after a flat run-up;
+    /// `steps:H@X`, a step H m high (up to 0.5) across the path at x = X m, repeatable for a
+    /// staircase; or `rough:AMP`, from 2 m ahead a rough field of bumps up to AMP m (up to 0.2)
+    /// either way in 0.5 m cells, drawn from --seed. Default: flat.
+    #[arg(long, value_parser = spec::parse_ground, value_name = "flat|slope:DEG|steps:H@X|rough:AMP")]
+    terrain: Vec<Ground>,
     /// Forward speed command in the heading frame, along the ground (m/s, -2 to 2).
     #[arg(long, default_value_t = 0.8, allow_negative_numbers = true)]
     vx: f64,
@@ -132,6 +144,9 @@ struct RunArgs {
     /// Where the controller's state comes from.
     #[arg(long, value_enum, default_value_t = EstimatorArg::Kf)]
     estimator: EstimatorArg,
+    /// Where the controller's terrain comes from.
+    #[arg(long, value_enum, default_value_t = TerrainEstimateArg::Map)]
+    terrain_estimate: TerrainEstimateArg,
     /// The IMU's noise densities and bias random walks, in multiples of the plant's defaults
     /// (0 to 10; see sim/README.md).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
@@ -188,7 +203,7 @@ impl RunArgs {
                 ControllerArg::CdSmc => ControllerKind::CentroidalSmc,
                 ControllerArg::Vmc => ControllerKind::Vmc,
             },
-            ground: self.terrain,
+            ground: Ground::of(&self.terrain)?,
             vx: self.vx,
             vy: self.vy,
             loads,
@@ -205,6 +220,10 @@ impl RunArgs {
             estimator: match self.estimator {
                 EstimatorArg::Kf => StateSource::Estimator,
                 EstimatorArg::Truth => StateSource::Truth,
+            },
+            terrain_estimate: match self.terrain_estimate {
+                TerrainEstimateArg::Map => TerrainSource::Map,
+                TerrainEstimateArg::Footholds => TerrainSource::Footholds,
             },
             imu_noise: self.imu_noise,
             delay_ticks: self.delay_ticks,

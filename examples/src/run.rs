@@ -91,6 +91,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     if spec.estimator == StateSource::Estimator {
         rig.use_estimator(EstimationParams::default())?;
     }
+    rig.set_terrain_source(spec.terrain_estimate)?;
     let vehicle_mass = rig.robot_mass();
     let torso_mass = rig.plant().model().joints()[0].inertia.mass();
     let hip_half_base = rig.hip_half_base();

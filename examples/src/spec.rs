@@ -4,9 +4,9 @@
 
 use std::fmt;
 
-pub use closed_loop::StateSource;
 use closed_loop::loads;
 pub use closed_loop::loads::Load;
+pub use closed_loop::{StateSource, TerrainSource};
 use controller::models::Description;
 use controller::{ControllerKind, Params};
 use serde::Serialize;
@@ -26,6 +26,12 @@ pub mod limits {
     pub const MAX_LOAD_RATIO: f64 = 1.5;
     /// Largest slope (degrees, either way).
     pub const MAX_SLOPE_DEG: f64 = 30.0;
+    /// Highest step (m).
+    pub const MAX_STEP: f64 = 0.5;
+    /// Largest amplitude of a rough field (m).
+    pub const MAX_ROUGH: f64 = 0.2;
+    /// Farthest a step may stand from the start (m).
+    pub const MAX_TERRAIN_X: f64 = 1000.0;
     /// Largest forward speed (m/s, either way).
     pub const MAX_VX: f64 = 2.0;
     /// Largest lateral speed (m/s, either way).
@@ -40,31 +46,81 @@ pub mod limits {
 }
 
 /// The ground.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub enum Ground {
     /// Flat ground.
     Flat,
     /// A flat run-up of [`SLOPE_START`] m, then a slope rising at this many degrees (falling if
     /// negative).
     Slope(f64),
+    /// Flat ground with steps across the path, in increasing x: each raises the ground by its
+    /// height from its x on.
+    Steps(Vec<sim::Step>),
+    /// A flat run-up of [`SLOPE_START`] m, then a rough field of this amplitude (m), in cells
+    /// of [`ROUGH_CELL`] m, seeded by the run's seed.
+    Rough(f64),
 }
+
+/// The side of a rough field's cells (m): bumps about a stride long for the paper's vehicle.
+pub const ROUGH_CELL: f64 = 0.5;
 
 impl Ground {
     /// The slope angle (rad), 0 on flat ground.
-    pub fn angle(self) -> f64 {
+    pub fn angle(&self) -> f64 {
         match self {
-            Ground::Flat => 0.0,
             Ground::Slope(deg) => deg.to_radians(),
+            _ => 0.0,
         }
     }
 
-    /// The plant's terrain.
-    pub fn terrain(self) -> sim::Terrain {
+    /// The plant's terrain; `seed` draws a rough field.
+    pub fn terrain(&self, seed: u64) -> sim::Terrain {
         match self {
-            Ground::Slope(deg) if deg != 0.0 => {
+            Ground::Slope(deg) if *deg != 0.0 => {
                 sim::Terrain::FlatThenSlope { start: SLOPE_START, angle: deg.to_radians() }
             }
+            Ground::Steps(steps) => sim::Terrain::Steps { steps: steps.clone() },
+            Ground::Rough(amplitude) => sim::Terrain::Rough {
+                amplitude: *amplitude,
+                cell: ROUGH_CELL,
+                start: SLOPE_START,
+                seed,
+            },
             _ => sim::Terrain::Flat { height: 0.0 },
+        }
+    }
+
+    /// The ground of the `--terrain` flags given: one of `flat`, `slope:DEG` or `rough:AMP`,
+    /// or any number of `steps:H@X`.
+    pub fn of(parts: &[Ground]) -> Result<Ground, SpecError> {
+        let steps: Vec<sim::Step> = parts
+            .iter()
+            .flat_map(|p| match p {
+                Ground::Steps(s) => s.clone(),
+                _ => Vec::new(),
+            })
+            .collect();
+        match parts {
+            [] => Ok(Ground::Flat),
+            [one] => Ok(one.clone()),
+            _ if steps.len() == parts.len() => {
+                let mut steps = steps;
+                steps.sort_by(|a, b| a.x.total_cmp(&b.x));
+                if let Some(pair) = steps.windows(2).find(|w| w[0].x == w[1].x) {
+                    return Err(bad(
+                        format!("--terrain steps:..@{}", pair[0].x),
+                        "two steps at the same x",
+                    ));
+                }
+                Ok(Ground::Steps(steps))
+            }
+            _ => Err(bad(
+                format!(
+                    "--terrain {}",
+                    parts.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(" --terrain ")
+                ),
+                "only steps:H@X may be given more than once, and not beside flat, slope or rough",
+            )),
         }
     }
 }
@@ -74,6 +130,12 @@ impl fmt::Display for Ground {
         match self {
             Ground::Flat => f.write_str("flat"),
             Ground::Slope(deg) => write!(f, "slope:{deg}"),
+            Ground::Steps(steps) => {
+                let each: Vec<String> =
+                    steps.iter().map(|s| format!("steps:{}@{}", s.height, s.x)).collect();
+                f.write_str(&each.join(" "))
+            }
+            Ground::Rough(amplitude) => write!(f, "rough:{amplitude}"),
         }
     }
 }
@@ -155,6 +217,9 @@ pub struct RunSpec {
     /// Where the controller's state comes from: the plant's (the paper's simulation had
     /// perfect state) or the robot's own estimator.
     pub estimator: StateSource,
+    /// Where the controller's terrain comes from: the plant's ground as a map, or the footholds
+    /// of the robot's own estimate (with [`StateSource::Estimator`] only).
+    pub terrain_estimate: TerrainSource,
     /// The IMU's noise and bias random walk, in multiples of the plant's defaults.
     pub imu_noise: f64,
     /// The sensors' delay (control periods).
@@ -185,6 +250,7 @@ impl Default for RunSpec {
             seed: 0,
             noise: 0.0,
             estimator: StateSource::Truth,
+            terrain_estimate: TerrainSource::Map,
             imu_noise: 1.0,
             delay_ticks: 0,
             divergence_speed: sim::Integration::default().divergence_speed,
@@ -213,23 +279,62 @@ fn bad(culprit: impl Into<String>, message: impl Into<String>) -> SpecError {
     SpecError { culprit: culprit.into(), message: message.into() }
 }
 
-/// Parses `--terrain`: `flat` or `slope:DEG`.
+/// Parses one `--terrain`: `flat`, `slope:DEG`, `steps:H@X` or `rough:AMP` (the ranges of
+/// [`limits`]).
 pub fn parse_ground(text: &str) -> Result<Ground, String> {
     if text == "flat" {
         return Ok(Ground::Flat);
     }
-    let Some(deg) = text.strip_prefix("slope:") else {
-        return Err(format!("'{text}' is neither `flat` nor `slope:DEG` (e.g. slope:10)"));
+    let number = |s: &str, what: &str| {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("'{s}' in '{text}' is not a finite number of {what}"))
     };
-    let deg: f64 =
-        deg.parse().map_err(|_| format!("'{deg}' in '{text}' is not a number of degrees"))?;
-    if !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG) {
-        return Err(format!(
-            "a slope of {deg} degrees is out of range: at most {} degrees either way",
-            limits::MAX_SLOPE_DEG
-        ));
+    if let Some(deg) = text.strip_prefix("slope:") {
+        let deg = number(deg, "degrees")?;
+        if deg.abs() > limits::MAX_SLOPE_DEG {
+            return Err(format!(
+                "a slope of {deg} degrees is out of range: at most {} degrees either way",
+                limits::MAX_SLOPE_DEG
+            ));
+        }
+        return Ok(if deg == 0.0 { Ground::Flat } else { Ground::Slope(deg) });
     }
-    Ok(if deg == 0.0 { Ground::Flat } else { Ground::Slope(deg) })
+    if let Some(step) = text.strip_prefix("steps:") {
+        let (height, x) = step
+            .split_once('@')
+            .ok_or_else(|| format!("'{text}' is not of the form steps:H@X (e.g. steps:0.08@2)"))?;
+        let (height, x) = (number(height, "metres")?, number(x, "metres")?);
+        if !(height > 0.0 && height <= limits::MAX_STEP) {
+            return Err(format!(
+                "a step of {height} m is out of range: more than 0 and at most {} m (steps go up)",
+                limits::MAX_STEP
+            ));
+        }
+        if !(0.0..=limits::MAX_TERRAIN_X).contains(&x) {
+            return Err(format!(
+                "a step at x = {x} m is out of range: from 0 to {} m ahead of the start",
+                limits::MAX_TERRAIN_X
+            ));
+        }
+        return Ok(Ground::Steps(vec![sim::Step { x, height }]));
+    }
+    if let Some(amplitude) = text.strip_prefix("rough:") {
+        let amplitude = number(amplitude, "metres")?;
+        if !(amplitude > 0.0 && amplitude <= limits::MAX_ROUGH) {
+            return Err(format!(
+                "a rough field of {amplitude} m is out of range: more than 0 and at most {} m",
+                limits::MAX_ROUGH
+            ));
+        }
+        return Ok(Ground::Rough(amplitude));
+    }
+    Err(format!(
+        "'{text}' is none of `flat`, `slope:DEG` (e.g. slope:10), `steps:H@X` (e.g. steps:0.08@2) \
+         and `rough:AMP` (e.g. rough:0.03)"
+    ))
 }
 
 /// Parses `VALUE@T0-T1` into its three numbers.
@@ -269,7 +374,7 @@ impl RunSpec {
                 format!("must be more than 0 s and at most {} s", limits::MAX_DURATION),
             ));
         }
-        if let Ground::Slope(deg) = self.ground
+        if let Ground::Slope(deg) = self.ground.clone()
             && !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG)
         {
             return Err(bad(
@@ -338,6 +443,14 @@ impl RunSpec {
         }
         if !(self.noise.is_finite() && (0.0..=10.0).contains(&self.noise)) {
             return Err(bad(format!("--noise {}", self.noise), "must be between 0 and 10"));
+        }
+        if self.terrain_estimate == TerrainSource::Footholds
+            && self.estimator != StateSource::Estimator
+        {
+            return Err(bad(
+                "--terrain-estimate footholds",
+                "the footholds are the estimator's: it needs --estimator kf",
+            ));
         }
         if self.delay_ticks > 100 {
             return Err(bad(format!("--delay-ticks {}", self.delay_ticks), "must be at most 100"));
@@ -463,7 +576,7 @@ impl RunSpec {
             ..sim::Integration::default()
         };
         sim::Scenario {
-            terrain: self.ground.terrain(),
+            terrain: self.ground.terrain(self.seed),
             events,
             sensor,
             integration,

@@ -383,7 +383,6 @@ impl GroundContacts {
         weight: f64,
         time: f64,
     ) -> Result<()> {
-        let planes = terrain.planes();
         self.strongest = None;
         for (k, (((point, law), anchors), report)) in self
             .points
@@ -394,10 +393,10 @@ impl GroundContacts {
             .enumerate()
         {
             let center = body.placement(point.joint).act_point(&point.local);
-            let depths = terrain.penetrations(&planes, &center, point.radius);
+            let touches = terrain.touches(&center, point.radius);
             report.in_contact = false;
-            for ((depth, anchor), plane) in depths.iter().zip(anchors.iter_mut()).zip(&planes) {
-                let (Some(depth), Some(plane)) = (depth, plane) else {
+            for (touch, anchor) in touches.iter().zip(anchors.iter_mut()) {
+                let Some((plane, depth)) = touch else {
                     *anchor = None;
                     continue;
                 };

@@ -122,7 +122,7 @@ pub use sensor::{
 };
 /// spatial, whose `Model`, `SE3` and `Vector3` this API takes and returns.
 pub use spatial;
-pub use terrain::Terrain;
+pub use terrain::{Step, Terrain};
 
 /// The examples of `README.md`, run as doc tests.
 #[cfg(doctest)]

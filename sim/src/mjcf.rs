@@ -55,9 +55,9 @@ pub fn resting_load(robot: &Description) -> LoadBox {
 /// friction, extra spheres, initial state as the keyframe `initial`), with an optional load.
 pub fn to_mjcf(model: &Model, scenario: &Scenario, load: Option<&LoadBox>) -> Result<String> {
     scenario.validate()?;
-    let floor = match scenario.terrain {
+    let floor = match &scenario.terrain {
         Terrain::None => None,
-        Terrain::Flat { height } => Some(height),
+        Terrain::Flat { height } => Some(*height),
         _ => return Err(invalid("terrain", "the MJCF export supports flat terrain or none")),
     };
     let (mu_ground, mu_load) = (scenario.contact.ground.friction, scenario.contact.load.friction);

@@ -164,7 +164,7 @@ impl Plant {
             damping,
             friction,
             friction_velocity: scenario.joints.friction_velocity,
-            terrain: scenario.terrain,
+            terrain: scenario.terrain.clone(),
             contact: scenario.contact.clone(),
             ground,
             loads,

@@ -264,7 +264,7 @@ pub(crate) fn point_rates(
     points: &[ContactPoint],
     terrain: &Terrain,
 ) -> Result<Vec<Rates>> {
-    let normals: Vec<Vector3> = terrain.planes().iter().flatten().map(|p| p.normal).collect();
+    let normals = terrain.face_normals();
     let normals = if normals.is_empty() { vec![Vector3::z()] } else { normals };
     let mut data = Data::new(model);
     spatial::compute_joint_jacobians(model, &mut data, q)?;

@@ -1,10 +1,14 @@
-//! The ground: none, a flat plane, an inclined plane, or a flat run followed by a slope.
+//! The ground: none, a flat plane, an inclined plane, a flat run followed by a slope, steps
+//! across the path, or a seeded rough field.
 //!
-//! Every terrain is made of at most two half-spaces. A slope that rises from the flat run
-//! (a valley at the kink) is their union: a point may press into both, and each pushes it out
-//! along its own normal, so a foot in the corner is held by both faces. A slope that falls
-//! away (a ridge) is their intersection: a point is inside only when below both, and the
-//! shallower face pushes it out, which is the nearest way out of a convex solid.
+//! A point touches the ground through at most two faces, each a plane at the point (the
+//! face itself, or the tangent plane of a curved one). A slope that rises from the flat run
+//! (a valley at the kink) is the union of two half-spaces: a point may press into both, and
+//! each pushes it out along its own normal, so a foot in the corner is held by both faces. A
+//! slope that falls away (a ridge) is their intersection: a point is inside only when below
+//! both, and the shallower face pushes it out, which is the nearest way out of a convex solid.
+//! Steps are the union of the floor and one quarter-space per step (its riser and its tread);
+//! a rough field is one curved face, met through its tangent plane below the point.
 
 use serde::{Deserialize, Serialize};
 use spatial::Vector3;
@@ -12,7 +16,7 @@ use spatial::Vector3;
 use crate::error::{Result, invalid};
 
 /// The shape of the ground. Angles are in radians; a slope rises along +x.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Terrain {
     /// No ground at all (free fall, tests without contact).
@@ -36,6 +40,35 @@ pub enum Terrain {
         /// Slope angle (rad), non-zero, in (-pi/2, pi/2).
         angle: f64,
     },
+    /// Flat (`z = 0`) with steps across the path (along y): each raises the ground by its
+    /// height from its `x` on, so that several make a staircase.
+    Steps {
+        /// The steps, in increasing `x`.
+        steps: Vec<Step>,
+    },
+    /// Flat (`z = 0`) for `x < start`, then a seeded field of bumps of at most `amplitude`
+    /// either way: heights drawn at the corners of square cells and blended smoothly
+    /// between them, faded in over the first cell.
+    Rough {
+        /// Largest height either way (m), at least 0.
+        amplitude: f64,
+        /// The cells' side (m), more than 0.
+        cell: f64,
+        /// Where the field begins (m along x).
+        start: f64,
+        /// The heights' seed: the same seed gives the same field.
+        seed: u64,
+    },
+}
+
+/// One step of [`Terrain::Steps`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    /// Where its riser stands (m along x).
+    pub x: f64,
+    /// How much it raises the ground (m), more than 0.
+    pub height: f64,
 }
 
 impl Default for Terrain {
@@ -55,6 +88,26 @@ impl Plane {
     /// How far the point is above the plane, along its normal (negative: inside).
     fn height_of(&self, p: &Vector3) -> f64 {
         self.normal.dot(p) - self.offset
+    }
+
+    /// The level plane `z = height`.
+    fn level(height: f64) -> Plane {
+        Plane { normal: Vector3::z(), offset: height }
+    }
+
+    /// The plane at `center` of the quarter-space `x >= riser, z <= top` (a step seen from
+    /// across the path): its tread above it, its riser before it, else the edge's tangent
+    /// plane towards it. Inside, the nearer of tread and riser.
+    fn off_step(riser: f64, top: f64, center: &Vector3) -> Plane {
+        let (ahead, above) = (center.x - riser, center.z - top);
+        let normal = if ahead >= 0.0 && (above >= 0.0 || -above < ahead) {
+            Vector3::z()
+        } else if above <= 0.0 {
+            -Vector3::x()
+        } else {
+            Vector3::new(ahead, 0.0, above).normalize()
+        };
+        Plane { normal, offset: normal.dot(&Vector3::new(riser, center.y, top)) }
     }
 
     /// The plane through `point` rising along +x at `angle`.
@@ -92,18 +145,76 @@ impl Terrain {
                 ))
             }
             Terrain::FlatThenSlope { .. } => Ok(()),
+            Terrain::Steps { ref steps } => validate_steps(field, steps),
+            Terrain::Rough { amplitude, cell, start, .. } => {
+                if !(amplitude.is_finite() && amplitude >= 0.0) {
+                    return Err(invalid(
+                        format!("{field}.amplitude"),
+                        "must be finite and at least 0",
+                    ));
+                }
+                if !(cell.is_finite() && cell > 0.0) {
+                    return Err(invalid(format!("{field}.cell"), "must be finite and more than 0"));
+                }
+                if !start.is_finite() {
+                    return Err(invalid(format!("{field}.start"), "must be finite"));
+                }
+                Ok(())
+            }
         }
     }
 
-    /// The planes the terrain is made of (unused slots are `None`).
-    pub(crate) fn planes(&self) -> [Option<Plane>; MAX_PLANES] {
-        let flat = |height: f64| Plane { normal: Vector3::z(), offset: height };
+    /// The planes a terrain of planes is made of (unused slots are `None`); steps and a rough
+    /// field have no fixed planes.
+    fn planes(&self) -> [Option<Plane>; MAX_PLANES] {
         match *self {
-            Terrain::None => [None, None],
-            Terrain::Flat { height } => [Some(flat(height)), None],
+            Terrain::None | Terrain::Steps { .. } | Terrain::Rough { .. } => [None, None],
+            Terrain::Flat { height } => [Some(Plane::level(height)), None],
             Terrain::Incline { angle } => [Some(Plane::rising(angle, Vector3::zeros())), None],
             Terrain::FlatThenSlope { start, angle } => {
-                [Some(flat(0.0)), Some(Plane::rising(angle, Vector3::new(start, 0.0, 0.0)))]
+                [Some(Plane::level(0.0)), Some(Plane::rising(angle, Vector3::new(start, 0.0, 0.0)))]
+            }
+        }
+    }
+
+    /// The normals of the faces a point may touch: those a contact law must be stable for.
+    pub(crate) fn face_normals(&self) -> Vec<Vector3> {
+        match self {
+            Terrain::Steps { .. } => vec![Vector3::z(), -Vector3::x()],
+            Terrain::Rough { .. } => vec![Vector3::z()],
+            _ => self.planes().iter().flatten().map(|p| p.normal).collect(),
+        }
+    }
+
+    /// For a sphere of `radius` centred at `center`, each face slot that pushes it: the plane
+    /// of the face at the sphere and the penetration depth into it.
+    pub(crate) fn touches(
+        &self,
+        center: &Vector3,
+        radius: f64,
+    ) -> [Option<(Plane, f64)>; MAX_PLANES] {
+        let pressed = |plane: Plane| {
+            let depth = radius - plane.height_of(center);
+            (depth > 0.0).then_some((plane, depth))
+        };
+        match self {
+            Terrain::Steps { steps } => {
+                let deepest = risen(steps)
+                    .filter_map(|(x, top)| pressed(Plane::off_step(x, top, center)))
+                    .max_by(|a, b| a.1.total_cmp(&b.1));
+                [pressed(Plane::level(0.0)), deepest]
+            }
+            Terrain::Rough { .. } => {
+                let (h, slope) = self.field(center.x, center.y);
+                let normal = Vector3::new(-slope.x, -slope.y, 1.0).normalize();
+                let plane =
+                    Plane { normal, offset: normal.dot(&Vector3::new(center.x, center.y, h)) };
+                [pressed(plane), None]
+            }
+            _ => {
+                let planes = self.planes();
+                let depths = self.penetrations(&planes, center, radius);
+                std::array::from_fn(|k| planes[k].zip(depths[k]))
             }
         }
     }
@@ -115,7 +226,7 @@ impl Terrain {
 
     /// For a sphere of `radius` centred at `center`, the penetration depth into each plane
     /// slot that pushes it (`None`: no contact through that slot).
-    pub(crate) fn penetrations(
+    fn penetrations(
         &self,
         planes: &[Option<Plane>; MAX_PLANES],
         center: &Vector3,
@@ -137,7 +248,7 @@ impl Terrain {
     }
 
     /// The height of the ground surface below `(x, y)` (m); 0 where there is no ground.
-    pub fn height_at(&self, x: f64, _y: f64) -> f64 {
+    pub fn height_at(&self, x: f64, y: f64) -> f64 {
         match *self {
             Terrain::None => 0.0,
             Terrain::Flat { height } => height,
@@ -146,7 +257,37 @@ impl Terrain {
                 let slope = (x - start) * angle.tan();
                 if angle > 0.0 { slope.max(0.0) } else { slope.min(0.0) }
             }
+            Terrain::Steps { ref steps } => {
+                risen(steps).take_while(|&(at, _)| x >= at).last().map_or(0.0, |(_, top)| top)
+            }
+            Terrain::Rough { .. } => self.field(x, y).0,
         }
+    }
+
+    /// A rough field's height at `(x, y)` and its gradient (dz/dx, dz/dy); zero elsewhere.
+    fn field(&self, x: f64, y: f64) -> (f64, nalgebra::Vector2<f64>) {
+        let Terrain::Rough { amplitude, cell, start, seed } = *self else {
+            return (0.0, nalgebra::Vector2::zeros());
+        };
+        let (u, v) = ((x - start) / cell, y / cell);
+        if u <= 0.0 {
+            return (0.0, nalgebra::Vector2::zeros());
+        }
+        let (i, j) = (u.floor(), v.floor());
+        let (fu, fv) = (u - i, v - j);
+        let corner = |di: f64, dj: f64| amplitude * corner_height(seed, i + di, j + dj);
+        let (h00, h10, h01, h11) =
+            (corner(0.0, 0.0), corner(1.0, 0.0), corner(0.0, 1.0), corner(1.0, 1.0));
+        let (su, sv) = (smoothstep(fu), smoothstep(fv));
+        let (du, dv) = (smoothstep_slope(fu) / cell, smoothstep_slope(fv) / cell);
+        let along = |a: f64, b: f64, s: f64| a + (b - a) * s;
+        let bumps = along(along(h00, h10, su), along(h01, h11, su), sv);
+        let d_x = along(h10 - h00, h11 - h01, sv) * du;
+        let d_y = (along(h01, h11, su) - along(h00, h10, su)) * dv;
+        // Faded in over the first cell so that the run-up stays level.
+        let fade = smoothstep(u.min(1.0));
+        let d_fade = if u < 1.0 { smoothstep_slope(u) / cell } else { 0.0 };
+        (fade * bumps, nalgebra::Vector2::new(fade * d_x + d_fade * bumps, fade * d_y))
     }
 
     /// The slope of the face below `x` (rad, rising along +x): the incline's angle, the
@@ -155,6 +296,9 @@ impl Terrain {
         match *self {
             Terrain::Incline { angle } => angle,
             Terrain::FlatThenSlope { start, angle } if x >= start => angle,
+            // A step's tread is level; a rough field's slope is that along x below the
+            // middle of the path.
+            Terrain::Rough { .. } => self.field(x, 0.0).1.x.atan(),
             _ => 0.0,
         }
     }
@@ -169,6 +313,55 @@ impl Terrain {
         let rear = self.height_at(x - half_base * c, y - half_base * s);
         (0.5 * (front + rear), ((front - rear) / (2.0 * half_base)).atan())
     }
+}
+
+/// The steps as (riser's x, height of the ground from there on), in increasing x.
+fn risen(steps: &[Step]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    steps.iter().scan(0.0, |top, s| {
+        *top += s.height;
+        Some((s.x, *top))
+    })
+}
+
+fn validate_steps(field: &str, steps: &[Step]) -> Result<()> {
+    for (k, s) in steps.iter().enumerate() {
+        if !s.x.is_finite() {
+            return Err(invalid(format!("{field}.steps[{k}].x"), "must be finite"));
+        }
+        if !(s.height.is_finite() && s.height > 0.0) {
+            return Err(invalid(
+                format!("{field}.steps[{k}].height"),
+                format!("{} m must be finite and more than 0", s.height),
+            ));
+        }
+        if k > 0 && s.x <= steps[k - 1].x {
+            return Err(invalid(
+                format!("{field}.steps[{k}].x"),
+                "the steps must be in increasing x",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A corner's height of a rough field, in [-1, 1], from its seed and cell indices
+/// (SplitMix64 of the three).
+fn corner_height(seed: u64, i: f64, j: f64) -> f64 {
+    let mut z = seed
+        ^ (i as i64 as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (j as i64 as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    2.0 * (z >> 11) as f64 / (1u64 << 53) as f64 - 1.0
+}
+
+fn smoothstep(t: f64) -> f64 {
+    t * t * (3.0 - 2.0 * t)
+}
+
+fn smoothstep_slope(t: f64) -> f64 {
+    6.0 * t * (1.0 - t)
 }
 
 #[cfg(test)]
@@ -196,5 +389,78 @@ mod tests {
         let t = Terrain::FlatThenSlope { start: 2.0, angle: 0.1 };
         assert_eq!(t.height_at(1.0, 0.0), 0.0);
         assert!((t.height_at(3.0, 0.0) - 0.1f64.tan()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_step_pushes_back_from_its_riser_and_up_from_its_tread() {
+        let steps = Terrain::Steps { steps: vec![Step { x: 2.0, height: 0.08 }] };
+        let r = 0.03;
+        // Against the riser, above the floor: pushed back along -x only.
+        let t = steps.touches(&Vector3::new(1.98, 0.0, 0.05), r);
+        let (plane, depth) = t[1].expect("the riser pushes");
+        assert!(t[0].is_none());
+        assert_eq!(plane.normal, -Vector3::x());
+        assert!((depth - 0.01).abs() < 1e-12, "{depth}");
+        // On the tread: pushed up.
+        let (plane, depth) = steps.touches(&Vector3::new(2.2, 0.0, 0.105), r)[1].unwrap();
+        assert_eq!(plane.normal, Vector3::z());
+        assert!((depth - 0.005).abs() < 1e-12, "{depth}");
+        // On the edge: along the line from the edge to the centre.
+        let (plane, _) = steps.touches(&Vector3::new(1.99, 0.0, 0.09), r)[1].unwrap();
+        let expected = Vector3::new(-1.0, 0.0, 1.0).normalize();
+        assert!((plane.normal - expected).norm() < 1e-12, "{:?}", plane.normal);
+        // In the corner at the riser's foot: the floor and the riser both push.
+        let t = steps.touches(&Vector3::new(1.98, 0.0, 0.02), r);
+        assert!(t[0].is_some() && t[1].is_some(), "{t:?}");
+        assert!((steps.height_at(1.9, 0.0), steps.height_at(2.1, 0.0)) == (0.0, 0.08));
+    }
+
+    #[test]
+    fn steps_stack_into_a_staircase() {
+        let steps = Terrain::Steps {
+            steps: vec![Step { x: 1.0, height: 0.1 }, Step { x: 1.5, height: 0.05 }],
+        };
+        assert_eq!(steps.height_at(1.2, 0.0), 0.1);
+        assert!((steps.height_at(1.6, 0.0) - 0.15).abs() < 1e-15);
+        // A foot on the second tread is pushed by it, not by the first step below it.
+        let (plane, depth) = steps.touches(&Vector3::new(1.7, 0.0, 0.17), 0.03)[1].unwrap();
+        assert_eq!(plane.normal, Vector3::z());
+        assert!((depth - 0.01).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_rough_field_stays_within_its_amplitude_and_its_slope_is_its_gradient() {
+        let rough = Terrain::Rough { amplitude: 0.03, cell: 0.5, start: 2.0, seed: 7 };
+        assert_eq!(rough.height_at(1.99, 0.3), 0.0, "level before the start");
+        let (mut lowest, mut highest) = (0.0f64, 0.0f64);
+        for k in 0..4000 {
+            let (x, y) = (2.0 + 0.0037 * k as f64, -1.0 + 0.00053 * k as f64);
+            let h = rough.height_at(x, y);
+            (lowest, highest) = (lowest.min(h), highest.max(h));
+            let (_, slope) = rough.field(x, y);
+            let e = 1e-6;
+            let dx = (rough.height_at(x + e, y) - rough.height_at(x - e, y)) / (2.0 * e);
+            let dy = (rough.height_at(x, y + e) - rough.height_at(x, y - e)) / (2.0 * e);
+            assert!((slope.x - dx).abs() < 1e-6 && (slope.y - dy).abs() < 1e-6, "at ({x}, {y})");
+        }
+        assert!(lowest >= -0.03 && highest <= 0.03, "{lowest} {highest}");
+        assert!(highest - lowest > 0.03, "a field with bumps: {lowest} to {highest}");
+        let other = Terrain::Rough { amplitude: 0.03, cell: 0.5, start: 2.0, seed: 8 };
+        assert_eq!(rough.height_at(4.3, 0.2), rough.clone().height_at(4.3, 0.2));
+        assert_ne!(rough.height_at(4.3, 0.2), other.height_at(4.3, 0.2));
+    }
+
+    #[test]
+    fn bad_steps_and_fields_are_refused_by_name() {
+        let down = Terrain::Steps { steps: vec![Step { x: 2.0, height: -0.1 }] };
+        let e = down.validate("terrain").unwrap_err().to_string();
+        assert!(e.contains("terrain.steps[0].height"), "{e}");
+        let nan = Terrain::Rough { amplitude: f64::NAN, cell: 0.5, start: 0.0, seed: 0 };
+        let e = nan.validate("terrain").unwrap_err().to_string();
+        assert!(e.contains("terrain.amplitude"), "{e}");
+        let order = Terrain::Steps {
+            steps: vec![Step { x: 2.0, height: 0.1 }, Step { x: 1.0, height: 0.1 }],
+        };
+        assert!(order.validate("t").unwrap_err().to_string().contains("t.steps[1].x"));
     }
 }

@@ -66,7 +66,7 @@ impl ClosedLoop {
         if self.level_terrain {
             let q = self.rig.plant().q();
             let height = self.rig.plant().terrain().height_at(q[0], q[1]);
-            state.terrain = Terrain { height, slope: 0.0 };
+            state.terrain = Terrain { height, slope: 0.0, roughness: 0.0 };
         }
         let out = self.rig.control(&state, &self.command)?;
         let stepped = self.rig.step(&out.torques);
