@@ -230,3 +230,24 @@ fn help_explains_every_flag() {
         "{help}"
     );
 }
+
+#[test]
+fn a_step_down_an_unknown_ground_and_a_rough_field_of_nan_are_refused() {
+    refused("step-down", &["--terrain", "steps:-0.1@2"], &["--terrain", "steps:-0.1@2", "0.5 m"]);
+    refused("rough-nan", &["--terrain", "rough:nan"], &["--terrain", "rough:nan", "finite"]);
+    refused("gravel", &["--terrain", "gravel"], &["--terrain", "steps:H@X", "rough:AMP"]);
+    refused(
+        "slope-and-steps",
+        &["--terrain", "slope:5", "--terrain", "steps:0.1@2"],
+        &["--terrain slope:5 --terrain steps:0.1@2", "only steps"],
+    );
+}
+
+#[test]
+fn the_terrain_from_the_footholds_without_the_estimator_is_refused() {
+    refused(
+        "footholds-truth",
+        &["--terrain-estimate", "footholds", "--estimator", "truth"],
+        &["--terrain-estimate footholds", "--estimator kf"],
+    );
+}
