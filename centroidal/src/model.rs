@@ -71,6 +71,16 @@ impl TorsoModel {
         Ok(())
     }
 
+    /// Moves the centre of mass to `com` (torso frame), as an identified offset of the load
+    /// does. Refuses a non-finite one.
+    pub fn set_com(&mut self, com: Vector3<f64>) -> Result<()> {
+        if let Some(&value) = com.iter().find(|x| !x.is_finite()) {
+            return Err(Error::BadSetting { what: "centre of mass", value });
+        }
+        self.com = com;
+        Ok(())
+    }
+
     /// The centre of mass in the torso frame.
     pub fn com(&self) -> &Vector3<f64> {
         &self.com

@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args().nth(1).ok_or("give the path of a quadruped's URDF")?;
     let robot = Description::derive("robot", UrdfSource::Path(path))?;
     let mass = robot.model()?.total_mass();
-    let load = loads::Load { mass: 0.3 * mass, t0: 2.0, t1: f64::INFINITY };
+    let load = loads::Load { mass: 0.3 * mass, t0: 2.0, t1: f64::INFINITY, offset: [0.0; 2] };
     let scenario =
         sim::Scenario { events: loads::events(&robot, &[load], 6.0, 9.81), ..Default::default() };
     let mut rig = Rig::new(&robot, scenario, ControllerKind::CentroidalSmc, None, true)?;

@@ -22,17 +22,27 @@ pub struct Load {
     pub t0: f64,
     /// Lift-off time (s).
     pub t1: f64,
+    /// Where its centre lands from the top face's centre, forward and left along the torso
+    /// (m).
+    pub offset: [f64; 2],
 }
 
 /// A load box of `mass` kg released now (at `time`) `drop_height` above the top face of
-/// `robot`, sized to that face ([`models::TopFace::load_size`]).
-pub fn drop_now(robot: &Description, time: f64, mass: f64, drop_height: f64) -> LoadDrop {
+/// `robot`, `offset` forward and left of its centre (m), sized to that face
+/// ([`models::TopFace::load_size`]).
+pub fn drop_now(
+    robot: &Description,
+    time: f64,
+    mass: f64,
+    drop_height: f64,
+    offset: [f64; 2],
+) -> LoadDrop {
     LoadDrop {
         time,
         mass,
         size: robot.top_face.load_size(),
         drop_height,
-        offset: [0.0, 0.0],
+        offset,
         yaw: 0.0,
         velocity: None,
     }
@@ -53,7 +63,8 @@ pub fn events(robot: &Description, loads: &[Load], duration: f64, gravity: f64) 
     for l in in_order {
         let drop_height = DROP_HEIGHT.min(0.5 * gravity * l.t0 * l.t0);
         let fall = (2.0 * drop_height / gravity).sqrt();
-        events.push(Event::LoadDrop(drop_now(robot, (l.t0 - fall).max(0.0), l.mass, drop_height)));
+        let time = (l.t0 - fall).max(0.0);
+        events.push(Event::LoadDrop(drop_now(robot, time, l.mass, drop_height, l.offset)));
         if l.t1 < duration {
             events.push(Event::LoadRemoval(lift_now(l.t1)));
         }

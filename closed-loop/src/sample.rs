@@ -52,6 +52,11 @@ pub struct Sample {
     pub saturated: bool,
     /// The slope under the torso (rad).
     pub slope: f64,
+    /// The controller's estimate of the offset below (m, torso x and y).
+    pub com_offset_est: [f64; 2],
+    /// The horizontal offset, in the torso frame, of the centre of mass of the torso and the
+    /// load resting on it from the torso's own centre of mass (m; zero without a load on it).
+    pub com_offset_true: [f64; 2],
     /// The state the controller was given at the start of the period, measured as the true
     /// one is: the estimator's estimate, or the plant's observation without one.
     pub est: Believed,
@@ -124,6 +129,8 @@ pub struct Asked {
     pub mass_estimate: f64,
     /// Whether the controller clamped a torque.
     pub saturated: bool,
+    /// The controller's estimate of the load's offset (m, torso x and y).
+    pub com_offset: [f64; 2],
 }
 
 impl Asked {
@@ -134,6 +141,7 @@ impl Asked {
             speed: (command.forward_speed, command.lateral_speed),
             mass_estimate: output.diagnostics.mass_estimate,
             saturated: output.diagnostics.saturated,
+            com_offset: output.diagnostics.com_offset,
         }
     }
 }
@@ -159,6 +167,17 @@ pub fn heading_velocity(plant: &Plant) -> Vector3<f64> {
     let (q, v) = (plant.q(), plant.v());
     let (axes, _) = heading_frame(plant.terrain(), q);
     axes.inverse() * (orientation(q) * Vector3::new(v[0], v[1], v[2]))
+}
+
+/// The horizontal offset (torso frame) of the centre of mass of the torso and the load resting
+/// on it from the torso's own; zero without a load on it.
+fn carried_offset(plant: &Plant, rotation: &UnitQuaternion<f64>) -> [f64; 2] {
+    let Some(load) = plant.load().filter(|l| l.on_torso) else { return [0.0; 2] };
+    let torso = &plant.model().joints()[0].inertia;
+    let q = plant.q();
+    let on_torso = rotation.inverse() * (load.position - Vector3::new(q[0], q[1], q[2]));
+    let offset = (on_torso - torso.com()) * (load.mass / (load.mass + torso.mass()));
+    [offset.x, offset.y]
 }
 
 /// The torso's orientation in Pinocchio's `q`.
@@ -206,6 +225,8 @@ impl Sample {
             load_f: [load_f.x, load_f.y, load_f.z],
             saturated: asked.saturated,
             slope,
+            com_offset_est: asked.com_offset,
+            com_offset_true: carried_offset(plant, &rotation),
             est: given.map_or(truth, |state| Believed::of(state, terrain)),
         }
     }

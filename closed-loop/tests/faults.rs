@@ -167,7 +167,7 @@ fn weaker_vehicle(scale: f64) -> Description {
 
 /// A 60 kg load (the paper's) dropped onto the standing vehicle from 5 cm at 0.3 s.
 fn load_60() -> Event {
-    Event::LoadDrop(loads::drop_now(&vehicle(), 0.3, 60.0, 0.05))
+    Event::LoadDrop(loads::drop_now(&vehicle(), 0.3, 60.0, 0.05, [0.0; 2]))
 }
 
 /// `scenario` with `events`.

@@ -95,7 +95,7 @@ struct Figures {
 
 fn trot_with_load(robot: &Description) -> Figures {
     let mass = robot.model().unwrap().total_mass();
-    let load = loads::Load { mass: LOAD.0, t0: LOAD.1, t1: f64::INFINITY };
+    let load = loads::Load { mass: LOAD.0, t0: LOAD.1, t1: f64::INFINITY, offset: [0.0; 2] };
     let scenario = Scenario::default();
     let gravity = -scenario.gravity.0[2];
     let scenario = Scenario { events: loads::events(robot, &[load], END, gravity), ..scenario };

@@ -12,6 +12,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 use spatial::{Force, Model};
 
+use crate::balance::ComOffset;
 use crate::gait::{GaitMode, GaitScheduler, LegPhase};
 use crate::robot::Robot;
 use crate::smc::{HeightControl, HeightSmc, HeightTracking};
@@ -100,6 +101,9 @@ pub struct Diagnostics {
     /// How much the clamping took from the stance feet's push along the terrain normal (N):
     /// the next tick's mass estimate holds while it exceeds `smc.disturbance_bound`.
     pub actuator_deficit: f64,
+    /// The identified horizontal offset of the centre of mass of the torso and its load from
+    /// the torso's own, along the torso's x and y (m; module `balance`). Zero for VMC.
+    pub com_offset: [f64; 2],
 }
 
 /// A tick's result.
@@ -121,6 +125,11 @@ pub struct Controller {
     torso: TorsoModel,
     qp: GrfQp,
     smc: HeightSmc,
+    balance: ComOffset,
+    /// The torso model's own centre of mass (torso frame), before the identified offset.
+    torso_com: Vector3<f64>,
+    /// The mass of the legs (kg): the whole robot's less its torso body's.
+    leg_mass: f64,
     gait: GaitScheduler,
     /// Where each foot lifted off, for its swing trajectory.
     lift_off: [Vector3<f64>; LEGS],
@@ -161,12 +170,16 @@ impl Controller {
         params.validate()?;
         let mut torso = torso_model(robot, &model)?;
         torso.set_mass(params.smc.initial_mass)?;
+        let leg_mass = model.total_mass() - model.joints()[0].inertia.mass();
         let robot = Robot::new(model, robot)?;
         let output = initial_output(kind, &params);
         Ok(Self {
             kind,
             qp: GrfQp::new(params.qp.clone())?,
             smc: HeightSmc::new(params.smc.clone())?,
+            balance: ComOffset::new(params.balance.clone(), params.gait.period),
+            torso_com: *torso.com(),
+            leg_mass,
             gait: GaitScheduler::new(params.gait.clone()),
             lift_off: [Vector3::zeros(); LEGS],
             landing: [Vector3::zeros(); LEGS],
@@ -211,7 +224,9 @@ impl Controller {
     pub fn reset(&mut self) -> Result<()> {
         self.gait.reset();
         self.smc.reset();
+        self.balance.reset();
         self.torso.set_mass(self.params.smc.initial_mass)?;
+        self.torso.set_com(self.torso_com)?;
         self.last_time = None;
         self.output = initial_output(self.kind, &self.params);
         Ok(())
@@ -437,11 +452,33 @@ impl Controller {
                     set_force_along(&mut wrench, &frame.normal(), d.height_control.force);
                     self.torso.set_mass(self.smc.mass())?;
                 }
+                self.identify_offset(rotation, &acc.angular, gravity.norm(), dt)?;
                 wrench
             }
         };
         self.output.diagnostics.desired_wrench = wrench;
         Ok(wrench)
+    }
+
+    /// One step of the load's offset identification from the attitude acceleration `angular`
+    /// (world axes) asked this tick; the next tick's torso model has its centre there
+    /// (module `balance`).
+    fn identify_offset(
+        &mut self,
+        rotation: &Matrix3<f64>,
+        angular: &Vector3<f64>,
+        gravity: f64,
+        dt: f64,
+    ) -> Result<()> {
+        let mass = self.torso.mass();
+        let moment = self.torso.inertia() * (rotation.transpose() * angular);
+        let carried = mass - self.leg_mass;
+        let standing = self.output.diagnostics.stance.contains(&true);
+        let offset = self.balance.update(&moment, gravity * carried, standing, dt);
+        let shift = offset * (carried.max(0.0) / mass);
+        self.torso.set_com(self.torso_com + Vector3::new(shift.x, shift.y, 0.0))?;
+        self.output.diagnostics.com_offset = offset.into();
+        Ok(())
     }
 
     /// Distributes `wrench` to the stance feet (QP or least squares) and sets their torques
@@ -573,5 +610,6 @@ fn initial_diagnostics(mass: f64) -> Diagnostics {
         foot_targets: [FootTarget::default(); LEGS],
         saturated: false,
         actuator_deficit: 0.0,
+        com_offset: [0.0; 2],
     }
 }

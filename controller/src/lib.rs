@@ -53,6 +53,7 @@
 
 #![warn(missing_docs)]
 
+pub mod balance;
 mod controller;
 mod error;
 pub mod estimation;
@@ -82,7 +83,8 @@ pub use models;
 /// nalgebra, the version whose vectors, matrices and quaternions this API takes and returns.
 pub use nalgebra;
 pub use params::{
-    GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams, TorsoGains, VmcParams,
+    BalanceParams, GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams,
+    TorsoGains, VmcParams,
 };
 /// spatial, whose `Model` and `Force` this API takes and returns.
 pub use spatial;

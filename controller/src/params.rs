@@ -6,6 +6,7 @@
 use centroidal::QpSettings;
 use serde::{Deserialize, Serialize};
 
+pub use crate::balance::BalanceParams;
 use crate::{Error, LEGS, Result};
 
 /// All parameters. [`Params::for_robot`] gives them for a robot; a description's
@@ -27,6 +28,8 @@ pub struct Params {
     pub qp: QpSettings,
     /// The VMC baseline.
     pub vmc: VmcParams,
+    /// The identification of the load's offset (module `balance`, CD+SMC only).
+    pub balance: BalanceParams,
     /// Names and limits of the robot.
     pub robot: RobotParams,
 }
@@ -38,6 +41,7 @@ impl Params {
         self.swing.validate()?;
         self.smc.validate()?;
         self.qp.validate()?;
+        self.balance.validate()?;
         positive("robot.max_dt", self.robot.max_dt)?;
         positive("torso.max_acceleration", self.torso.max_acceleration)?;
         positive("vmc.nominal_mass", self.vmc.nominal_mass)

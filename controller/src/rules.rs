@@ -12,7 +12,8 @@ use nalgebra::Vector3;
 use spatial::{Data, Model};
 
 use crate::params::{
-    GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams, TorsoGains, VmcParams,
+    BalanceParams, GaitParams, Params, RobotParams, SmcParams, StanceParams, SwingParams,
+    TorsoGains, VmcParams,
 };
 use crate::{Error, LEGS, Result};
 
@@ -40,6 +41,8 @@ pub struct Scales {
     /// its leg's joints reaches its effort limit (N): the least over the legs of
     /// `min_j effort_j / |J_z,j|`, with `J_z` the foot Jacobian's vertical row.
     pub foot_strength: f64,
+    /// The top face's side lengths along the torso's x and y (m).
+    pub top_face: [f64; 2],
 }
 
 impl Scales {
@@ -82,6 +85,7 @@ impl Scales {
             torso_mass: torso.mass(),
             torso_pitch_inertia: torso.inertia()[(1, 1)],
             foot_strength,
+            top_face: robot.top_face.size,
         })
     }
 
@@ -148,7 +152,13 @@ impl Params {
             forward: s.similar(1.14, 1, 0, -1),
             lateral: s.similar(1.14, 1, 0, -1),
         };
+        let balance = BalanceParams {
+            enabled: true,
+            periods: 2.0,
+            max_offset: s.top_face.map(|side| 0.5 * side),
+        };
         Params {
+            balance,
             gait,
             swing,
             stance: StanceParams::default(),

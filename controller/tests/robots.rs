@@ -8,8 +8,8 @@ mod support;
 use centroidal::QpSettings;
 use controller::models::{Description, UrdfSource};
 use controller::{
-    Command, Controller, ControllerKind, GaitParams, Output, Params, RobotParams, RobotState,
-    SmcParams, StanceParams, SwingParams, Terrain, TorsoGains, VmcParams,
+    BalanceParams, Command, Controller, ControllerKind, GaitParams, Output, Params, RobotParams,
+    RobotState, SmcParams, StanceParams, SwingParams, Terrain, TorsoGains, VmcParams,
 };
 use spatial::Model;
 use support::{trotting_state, vehicle_controller};
@@ -22,6 +22,7 @@ fn vehicle() -> Description {
 /// and the gains tuned on the vehicle (`docs/tuning.md`), as `Params::default()` had them.
 fn papers_set_up() -> Params {
     Params {
+        balance: BalanceParams { enabled: true, periods: 2.0, max_offset: [0.55, 0.175] },
         gait: GaitParams {
             period: 0.5,
             duty: 0.5,

@@ -104,10 +104,11 @@ struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     height: Option<f64>,
     /// A load of KG kilograms (up to 1.5 times the robot's mass) that lands on the torso at T0 s
-    /// and is lifted off at T1 s; a T1 past the end of the run means it stays. Repeatable; loads
-    /// may not overlap. Default: none, except on the paper's vehicle, 60@5-8 (when the run lasts
+    /// and is lifted off at T1 s; a T1 past the end of the run means it stays. With :DX,DY its
+    /// centre lands DX m forward and DY m left of the top face's centre (on the face).
+    /// Repeatable; loads may not overlap. Default: none, except on the paper's vehicle, 60@5-8 (when the run lasts
     /// past 5 s). `--no-load` runs without.
-    #[arg(long = "load", value_name = "KG@T0-T1", value_parser = spec::parse_load, allow_hyphen_values = true)]
+    #[arg(long = "load", value_name = "KG@T0-T1[:DX,DY]", value_parser = spec::parse_load, allow_hyphen_values = true)]
     loads: Vec<Load>,
     /// No load at all (instead of the vehicle's default 60 kg from 5 s to 8 s).
     #[arg(long, conflicts_with = "loads")]

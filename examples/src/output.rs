@@ -48,7 +48,7 @@ pub fn write(path: &Path, text: &str) -> Result<(), OutputError> {
 }
 
 /// The columns of trace.csv, in order.
-pub const COLUMNS: [&str; 31] = [
+pub const COLUMNS: [&str; 35] = [
     "t",
     "x",
     "y",
@@ -80,6 +80,10 @@ pub const COLUMNS: [&str; 31] = [
     "roll_est",
     "pitch_est",
     "yaw_est",
+    "com_offset_est_x",
+    "com_offset_est_y",
+    "com_offset_true_x",
+    "com_offset_true_y",
 ];
 
 /// trace.csv's text: a header of [`COLUMNS`], then one row every `every` samples.
@@ -90,7 +94,7 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     for s in trace.iter().step_by(every.max(1)) {
         let _ = writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6}",
+            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.5}",
             s.t,
             s.x,
             s.y,
@@ -122,6 +126,10 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
             s.est.roll,
             s.est.pitch,
             s.est.yaw,
+            s.com_offset_est[0],
+            s.com_offset_est[1],
+            s.com_offset_true[0],
+            s.com_offset_true[1],
         );
     }
     out

@@ -80,7 +80,7 @@ pub fn slope_spec(kind: ControllerKind) -> RunSpec {
         ground: Ground::Slope(SLOPE_DEG),
         vx: 0.4,
         vy: 0.0,
-        loads: vec![Load { mass: 30.0, t0: 1.0, t1: duration }],
+        loads: vec![Load { mass: 30.0, t0: 1.0, t1: duration, offset: [0.0; 2] }],
         duration,
         ..RunSpec::default()
     }

@@ -108,6 +108,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         speed: spec.speed_at(t),
         mass_estimate: out.map_or(initial_mass, |o| o.diagnostics.mass_estimate),
         saturated: out.is_some_and(|o| o.diagnostics.saturated),
+        com_offset: out.map_or([0.0; 2], |o| o.diagnostics.com_offset),
     };
     trace.push(rig.sample(&asked(0.0, None)));
     let start = Instant::now();

@@ -243,7 +243,7 @@ impl Default for RunSpec {
             vx: 0.8,
             vy: -0.2,
             profile: Profile::Constant,
-            loads: vec![Load { mass: 60.0, t0: 5.0, t1: 8.0 }],
+            loads: vec![Load { mass: 60.0, t0: 5.0, t1: 8.0, offset: [0.0; 2] }],
             pushes: Vec::new(),
             smc: SmcOverrides::default(),
             duration: 12.0,
@@ -349,10 +349,22 @@ fn parse_window(text: &str, unit: &str) -> Result<(f64, f64, f64), String> {
     }
 }
 
-/// Parses `--load KG@T0-T1` (the ranges are checked by [`RunSpec::validate`]).
+/// Parses `--load KG@T0-T1[:DX,DY]` (the ranges are checked by [`RunSpec::validate`]).
 pub fn parse_load(text: &str) -> Result<Load, String> {
-    let (mass, t0, t1) = parse_window(text, "KG")?;
-    Ok(Load { mass, t0, t1 })
+    let (window, offset) = match text.split_once(':') {
+        None => (text, [0.0; 2]),
+        Some((window, offset)) => {
+            let form = || format!("'{offset}' in '{text}' is not of the form DX,DY (e.g. 0.15,0)");
+            let (dx, dy) = offset.split_once(',').ok_or_else(form)?;
+            let number = |s: &str| s.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+            match (number(dx), number(dy)) {
+                (Some(dx), Some(dy)) => (window, [dx, dy]),
+                _ => return Err(form()),
+            }
+        }
+    };
+    let (mass, t0, t1) = parse_window(window, "KG")?;
+    Ok(Load { mass, t0, t1, offset })
 }
 
 /// Parses `--push NEWTONS@T0-T1`.
@@ -466,7 +478,11 @@ impl RunSpec {
     fn validate_loads(&self) -> Result<(), SpecError> {
         let mut loads = self.loads.clone();
         loads.sort_by(|a, b| a.t0.total_cmp(&b.t0));
-        let flag = |l: &Load| format!("--load {}@{}-{}", l.mass, l.t0, l.t1);
+        let flag = |l: &Load| match l.offset {
+            [0.0, 0.0] => format!("--load {}@{}-{}", l.mass, l.t0, l.t1),
+            [dx, dy] => format!("--load {}@{}-{}:{dx},{dy}", l.mass, l.t0, l.t1),
+        };
+        let half = self.robot.top_face.size.map(|side| 0.5 * side);
         let max = limits::MAX_LOAD_RATIO * self.robot_mass();
         for l in &loads {
             if !(l.mass > 0.0 && l.mass <= max) {
@@ -481,6 +497,16 @@ impl RunSpec {
             }
             if !(l.t0 >= 0.0 && l.t1 > l.t0) {
                 return Err(bad(flag(l), "needs 0 <= T0 < T1"));
+            }
+            let [dx, dy] = l.offset;
+            if !(dx.abs() <= half[0] && dy.abs() <= half[1]) {
+                return Err(bad(
+                    flag(l),
+                    format!(
+                        "the load's centre must land on the top face: DX within {} m and DY within {} m either way",
+                        half[0], half[1]
+                    ),
+                ));
             }
             if l.t0 >= self.duration {
                 return Err(bad(

@@ -251,3 +251,9 @@ fn the_terrain_from_the_footholds_without_the_estimator_is_refused() {
         &["--terrain-estimate footholds", "--estimator kf"],
     );
 }
+
+#[test]
+fn a_load_off_the_top_face_is_refused() {
+    refused("off-face", &["--load", "40@3-9:0.9,0"], &["--load 40@3-9:0.9,0", "0.55 m"]);
+    refused("bad-offset", &["--load", "40@3-9:0.9"], &["--load", "DX,DY"]);
+}

@@ -30,7 +30,7 @@ fn trot_with_load(robot: &str) -> RunResult {
         robot,
         vx: FORWARD,
         vy: 0.0,
-        loads: vec![Load { mass: LOAD_FRACTION * mass, t0: LANDING, t1: 100.0 }],
+        loads: vec![Load { mass: LOAD_FRACTION * mass, t0: LANDING, t1: 100.0, offset: [0.0; 2] }],
         duration: DURATION,
         ..RunSpec::default()
     };

@@ -17,7 +17,7 @@ fn carrying_30_kg(name: &str, ground: Ground, vx: f64, duration: f64, seed: u64)
         ground,
         vx,
         vy: 0.0,
-        loads: vec![Load { mass: 30.0, t0: 1.0, t1: duration + 1.0 }],
+        loads: vec![Load { mass: 30.0, t0: 1.0, t1: duration + 1.0, offset: [0.0; 2] }],
         duration,
         seed,
         estimator: StateSource::Estimator,

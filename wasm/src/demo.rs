@@ -422,7 +422,7 @@ impl Demo {
         if !(height.is_finite() && (0.0..=1.0).contains(&height)) {
             return Err(format!("drop height {height} m is outside [0, 1]"));
         }
-        let drop = loads::drop_now(&self.robot, self.rig.plant().time(), mass, height);
+        let drop = loads::drop_now(&self.robot, self.rig.plant().time(), mass, height, [0.0; 2]);
         self.rig.plant_mut().schedule(Event::LoadDrop(drop)).map_err(|e| e.to_string())
     }
 

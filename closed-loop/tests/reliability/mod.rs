@@ -76,6 +76,7 @@ impl ClosedLoop {
             speed: (c.forward_speed, c.lateral_speed),
             mass_estimate: out.diagnostics.mass_estimate,
             saturated: out.diagnostics.saturated,
+            com_offset: out.diagnostics.com_offset,
         };
         let (sample, allocations) = alloc_count::count(|| self.rig.sample(&asked));
         self.sample = sample;

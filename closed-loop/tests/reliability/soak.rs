@@ -86,7 +86,7 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
         let mass = 80.0 * (1.0 - rng.uniform(0.0, 1.0)); // (0, 80]
         let drop_height = rng.uniform(0.02, 0.2);
         loads.push(LoadWindow { drop: t, removal: t + stay, mass });
-        events.push(Event::LoadDrop(loads::drop_now(&robot, t, mass, drop_height)));
+        events.push(Event::LoadDrop(loads::drop_now(&robot, t, mass, drop_height, [0.0; 2])));
         events.push(Event::LoadRemoval(loads::lift_now(t + stay)));
         t += stay;
     }
