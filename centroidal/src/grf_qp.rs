@@ -2,15 +2,20 @@
 //!
 //! Variables are the forces of the stance feet in a contact frame whose third axis is the
 //! terrain normal, so that the friction pyramid `|f_x|, |f_y| <= mu / sqrt(2) f_z` and the
-//! bounds `f_min <= f_z <= f_max` are the same constant rows whatever the terrain. The cost is
+//! bounds `f_min <= f_z <= f_max` are the same constant rows whatever the terrain. Each stance
+//! leg's joint torques, `bias - J^T f` (eq. 16 and the leg's own dynamics), are kept within the
+//! joints' effort limits by six more rows a foot, rewritten each tick from the leg's Jacobian
+//! ([`LegActuation`]): the forces are then ones the actuators can give, and the wrench they
+//! cannot give is traded off by the cost rather than clipped joint by joint. The cost is
 //! the paper's `(A f - b)^T S (A f - b) + f^T W f`, with `A` the grasp matrix of the stance
 //! feet about the centre of mass and `b` the desired wrench; clarabel minimises
 //! `1/2 x^T P x + q^T x`, so `P = A^T S A + W` and `q = -A^T S b` (the factor 2 drops out).
 //!
 //! One clarabel solver exists per contact pattern (the 15 non-empty subsets of the four feet),
-//! all built by [`GrfQp::new`]. A tick only writes new values into `P` and `q` of the
-//! pattern's solver (`update_P`, `update_q`: the sparsity never changes, and presolve and
-//! equilibration are off so that clarabel accepts the updates) and solves.
+//! all built by [`GrfQp::new`]. A tick only writes new values into `P`, `q` and the torque
+//! rows of `A` and `b` of the pattern's solver (`update_P`, `update_q`, `update_A`,
+//! `update_b`: the sparsity never changes, and presolve and equilibration are off so that
+//! clarabel accepts the updates) and solves.
 //!
 //! clarabel solves for the forces in units of `max_normal_force`, which keeps the problem data
 //! near unity whatever the vehicle's weight (equilibration, which would do this, is off):
@@ -31,8 +36,12 @@ use crate::{Error, Result};
 pub const FEET: usize = 4;
 /// Variables when all feet stand.
 const MAX_VARS: usize = 3 * FEET;
-/// Constraint rows per stance foot: four pyramid faces and two normal-force bounds.
-const ROWS_PER_FOOT: usize = 6;
+/// Constant constraint rows per stance foot: four pyramid faces and two normal-force bounds.
+const FORCE_ROWS: usize = 6;
+/// Torque-limit rows per stance foot: each of its three joints' torque, from above and below.
+const TORQUE_ROWS: usize = 6;
+/// Constraint rows per stance foot.
+const ROWS_PER_FOOT: usize = FORCE_ROWS + TORQUE_ROWS;
 
 /// The weights and limits of the force QP, ours (the paper gives none):
 /// [`QpSettings::for_weight`] gives them for a robot, as the field docs say.
@@ -55,10 +64,13 @@ pub struct QpSettings {
     /// weight (the paper's vehicle: 10).
     pub min_normal_force: f64,
     /// Maximum normal force of a stance foot (N): 1.5 times the weight, more than twice a
-    /// trotting foot's static load with a load of 30 % of the robot's mass (the paper's
-    /// vehicle: 2500, about twice a foot's 1324 N when a diagonal pair carries it with 60 kg).
+    /// trotting foot's static load with a load of 30 % of the robot's mass. (`controller`'s
+    /// rules raise it to carry heavier loads; the legs' torque limits, [`LegActuation`], bound
+    /// the forces further.) It is also the unit clarabel's variables are scaled by.
     pub max_normal_force: f64,
-    /// clarabel's absolute and relative gap and feasibility tolerances: 1e-6.
+    /// clarabel's absolute and relative gap and feasibility tolerances: 1e-8. With the
+    /// torque rows' barrier terms, 1e-6 left a standing robot's four-foot distribution (whose
+    /// internal forces only `W` determines) a few newtons off the optimum.
     pub tolerance: f64,
     /// clarabel's iteration limit: 50 (the problems here take 4 to 15).
     pub max_iterations: u32,
@@ -82,7 +94,7 @@ impl QpSettings {
             friction: 0.6,
             min_normal_force: 0.005 * weight,
             max_normal_force: 1.5 * weight,
-            tolerance: 1e-6,
+            tolerance: 1e-8,
             max_iterations: 50,
             iterative_refinement: false,
         }
@@ -137,6 +149,32 @@ pub struct ContactProblem {
     pub stance: [bool; FEET],
     /// The contact frame in world axes: columns are two tangents and the terrain normal.
     pub frame: Matrix3<f64>,
+    /// What each leg's joints can give its foot (swing legs are ignored).
+    pub legs: [LegActuation; FEET],
+}
+
+/// What a stance leg's joints can give its foot: for the ground force `f` on the robot (world
+/// axes) its torques are `bias - J^T f` ([`crate::stance_leg_torques`] plus what the leg's own
+/// dynamics take), and each must stay within its effort limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegActuation {
+    /// The linear part of the foot's LOCAL_WORLD_ALIGNED Jacobian on the leg's three joints.
+    pub jacobian: Matrix3<f64>,
+    /// The torques the leg needs besides eq. 16's (N m): its own `C(q, v) v + g(q)`, say.
+    pub bias: Vector3<f64>,
+    /// Each joint's effort limit (N m, positive); an infinite one is no limit.
+    pub effort: Vector3<f64>,
+}
+
+impl LegActuation {
+    /// A leg whose joints have no effort limit.
+    pub fn unlimited() -> Self {
+        Self {
+            jacobian: Matrix3::zeros(),
+            bias: Vector3::zeros(),
+            effort: Vector3::repeat(f64::INFINITY),
+        }
+    }
 }
 
 /// Why the QP's answer was replaced by the safe distribution.
@@ -200,6 +238,12 @@ struct PatternSolver {
     /// Upper triangle of `P`, column by column (the dense pattern clarabel was built with).
     p_values: Vec<f64>,
     q: Vec<f64>,
+    /// The values of `A` and `b`, whose torque rows change every tick.
+    a_values: Vec<f64>,
+    b: Vec<f64>,
+    /// Where, in `a_values`, torque row `r` of local foot `i` has its coefficient of that
+    /// foot's force axis `k`: `torque_entries[i][r][k]`.
+    torque_entries: [[[usize; 3]; TORQUE_ROWS]; FEET],
 }
 
 impl PatternSolver {
@@ -220,7 +264,48 @@ impl PatternSolver {
         // A first solve creates clarabel's internal bookkeeping (its timers), so that the
         // control loop's first tick costs what every other tick costs.
         solver.solve();
-        Ok(Self { feet, count, solver, p_values: p.nzval, q })
+        let torque_entries = torque_entries(&a, count);
+        Ok(Self { feet, count, solver, p_values: p.nzval, q, a_values: a.nzval, b, torque_entries })
+    }
+
+    /// Writes the torque rows of this tick's legs into `a_values` and `b`: for joint `j` of a
+    /// foot, `tau_j = bias_j - (M x)_j F` with `M = J^T R_c` and `x` the scaled force, so
+    /// `-M_j x <= (e_j - bias_j) / F` and `M_j x <= (e_j + bias_j) / F`. A row is loosened to
+    /// admit the foot's minimum push when the leg's own dynamics alone exceed a limit (the
+    /// problem stays feasible), and emptied for a joint without a limit or one that no force
+    /// within the pyramid and bounds can drive to its limit (a redundant row, whose barrier
+    /// would only pull the solution off the optimum).
+    fn write_torque_rows(&mut self, problem: &ContactProblem, settings: &QpSettings) {
+        let scale = settings.max_normal_force;
+        let least = settings.min_normal_force / scale;
+        let slope = settings.pyramid_slope();
+        for i in 0..self.count {
+            let foot = self.feet[i];
+            let leg = &problem.legs[foot];
+            let m = leg.jacobian.transpose() * problem.frame;
+            let base = ROWS_PER_FOOT * i + FORCE_ROWS;
+            for joint in 0..3 {
+                let (effort, bias) = (leg.effort[joint], leg.bias[joint]);
+                // The most torque a force within the pyramid and `f_z <= F` can take.
+                let reach = (m[(joint, 2)].abs()
+                    + slope * (m[(joint, 0)].abs() + m[(joint, 1)].abs()))
+                    * scale
+                    + bias.abs();
+                for (side, sign) in [(0, -1.0), (1, 1.0)] {
+                    let r = 2 * joint + side;
+                    let limited = effort.is_finite() && reach > effort;
+                    for k in 0..3 {
+                        let value = if limited { sign * m[(joint, k)] } else { 0.0 };
+                        self.a_values[self.torque_entries[i][r][k]] = value;
+                    }
+                    self.b[base + r] = if limited {
+                        ((effort + sign * bias) / scale).max(sign * m[(joint, 2)] * least)
+                    } else {
+                        1.0
+                    };
+                }
+            }
+        }
     }
 
     /// The last solution's contact-frame forces, projected onto the constraints, by foot
@@ -408,8 +493,11 @@ fn run(
         }
         p.q[j] = gradient[gj] / settings.max_normal_force;
     }
+    p.write_torque_rows(problem, settings);
     p.solver.update_P(&p.p_values).map_err(|_| FallbackReason::UpdateRejected)?;
     p.solver.update_q(&p.q).map_err(|_| FallbackReason::UpdateRejected)?;
+    p.solver.update_A(&p.a_values).map_err(|_| FallbackReason::UpdateRejected)?;
+    p.solver.update_b(&p.b).map_err(|_| FallbackReason::UpdateRejected)?;
     p.solver.solve();
     let iterations = p.solver.solution.iterations;
     match p.solver.solution.status {
@@ -458,9 +546,11 @@ fn dense_upper_triangle(n: usize) -> CscMatrix<f64> {
     CscMatrix::new(n, n, colptr, rowval, nzval)
 }
 
-/// The constant rows `A x <= b` of `count` stance feet: per foot
+/// The rows `A x <= b` of `count` stance feet: per foot the constant
 /// `f_x - k f_z <= 0`, `-f_x - k f_z <= 0`, the same for `f_y`, `f_z <= f_max`,
-/// `-f_z <= -f_min`, with `k = mu / sqrt(2)`.
+/// `-f_z <= -f_min`, with `k = mu / sqrt(2)`; then the six torque rows, each with all three of
+/// the foot's forces stored (placeholder values, rewritten each tick by
+/// `PatternSolver::write_torque_rows`).
 fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>) {
     let k = settings.pyramid_slope();
     let rows = ROWS_PER_FOOT * count;
@@ -478,8 +568,28 @@ fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>
         b[r + 4] = 1.0;
         dense[r + 5][c + 2] = -1.0;
         b[r + 5] = -settings.min_normal_force / settings.max_normal_force;
+        for row in &mut dense[r + FORCE_ROWS..r + ROWS_PER_FOOT] {
+            row[c..c + 3].fill(1.0);
+        }
+        b[r + FORCE_ROWS..r + ROWS_PER_FOOT].fill(1.0);
     }
     (CscMatrix::from(&dense), b)
+}
+
+/// The places of the torque rows' entries in the values of `a` ([`constraints`]).
+fn torque_entries(a: &CscMatrix<f64>, count: usize) -> [[[usize; 3]; TORQUE_ROWS]; FEET] {
+    let mut entries = [[[0; 3]; TORQUE_ROWS]; FEET];
+    for (foot, rows) in entries.iter_mut().enumerate().take(count) {
+        for (r, row) in rows.iter_mut().enumerate() {
+            for (k, entry) in row.iter_mut().enumerate() {
+                let (column, wanted) = (3 * foot + k, ROWS_PER_FOOT * foot + FORCE_ROWS + r);
+                *entry = (a.colptr[column]..a.colptr[column + 1])
+                    .find(|&at| a.rowval[at] == wanted)
+                    .expect("every torque row stores all three of its foot's forces");
+            }
+        }
+    }
+    entries
 }
 
 /// clarabel's settings: quiet; no presolve (clarabel refuses `update_P`/`update_q` after one);

@@ -9,8 +9,9 @@
 //!   legs are neglected, as the paper's eq. 8 neglects them.
 //! - [`desired_wrench`]: eq. 14, the contact wrench that gives the torso desired accelerations.
 //! - [`GrfQp`]: eq. 15, the ground reaction forces of the stance feet that best reproduce that
-//!   wrench within friction pyramids and normal-force bounds, on clarabel, with one solver per
-//!   contact pattern built once and updated every tick.
+//!   wrench within friction pyramids, normal-force bounds and the legs' torque limits
+//!   ([`LegActuation`]), on clarabel, with one solver per contact pattern built once and
+//!   updated every tick.
 //! - [`stance_leg_torques`]: eq. 16, the joint torques that make a foot push on the ground.
 //!
 //! Conventions are Pinocchio's: six-dimensional quantities are linear first (the paper writes
@@ -31,8 +32,8 @@ mod wrench;
 
 pub use error::{Error, Result};
 pub use grf_qp::{
-    ContactProblem, FEET, FallbackReason, GraspMatrix, GrfQp, GrfSolution, QpSettings, QpStatus,
-    grasp_matrix, wrench_tracking,
+    ContactProblem, FEET, FallbackReason, GraspMatrix, GrfQp, GrfSolution, LegActuation,
+    QpSettings, QpStatus, grasp_matrix, wrench_tracking,
 };
 pub use model::TorsoModel;
 /// nalgebra, the version whose vectors and matrices this API takes and returns.

@@ -2,7 +2,7 @@
 //! friction pyramids and the normal-force bounds, swing feet carry nothing, and bad input
 //! falls back to the safe distribution instead of panicking.
 
-use centroidal::{ContactProblem, FEET, FallbackReason, GrfQp, QpSettings, QpStatus};
+use centroidal::{ContactProblem, FEET, FallbackReason, GrfQp, LegActuation, QpSettings, QpStatus};
 use nalgebra::{Matrix3, Rotation3, SVector, Vector3};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
@@ -21,6 +21,7 @@ fn problem(wrench: Force, stance: [bool; FEET]) -> ContactProblem {
         feet: feet(),
         stance,
         frame: Matrix3::identity(),
+        legs: [LegActuation::unlimited(); FEET],
     }
 }
 
@@ -111,6 +112,65 @@ fn the_weight_is_shared_by_the_stance_feet() {
     }
     let s = *qp.solve(&problem(weight, TROT_A));
     assert!((s.forces[0].z - 210.0 * 9.81 / 2.0).abs() < 1.0 && s.forces[1] == Vector3::zeros());
+}
+
+/// A leg standing 0.55 m under its hip with the knee's lever 0.15 m (columns: hip roll, hip
+/// pitch, knee), with the vehicle's effort limits and a small gravity torque of its own: its
+/// knee alone can push down with at most (500 - 10) / 0.15 = 3267 N.
+fn limited_leg() -> LegActuation {
+    LegActuation {
+        jacobian: Matrix3::new(0.0, -0.55, -0.28, 0.55, 0.0, 0.0, 0.0, 0.02, 0.15),
+        bias: Vector3::new(0.0, 5.0, 10.0),
+        effort: Vector3::new(250.0, 300.0, 500.0),
+    }
+}
+
+/// Each stance leg's torques `bias - J^T f` are within its limits (to the solver's tolerance).
+fn assert_within_torque_limits(qp: &GrfQp, p: &ContactProblem) {
+    for foot in (0..FEET).filter(|&f| p.stance[f]) {
+        let leg = &p.legs[foot];
+        let torques =
+            leg.bias + centroidal::stance_leg_torques(&leg.jacobian, &qp.solution().forces[foot]);
+        for joint in 0..3 {
+            assert!(
+                torques[joint].abs() <= leg.effort[joint] + 1e-3,
+                "foot {foot}, joint {joint}: {} N m of {}",
+                torques[joint],
+                leg.effort[joint]
+            );
+        }
+    }
+}
+
+#[test]
+fn the_forces_keep_each_leg_s_torques_within_its_limits() {
+    let settings = QpSettings { max_normal_force: 6000.0, ..vehicle_settings() };
+    let mut qp = GrfQp::new(settings).unwrap();
+    // Within the limits the torque rows change nothing: the weight is shared as without them.
+    let weight = Force::new(Vector3::new(0.0, 0.0, 420.0 * 9.81), Vector3::zeros());
+    let free = *qp.solve(&problem(weight, TROT_A));
+    let limited = ContactProblem { legs: [limited_leg(); FEET], ..problem(weight, TROT_A) };
+    let within = *qp.solve(&limited);
+    assert_eq!(within.status, QpStatus::Solved);
+    assert!(relative_error(&within.achieved, &weight) < 1e-3);
+    for foot in 0..FEET {
+        assert!((within.forces[foot] - free.forces[foot]).norm() < 0.1, "foot {foot}");
+    }
+    // Asked for more than the knees can give (a landing's 8000 N on two feet), the QP gives
+    // forces the torques allow, instead of ones a clamp would distort: it tilts them (within
+    // friction) to push harder than straight-down pushes could, and gives up the rest.
+    let landing = Force::new(Vector3::new(0.0, 0.0, 8000.0), Vector3::zeros());
+    let p = ContactProblem { legs: [limited_leg(); FEET], ..problem(landing, TROT_A) };
+    let s = *qp.solve(&p);
+    assert_eq!(s.status, QpStatus::Solved);
+    assert_admissible(&qp, &p);
+    assert_within_torque_limits(&qp, &p);
+    let pushed = s.achieved.linear.z;
+    assert!(pushed > 2.0 * 3267.0 && pushed < 8000.0 - 100.0, "{pushed} N");
+    // Without limits, the same wrench is delivered.
+    let p = ContactProblem { legs: [LegActuation::unlimited(); FEET], ..p };
+    let s = *qp.solve(&p);
+    assert!(relative_error(&s.achieved, &landing) < 1e-3, "{:?}", s.achieved);
 }
 
 #[test]

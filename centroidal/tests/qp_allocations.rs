@@ -3,7 +3,7 @@
 //! no-contact paths allocate nothing either.
 
 use alloc_count::{CountingAllocator, count};
-use centroidal::{ContactProblem, GrfQp, QpSettings, QpStatus};
+use centroidal::{ContactProblem, FEET, GrfQp, LegActuation, QpSettings, QpStatus};
 use nalgebra::{Matrix3, Vector3};
 use spatial::Force;
 
@@ -30,6 +30,7 @@ fn a_reused_solve_allocates_nothing() {
         feet,
         stance: [true, false, false, true],
         frame: Matrix3::identity(),
+        legs: [LegActuation::unlimited(); FEET],
     };
     // Every one of the 15 contact patterns: clarabel solves each (its iterations count), and
     // none allocates.

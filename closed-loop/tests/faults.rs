@@ -37,6 +37,9 @@ struct Figures {
     /// Ticks where the controller clamped a torque, and where the plant did.
     saturated_controller: usize,
     saturated_plant: usize,
+    /// Ticks where a joint's torque came within 1 % of its effort limit: put there by the
+    /// force QP's torque rows or by the clamp.
+    at_limits: usize,
     /// Ticks where the force QP fell back to the safe distribution.
     fallbacks: usize,
     /// Largest time a foot touched down before its swing was scheduled to end (s).
@@ -57,7 +60,8 @@ fn run(l: &mut ClosedLoop, until: f64, figures: &mut Figures) -> Result<(), Stop
     let mut down = feet_down(l);
     let (mut forward_sum, mut samples) = (0.0, 0usize);
     while l.time() < until - 0.5e-3 {
-        let d = l.tick()?.diagnostics;
+        let out = l.tick()?;
+        let d = out.diagnostics;
         // A foot that touches down over this period is early or late against the phase the
         // controller gave it for this period's torques.
         let s = l.sample;
@@ -85,6 +89,9 @@ fn run(l: &mut ClosedLoop, until: f64, figures: &mut Figures) -> Result<(), Stop
         figures.tilt = figures.tilt.max(tilt(&s));
         figures.saturated_controller += usize::from(d.saturated);
         let plant = l.rig.plant();
+        let limits = plant.model().effort_limit();
+        let at_limit = out.torques.iter().zip(&limits[6..]).any(|(t, &e)| t.abs() >= 0.99 * e);
+        figures.at_limits += usize::from(at_limit);
         figures.saturated_plant += usize::from(plant.report().saturated.iter().any(|&s| s));
         figures.fallbacks += usize::from(matches!(d.qp_status, Some(QpStatus::Fallback(_))));
     }
@@ -125,7 +132,7 @@ impl std::fmt::Display for Figures {
             f,
             "height error {:.1} mm, tilt {:.3} rad, peak lateral speed {:.2} m/s, mean forward speed error {:.3} m/s, \
              {} touchdowns (earliest {:.0} ms before the swing's end, latest {:.0} ms into the stance), \
-             {} ticks saturated (plant: {}), {} QP fallbacks",
+             {} ticks at the effort limits, {} clamped (plant: {}), {} QP fallbacks",
             1e3 * self.height_error,
             self.tilt,
             self.lateral_speed,
@@ -133,6 +140,7 @@ impl std::fmt::Display for Figures {
             self.touchdowns,
             1e3 * self.early,
             1e3 * self.late,
+            self.at_limits,
             self.saturated_controller,
             self.saturated_plant,
             self.fallbacks
@@ -232,9 +240,10 @@ fn sensor_delay_of_a_few_ticks() {
 }
 
 /// Every effort limit at 80 % of the model's, the 60 kg load on, and an aggressive manoeuvre:
-/// trot off at 1 m/s, then reverse to -0.5 m/s while sidestepping at 0.3 m/s. The controller
-/// clamps its torques to the limits and says so (`Diagnostics::saturated`), so the plant's
-/// own clamp never acts; the vehicle stays up. (At 60 % it stayed up too and at 50 % it fell, with
+/// trot off at 1 m/s, then reverse to -0.5 m/s while sidestepping at 0.3 m/s. The joints
+/// reach their limits; the controller keeps its torques within them (its force QP's torque
+/// rows, then its clamp, which says so in `Diagnostics::saturated`), so the plant's own clamp
+/// never acts; the vehicle stays up. (At 60 % it stayed up too and at 50 % it fell, with
 /// the defaults of 2026-12-13.)
 #[test]
 #[cfg_attr(debug_assertions, ignore = "closed loop: run in release")]
@@ -252,7 +261,7 @@ fn torque_saturation_at_reduced_effort_limits() {
     })();
     let f =
         survived("effort limits x 0.8, 60 kg, 1 m/s then -0.5 m/s and 0.3 m/s sideways", result);
-    assert!(f.saturated_controller > 100, "the manoeuvre should saturate: {f:?}");
+    assert!(f.at_limits > 100, "the manoeuvre should reach the limits: {f:?}");
     assert_eq!(f.saturated_plant, 0, "the controller clamps first");
     assert!(f.height_error < 0.06 && f.tilt < 0.15, "{f:?}");
 }

@@ -85,6 +85,7 @@ fn qp(c: &mut Criterion) {
         feet,
         stance: [true, false, false, true],
         frame: nalgebra::Matrix3::identity(),
+        legs: [centroidal::LegActuation::unlimited(); 4],
     };
     let mut k = 0u32;
     c.bench_function("QP two feet", |b| {

@@ -4,7 +4,7 @@
 //! the force QP, against virtual spring-dampers with a fixed mass and least squares.
 
 use centroidal::{
-    ContactProblem, GrfQp, QpStatus, TorsoModel, desired_wrench, set_force_along,
+    ContactProblem, GrfQp, LegActuation, QpStatus, TorsoModel, desired_wrench, set_force_along,
     stance_leg_torques,
 };
 use models::Description;
@@ -97,8 +97,10 @@ pub struct Diagnostics {
     pub foot_targets: [FootTarget; LEGS],
     /// Whether any torque was clamped to its effort limit.
     pub saturated: bool,
-    /// How much the clamping took from the stance feet's push along the terrain normal (N):
-    /// the next tick's mass estimate holds while it exceeds `smc.disturbance_bound`.
+    /// How much of the desired push along the terrain normal the stance feet were not given
+    /// (N): what the force QP could not distribute within the torque limits, friction and
+    /// bounds, plus what the clamping took. The next tick's mass estimate rises no higher than
+    /// the weight the feet carry while it exceeds `smc.disturbance_bound`.
     pub actuator_deficit: f64,
 }
 
@@ -256,8 +258,8 @@ impl Controller {
             (state.time, self.gait.mode(), phases, stance, frame.height);
         self.free_legs(state, &frame, command, &previous, &stance);
         let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
-        self.stance_legs(state, &frame, &rotation, wrench, &stance);
-        self.clamp_torques(&frame.normal(), &stance);
+        let withheld = self.stance_legs(state, &frame, &rotation, wrench, &stance);
+        self.clamp_torques(&frame.normal(), &stance, withheld);
         Ok(&self.output)
     }
 
@@ -445,7 +447,8 @@ impl Controller {
     }
 
     /// Distributes `wrench` to the stance feet (QP or least squares) and sets their torques
-    /// (eq. 16).
+    /// (eq. 16). Returns how much of the wrench's push along the terrain normal the force QP
+    /// did not give the feet (N; 0 for VMC), for want of torque, friction or bounds.
     fn stance_legs(
         &mut self,
         state: &RobotState,
@@ -453,17 +456,22 @@ impl Controller {
         rotation: &Matrix3<f64>,
         wrench: Force,
         stance: &[bool; LEGS],
-    ) {
+    ) -> f64 {
         let legs = *self.robot.legs();
         let radius = *self.robot.foot_radius();
+        let compensation = |leg: usize| {
+            if self.params.stance.compensate_dynamics { legs[leg].bias } else { Vector3::zeros() }
+        };
         let problem = ContactProblem {
             wrench,
             com: self.torso.com_in_world(&state.base_position, rotation),
             feet: std::array::from_fn(|leg| legs[leg].position - frame.normal() * radius[leg]),
             stance: *stance,
             frame: frame.axes,
+            legs: std::array::from_fn(|leg| self.actuation(leg, compensation(leg))),
         };
         let d = &mut self.output.diagnostics;
+        let mut withheld = 0.0;
         d.forces = match self.kind {
             ControllerKind::CentroidalSmc => {
                 let solution = if stance.contains(&true) && std::mem::take(&mut self.qp_fault) {
@@ -474,29 +482,39 @@ impl Controller {
                     self.qp.solve(&problem)
                 };
                 (d.qp_status, d.qp_iterations) = (Some(solution.status), solution.iterations);
+                withheld = (wrench.linear - solution.achieved.linear).dot(&frame.normal());
                 solution.forces
             }
             ControllerKind::Vmc => vmc::distribute(&problem, &self.params.qp),
         };
         for leg in (0..LEGS).filter(|&l| stance[l]) {
             let force = self.output.diagnostics.forces[leg];
-            let compensation = if self.params.stance.compensate_dynamics {
-                legs[leg].bias
-            } else {
-                Vector3::zeros()
-            };
-            let torques = stance_leg_torques(&legs[leg].jacobian, &force) + compensation;
+            let torques = stance_leg_torques(&legs[leg].jacobian, &force) + problem.legs[leg].bias;
             set_leg(&mut self.output.torques, &self.robot.joint_v()[leg], torques);
         }
+        withheld
+    }
+
+    /// What `leg`'s joints can give its foot, for the force QP: its Jacobian, the torques
+    /// `bias` it needs besides eq. 16's, and its effort limits (none when torques are not
+    /// clamped).
+    fn actuation(&self, leg: usize, bias: Vector3<f64>) -> LegActuation {
+        let joints = &self.robot.joint_v()[leg];
+        let effort = if self.params.robot.clamp_torques {
+            Vector3::from_fn(|k, _| self.robot.effort()[joints[k] - 6])
+        } else {
+            Vector3::repeat(f64::INFINITY)
+        };
+        LegActuation { jacobian: self.robot.legs()[leg].jacobian, bias, effort }
     }
 
     /// Clamps to the model's effort limits, as `spatial` reads them and the plant applies
     /// them: an infinite limit (a URDF `<limit>` without `effort`, or no `<limit>`) means
     /// none, and a limit of 0 holds the torque at 0. Measures what the clamping took from the
-    /// stance feet's force along `normal`.
-    fn clamp_torques(&mut self, normal: &Vector3<f64>, stance: &[bool; LEGS]) {
+    /// stance feet's force along `normal`, and adds it to what the force QP `withheld`.
+    fn clamp_torques(&mut self, normal: &Vector3<f64>, stance: &[bool; LEGS], withheld: f64) {
         let mut saturated = false;
-        let mut deficit = 0.0;
+        let mut deficit = withheld;
         if self.params.robot.clamp_torques {
             let requested = self.output.torques;
             for (tau, &limit) in self.output.torques.iter_mut().zip(self.robot.effort()) {

@@ -23,7 +23,10 @@ pub struct Params {
     pub torso: TorsoGains,
     /// The adaptive sliding-mode height controller (eqs. 35-39).
     pub smc: SmcParams,
-    /// The force QP (eq. 15); the VMC baseline uses its weights too.
+    /// The force QP (eq. 15); the VMC baseline uses its weights too. By rule
+    /// [`QpSettings::for_weight`] with `max_normal_force` at `(1 + r) W`: a foot may carry the
+    /// robot with its heaviest load ([`crate::rules::MAX_LOAD_RATIO`] `r`), twice a trotting
+    /// foot's static share, within the URDF's torque limits (the QP's torque rows).
     pub qp: QpSettings,
     /// The VMC baseline.
     pub vmc: VmcParams,
@@ -217,8 +220,9 @@ pub struct SmcParams {
     /// The mass estimate at start and after a reset (kg): the torso model's mass (the base
     /// body's for the paper's vehicle, 150 kg).
     pub initial_mass: f64,
-    /// The range `[min, max]` the estimate is clamped to (kg). By rule `[m / 10, 2.5 m]`; the
-    /// vehicle: `[20, 600]`.
+    /// The range `[min, max]` the estimate is clamped to (kg). By rule
+    /// `[m / 10, (1 + r) m]`, up to the robot with its heaviest load
+    /// ([`crate::rules::MAX_LOAD_RATIO`] `r` = 1.5); the vehicle: `[21, 525]`.
     pub mass_range: [f64; 2],
 }
 

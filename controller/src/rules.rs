@@ -19,6 +19,10 @@ use crate::{Error, LEGS, Result};
 /// The gait period in units of `tau`: `T = 2 sqrt(l / g)`.
 pub const PERIOD: f64 = 2.0;
 
+/// The heaviest load the rules provision for, as a multiple of the robot's mass: the mass
+/// estimate's range and the feet's force bound hold the robot with it.
+pub const MAX_LOAD_RATIO: f64 = 1.5;
+
 /// The sizes the rules scale with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scales {
@@ -132,13 +136,18 @@ impl Params {
             disturbance_bound: 0.0146 * weight,
             gamma: s.similar(3.97, 1, -2, 2),
             initial_mass: s.torso_mass,
-            // Up to the robot with a load of 1.5 times its mass, `trot`'s largest: a higher ceiling
-            // lets a landing's transient run the estimate further (ANYmal C settled 0.45 s later
-            // with 3 m).
-            mass_range: [0.1 * s.mass, 2.5 * s.mass],
+            // Up to the robot with its heaviest load: a higher ceiling lets a landing's
+            // transient run the estimate further (ANYmal C settled 0.45 s later with 3 m).
+            mass_range: [0.1 * s.mass, (1.0 + MAX_LOAD_RATIO) * s.mass],
             enabled: true,
         };
-        let qp = QpSettings::for_weight(weight, s.torso_mass / s.torso_pitch_inertia);
+        // A foot may carry the whole weight with the heaviest load, twice a trotting foot's
+        // static share: the landing of that load needs it. The URDF's torque limits bound the
+        // forces further, leg by leg at each posture (the force QP's torque rows).
+        let qp = QpSettings {
+            max_normal_force: (1.0 + MAX_LOAD_RATIO) * weight,
+            ..QpSettings::for_weight(weight, s.torso_mass / s.torso_pitch_inertia)
+        };
         let vmc = VmcParams {
             nominal_mass: s.mass,
             height: [s.similar(5.5, 1, 0, -2), s.similar(3.43, 1, 0, -1)],

@@ -19,10 +19,11 @@
 //! The estimate is integrated by explicit Euler at each tick and clamped to a positive range.
 //!
 //! The argument assumes the plant gets eq. 38's force up to `d_z`. When the actuators' limits
-//! take more than `D` from it (a load's impact drives the knees into their limits), the torso
-//! sinks for want of torque rather than for a wrong mass, and eq. 39 would wind the estimate up
-//! to its ceiling; the estimate then holds (conditional integration, the usual anti-windup) and
-//! adapts again once the force is delivered.
+//! take more than `D` from it (a load's impact asks more than the force QP can distribute
+//! within the torque limits, or than the clamp lets through), the torso sinks for want of
+//! torque rather than for a wrong mass, and eq. 39 would wind the estimate up to its ceiling;
+//! the estimate then rises no higher than the weight the feet carry (conditional integration,
+//! the usual anti-windup) and adapts freely again once the force is delivered.
 
 use crate::params::SmcParams;
 use crate::{Error, Result};
@@ -103,8 +104,9 @@ impl HeightSmc {
 
     /// Eq. 38's force for the current estimate, then eq. 39 integrated over `dt` seconds on a
     /// slope of `slope` rad with gravity `gravity` (m/s^2, positive). `actuator_deficit` is how
-    /// much of the last force the actuators' limits withheld (N, along the normal): above `D`
-    /// the estimate holds.
+    /// much of the last force did not reach the feet (N, along the normal: what the force QP
+    /// or the torque clamp withheld): above `D` the estimate rises no higher than the weight
+    /// the feet carry.
     pub fn update(
         &mut self,
         z: &HeightTracking,

@@ -308,12 +308,15 @@ fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
     let mut p = params();
     let torques = |p: Params| {
         let mut c = Controller::new(&vehicle(), p, ControllerKind::CentroidalSmc).unwrap();
-        c.tick(&standing(0.0), &stand()).unwrap().torques
+        let out = c.tick(&standing(0.0), &stand()).unwrap();
+        (out.torques, out.diagnostics.forces)
     };
-    let on = torques(p.clone());
+    let (on, on_forces) = torques(p.clone());
     p.stance.compensate_dynamics = false;
-    let off = torques(p);
-    // Standing still, the difference is the legs' gravity torques g(q).
+    let (off, off_forces) = torques(p);
+    // Standing still, each run's torques are eq. 16's for its own forces, plus the legs'
+    // gravity torques g(q) with the compensation. (The two runs' forces differ a little: the
+    // force QP keeps the torques, compensation included, within the limits.)
     let model = model();
     let mut data = spatial::Data::new(&model);
     let mut q = vec![0.0; model.nq()];
@@ -322,14 +325,25 @@ fn stance_legs_carry_their_own_weight_on_top_of_the_force_they_push_with() {
     for k in 0..12 {
         q[7 + k] = POSTURE[k % 3];
     }
-    let gravity = spatial::generalized_gravity(&model, &mut data, &q).unwrap();
-    for k in 0..12 {
-        assert!(
-            (on[k] - off[k] - gravity[6 + k]).abs() < 1e-6,
-            "joint {k}: {} against {}",
-            on[k] - off[k],
-            gravity[6 + k]
-        );
+    let gravity = spatial::generalized_gravity(&model, &mut data, &q).unwrap().clone_owned();
+    let mut jacobian = nalgebra::Matrix6xX::zeros(model.nv());
+    for (leg, description) in vehicle().legs.iter().enumerate() {
+        let foot = model.frame_index(&description.foot).unwrap();
+        let frame = spatial::ReferenceFrame::LocalWorldAligned;
+        spatial::compute_frame_jacobian(&model, &mut data, &q, foot, frame, &mut jacobian).unwrap();
+        let j = jacobian.fixed_view::<3, 3>(0, 6 + 3 * leg).into_owned();
+        let eq16 = |forces: &[Vector3<f64>; 4]| centroidal::stance_leg_torques(&j, &forces[leg]);
+        let (pushed_on, pushed_off) = (eq16(&on_forces), eq16(&off_forces));
+        for axis in 0..3 {
+            let k = 3 * leg + axis;
+            let compensation = on[k] - pushed_on[axis];
+            assert!(
+                (compensation - gravity[6 + k]).abs() < 1e-6,
+                "joint {k}: {compensation} against {}",
+                gravity[6 + k]
+            );
+            assert!((off[k] - pushed_off[axis]).abs() < 1e-9, "joint {k} without it");
+        }
     }
     assert!(gravity.rows(6, 12).amax() > 1.0);
 }
@@ -363,20 +377,41 @@ fn an_effort_limit_of_0_holds_the_torque_at_0_and_no_limit_is_infinite() {
     };
     let free = tick(model(), false);
     assert!(free.torques[2].abs() > 10.0, "the FL knee carries weight: {:?}", free.torques);
-    assert_eq!(tick(model(), true).torques, free.torques, "standing is within the limits");
+    let limited = tick(model(), true);
+    assert!(!limited.diagnostics.saturated, "standing is within the limits");
+    // The same distribution, to the 0.1 N the four-foot stance's internal forces are solved
+    // to (the force QP is given the limits, which do not bind).
+    let same = |a: &controller::Output, b: &controller::Output| {
+        let (fa, fb) = (a.diagnostics.forces, b.diagnostics.forces);
+        (0..4).all(|leg| (fa[leg] - fb[leg]).norm() < 0.1)
+    };
+    assert!(
+        same(&limited, &free),
+        "{:?} against {:?}",
+        limited.diagnostics.forces,
+        free.diagnostics.forces
+    );
 
+    // The force QP knows the FL knee can give nothing: it tilts that foot's force through the
+    // knee's axis (within friction) and shifts weight to the other feet, so that the wrench is
+    // still delivered and the clamp takes less than the sliding mode's disturbance bound D.
     let zero = tick(vehicle_with_fl_knee_effort(r#"effort="0""#), true);
     assert_eq!(zero.torques[2], 0.0);
-    assert!(zero.diagnostics.saturated);
-    for k in (0..12).filter(|&k| k != 2) {
-        assert_eq!(zero.torques[k], free.torques[k], "joint {k}");
-    }
+    let deficit = zero.diagnostics.actuator_deficit;
+    assert!(deficit.abs() < params().smc.disturbance_bound, "{deficit} N withheld");
+    let fl = zero.diagnostics.forces[0];
+    assert!(fl.z < free.diagnostics.forces[0].z - 5.0 && fl.x.abs() > 5.0, "FL pushes {fl}");
 
     let unlimited = vehicle_with_fl_knee_effort("");
     assert_eq!(unlimited.effort_limit()[6 + 2], f64::INFINITY);
     let none = tick(unlimited, true);
-    assert_eq!(none.torques, free.torques);
     assert!(!none.diagnostics.saturated);
+    assert!(
+        same(&none, &free),
+        "{:?} against {:?}",
+        none.diagnostics.forces,
+        free.diagnostics.forces
+    );
 
     // A negative limit never reaches the controller: the model refuses it.
     let knee = r#"<limit lower="-2.6" upper="0" effort="500" velocity="20"/>"#;

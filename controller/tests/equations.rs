@@ -419,6 +419,7 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
         feet,
         stance: [true, false, false, true],
         frame: Matrix3::identity(),
+        legs: [centroidal::LegActuation::unlimited(); 4],
     };
     let qp = vehicle().qp;
     let forces = vmc::distribute(&problem, &qp);

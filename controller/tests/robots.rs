@@ -58,15 +58,17 @@ fn papers_set_up() -> Params {
             disturbance_bound: 30.0,
             gamma: 150.0,
             initial_mass: 150.0,
-            mass_range: [20.0, 600.0],
+            // The rule's [m / 10, (1 + 1.5) m]: up to the vehicle with its heaviest load.
+            mass_range: [21.0, 525.0],
         },
         qp: QpSettings {
             wrench_weights: [1.0, 1.0, 1.0, 10.0, 10.0, 10.0],
             force_weights: [1e-4; 3],
             friction: 0.6,
             min_normal_force: 10.0,
-            max_normal_force: 2500.0,
-            tolerance: 1e-6,
+            // The rule's (1 + 1.5) W: a foot may carry the vehicle with its heaviest load.
+            max_normal_force: 2.5 * 210.0 * 9.81,
+            tolerance: 1e-8,
             max_iterations: 50,
             iterative_refinement: false,
         },

@@ -21,9 +21,9 @@ pub const TRANSIENT: f64 = 1.0;
 
 /// Ranges of the inputs (checked before a run), absolute or relative to the robot.
 pub mod limits {
-    /// Largest load, as a multiple of the robot's mass: the mass estimate's range (up to 2.5
-    /// times the robot's mass, `controller::rules`) holds the robot with it.
-    pub const MAX_LOAD_RATIO: f64 = 1.5;
+    /// Largest load, as a multiple of the robot's mass: the one the controller's rules
+    /// provision for (its mass estimate's range and its feet's force bound).
+    pub const MAX_LOAD_RATIO: f64 = controller::rules::MAX_LOAD_RATIO;
     /// Largest slope (degrees, either way).
     pub const MAX_SLOPE_DEG: f64 = 30.0;
     /// Largest forward speed (m/s, either way).
