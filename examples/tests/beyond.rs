@@ -30,7 +30,7 @@ fn trot_with_load(
         robot,
         vx,
         vy: 0.0,
-        loads: vec![Load { mass: load, t0, t1: 100.0 }],
+        loads: vec![Load { mass: load, t0, t1: 100.0, offset: [0.0; 2] }],
         duration,
         estimator: source,
         ..RunSpec::default()
