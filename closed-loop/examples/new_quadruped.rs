@@ -5,7 +5,7 @@
 //! cargo run --release -p closed-loop --example new_quadruped -- path/to/robot.urdf
 //! ```
 
-use closed_loop::controller::{Command, ControllerKind};
+use closed_loop::controller::{Command, ControllerKind, Gait};
 use closed_loop::models::{Description, UrdfSource};
 use closed_loop::{Asked, Rig, loads, sim};
 
@@ -17,8 +17,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario =
         sim::Scenario { events: loads::events(&robot, &[load], 6.0, 9.81), ..Default::default() };
     let mut rig = Rig::new(&robot, scenario, ControllerKind::CentroidalSmc, None, true)?;
-    let trot =
-        Command { forward_speed: 0.3, trot: true, ..Command::standing(robot.standing_height) };
+    let trot = Command {
+        forward_speed: 0.3,
+        gait: Gait::Trot,
+        ..Command::standing(robot.standing_height)
+    };
     while rig.plant().time() < 6.0 {
         let out = rig.tick(&trot)?;
         let s = rig.sample(&Asked::of(&trot, &out));

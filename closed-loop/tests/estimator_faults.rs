@@ -3,7 +3,7 @@
 
 use closed_loop::controller::estimation::EstimationParams;
 use closed_loop::controller::estimator::Rejection;
-use closed_loop::controller::{Command, ControllerKind};
+use closed_loop::controller::{Command, ControllerKind, Gait};
 use closed_loop::models::Description;
 use closed_loop::{Rig, sim};
 
@@ -14,7 +14,7 @@ fn a_nan_from_the_imu_is_rejected_and_the_trot_goes_on() {
         Rig::new(&robot, sim::Scenario::default(), ControllerKind::CentroidalSmc, None, false)
             .unwrap();
     rig.use_estimator(EstimationParams::default()).unwrap();
-    let trot = Command { forward_speed: 0.3, trot: true, ..Command::standing(0.687) };
+    let trot = Command { forward_speed: 0.3, gait: Gait::Trot, ..Command::standing(0.687) };
     let mut injected = false;
     while rig.plant().time() < 1.0 {
         if !injected && rig.plant().time() >= 0.5 {

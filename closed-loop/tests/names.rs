@@ -22,7 +22,7 @@
 use closed_loop::metrics::{bridge_bounces, max_over};
 use closed_loop::models::{Description, UrdfSource, vehicle};
 use closed_loop::{Asked, Rig, Sample, SpeedRamp, loads};
-use controller::{Command, ControllerKind};
+use controller::{Command, ControllerKind, Gait};
 use sim::Scenario;
 
 /// When the trot starts (s).
@@ -116,7 +116,7 @@ fn trot_with_load(robot: &Description) -> Figures {
             let command = Command {
                 forward_speed: forward,
                 lateral_speed: lateral,
-                trot,
+                gait: if trot { Gait::Trot } else { Gait::Stand },
                 ..Command::standing(height)
             };
             let out = rig.control(&state, &command)?;

@@ -28,7 +28,7 @@ use std::sync::OnceLock;
 use closed_loop::metrics::{bridge_bounces, max_over, mean_over, settle_times};
 use closed_loop::models::Description;
 use closed_loop::{Asked, Rig, Sample};
-use controller::{Command, ControllerKind};
+use controller::{Command, ControllerKind, Gait};
 use sim::Scenario;
 
 /// When the trot starts (s); the speeds reach their command one second later.
@@ -84,7 +84,7 @@ fn run(
             let command = Command {
                 forward_speed: ramp * forward,
                 lateral_speed: ramp * lateral,
-                trot: state.time >= TROT_START,
+                gait: if state.time >= TROT_START { Gait::Trot } else { Gait::Stand },
                 ..Command::standing(height)
             };
             let out = rig.control(&state, &command)?;

@@ -4,7 +4,7 @@
 
 use std::hint::black_box;
 
-use controller::{Command, ControllerKind, Terrain};
+use controller::{Command, ControllerKind, Gait, Terrain};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 
@@ -13,8 +13,12 @@ mod support;
 use support::{trotting_state, vehicle_controller};
 
 fn ticks(c: &mut Criterion) {
-    let command =
-        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::standing(0.687) };
+    let command = Command {
+        forward_speed: 0.8,
+        lateral_speed: -0.2,
+        gait: Gait::Trot,
+        ..Command::standing(0.687)
+    };
     for (name, kind) in [
         ("tick CD+SMC trot", ControllerKind::CentroidalSmc),
         ("tick VMC trot", ControllerKind::Vmc),
@@ -34,8 +38,12 @@ fn ticks(c: &mut Criterion) {
 fn estimation(c: &mut Criterion) {
     use controller::estimation::{Estimation, EstimationParams, Readings};
     use controller::estimator::{ImuMount, ImuSample};
-    let command =
-        Command { forward_speed: 0.8, lateral_speed: -0.2, trot: true, ..Command::standing(0.687) };
+    let command = Command {
+        forward_speed: 0.8,
+        lateral_speed: -0.2,
+        gait: Gait::Trot,
+        ..Command::standing(0.687)
+    };
     let mut controller = vehicle_controller(ControllerKind::CentroidalSmc);
     let robot = controller::models::Description::builtin("vehicle").unwrap();
     let mut s = trotting_state(0.0, Terrain::default());

@@ -12,7 +12,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 use spatial::{Force, Model};
 
-use crate::gait::{GaitMode, GaitScheduler, LegPhase};
+use crate::gait::{Gait, GaitMode, GaitScheduler, LegPhase};
 use crate::robot::Robot;
 use crate::smc::{HeightControl, HeightSmc, HeightTracking};
 use crate::stance::{TorsoFrame, task_space_acceleration};
@@ -73,6 +73,8 @@ pub struct Diagnostics {
     pub time: f64,
     /// The gait's mode.
     pub mode: GaitMode,
+    /// The gait followed (or being stopped); [`Gait::Stand`] while standing.
+    pub gait: Gait,
     /// Each leg's scheduled phase.
     pub phases: [LegPhase; LEGS],
     /// The feet given ground forces: scheduled stance and, with contact flags, in contact.
@@ -227,7 +229,7 @@ impl Controller {
         self.robot.joint_v()
     }
 
-    /// How long a stance lasts (s).
+    /// How long a stance lasts in the gait followed, or the last one (s).
     pub(crate) fn stance_duration(&self) -> f64 {
         self.gait.stance_duration()
     }
@@ -248,12 +250,12 @@ impl Controller {
             &state.terrain,
         );
         let previous = self.output.diagnostics.phases;
-        let phases = *self.gait.update(state.time, command.trot);
+        let phases = *self.gait.update(state.time, command.gait);
         let command = &command.as_followed(self.gait.mode());
         let stance = self.touchdowns(&phases, state.contacts);
         let d = &mut self.output.diagnostics;
-        (d.time, d.mode, d.phases, d.stance, d.height) =
-            (state.time, self.gait.mode(), phases, stance, frame.height);
+        (d.time, d.mode, d.gait, d.phases, d.stance, d.height) =
+            (state.time, self.gait.mode(), self.gait.gait(), phases, stance, frame.height);
         self.free_legs(state, &frame, command, &previous, &stance);
         let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
         self.stance_legs(state, &frame, &rotation, wrench, &stance);
@@ -561,6 +563,7 @@ fn initial_diagnostics(mass: f64) -> Diagnostics {
     Diagnostics {
         time: 0.0,
         mode: GaitMode::Standing,
+        gait: Gait::Stand,
         phases: [LegPhase::Stance { progress: 0.0 }; LEGS],
         stance: [true; LEGS],
         height: 0.0,

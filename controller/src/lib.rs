@@ -7,7 +7,8 @@
 //! state estimator gives) and a [`Command`] go in, joint torques and
 //! [`Diagnostics`] come out of [`Controller::tick`].
 //!
-//! - [`gait`]: the trot schedule (diagonal pairs), with standing, starting and stopping.
+//! - [`gait`]: the gaits (stand, trot, walk, pace, bound) and their schedule, with standing,
+//!   starting, stopping and changing gait at run time.
 //! - [`swing`]: footholds (Raibert's rule), lift-and-touchdown profiles, and the swing legs'
 //!   virtual spring-dampers (eqs. 17-18) with an inertial feed-forward.
 //! - [`stance`]: the torso's task-space PD (eq. 13), giving the accelerations that
@@ -76,6 +77,7 @@ pub use controller::{Controller, ControllerKind, Diagnostics, Output};
 pub use error::{Error, Result};
 /// estimator, the kinematic-inertial state estimator [`estimation`] runs.
 pub use estimator;
+pub use gait::Gait;
 /// models, whose `Description` says which robot a controller drives.
 pub use models;
 /// nalgebra, the version whose vectors, matrices and quaternions this API takes and returns.

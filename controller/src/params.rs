@@ -13,7 +13,7 @@ use crate::{Error, LEGS, Result};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Params {
-    /// The trot schedule.
+    /// The trot's schedule, from which every gait's derives ([`crate::gait::Gait::pattern`]).
     pub gait: GaitParams,
     /// Swing-foot trajectories and the swing legs' virtual model (eqs. 17-18).
     pub swing: SwingParams,
@@ -44,7 +44,7 @@ impl Params {
     }
 }
 
-/// The trot schedule: diagonal pairs alternate.
+/// A gait's schedule; as [`Params::gait`], the trot's: diagonal pairs alternate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GaitParams {

@@ -2,7 +2,7 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use crate::gait::GaitMode;
+use crate::gait::{Gait, GaitMode};
 use crate::{Error, Result};
 
 /// Legs, in the order of every per-leg array: [`models::LEG_NAMES`] (FL, FR, RL, RR), whatever
@@ -99,9 +99,10 @@ fn check_length(what: &'static str, expected: usize, got: usize) -> Result<()> {
 
 /// What the operator asks for. Speeds are along the terrain in the heading frame.
 ///
-/// The speeds and the yaw rate are followed while the vehicle trots (starting and stopping
-/// included). Standing, its feet stay planted, so the torso cannot travel: it holds still over
-/// them whatever the speeds say, and follows them once `trot` is set.
+/// The speeds and the yaw rate are followed while the vehicle steps in any gait (starting,
+/// stopping and changing gait included). Standing, its feet stay planted, so the torso cannot
+/// travel: it holds still over them whatever the speeds say, and follows them once `gait`
+/// asks for one that steps.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Command {
     /// Forward speed (m/s).
@@ -112,15 +113,15 @@ pub struct Command {
     pub yaw_rate: f64,
     /// Height of the torso frame's origin above the terrain, along its normal (m).
     pub height: f64,
-    /// Trot (true) or stand (false). Switching to false finishes the swings in progress, then
-    /// stands.
-    pub trot: bool,
+    /// The gait. A change finishes the swings in progress, then, with all four feet down,
+    /// starts the new gait's cycle ([`Gait::Stand`]: stands).
+    pub gait: Gait,
 }
 
 impl Command {
     /// Stand still with the torso `height` above the terrain (m).
     pub fn standing(height: f64) -> Self {
-        Self { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, height, trot: false }
+        Self { forward_speed: 0.0, lateral_speed: 0.0, yaw_rate: 0.0, height, gait: Gait::Stand }
     }
 
     /// The command as the controller follows it in gait `mode`: standing, without the speeds

@@ -5,7 +5,7 @@
 mod support;
 
 use alloc_count::{CountingAllocator, count};
-use controller::{Command, ControllerKind, Terrain};
+use controller::{Command, ControllerKind, Gait, Terrain};
 use support::{trotting_state, vehicle_controller};
 
 #[global_allocator]
@@ -16,8 +16,13 @@ fn a_tick_allocates_nothing() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = vehicle_controller(kind);
         let stand = Command::standing(0.687);
-        let trot =
-            Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, trot: true, ..stand };
+        let trot = Command {
+            forward_speed: 0.8,
+            lateral_speed: -0.2,
+            yaw_rate: 0.1,
+            gait: Gait::Trot,
+            ..stand
+        };
         // Standing, starting, trotting through both pairs, a foot out of contact, stopping.
         let (mut worst, mut solves) = (0, 0);
         for k in 0..600 {

@@ -2,7 +2,7 @@
 //! (the closed-loop tests on the plant are the `closed-loop` crate's).
 
 use centroidal::QpStatus;
-use controller::gait::{GaitMode, LegPhase};
+use controller::gait::{Gait, GaitMode, LegPhase};
 use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Error, Params, RobotState, Terrain};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -161,10 +161,11 @@ fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_t
             assert_eq!(a.diagnostics.desired_wrench, b.diagnostics.desired_wrench, "{kind:?}");
         }
         // Once trotting, the same speeds are: a forward speed error asks a forward force.
-        let trot = Command { trot: true, ..moving };
+        let trot = Command { gait: Gait::Trot, ..moving };
         let out = *asked.tick(&standing(0.03), &trot).unwrap();
-        let still_trot = *still.tick(&standing(0.03), &Command { trot: true, ..stand() }).unwrap();
-        assert_eq!(out.diagnostics.mode, GaitMode::Trotting);
+        let still_trot =
+            *still.tick(&standing(0.03), &Command { gait: Gait::Trot, ..stand() }).unwrap();
+        assert_eq!(out.diagnostics.mode, GaitMode::Stepping);
         let push = out.diagnostics.desired_wrench.linear.x
             - still_trot.diagnostics.desired_wrench.linear.x;
         assert!(push > 100.0, "{kind:?}: forward force for 0.8 m/s asked: {push} N");
@@ -177,7 +178,8 @@ fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
         let mut c = controller(kind);
         // Slow enough that the forces asked (k_x = k_y = 20 times the speed error) stay inside
         // the friction pyramids.
-        let trot = Command { forward_speed: 0.15, lateral_speed: -0.05, trot: true, ..stand() };
+        let trot =
+            Command { forward_speed: 0.15, lateral_speed: -0.05, gait: Gait::Trot, ..stand() };
         c.tick(&standing(0.0), &trot).unwrap();
         let out = *c.tick(&standing(0.1), &trot).unwrap();
         let d = &out.diagnostics;
@@ -259,7 +261,7 @@ fn contact_flags_take_feet_out_of_the_qp() {
 #[test]
 fn a_foot_on_the_ground_after_mid_swing_has_touched_down_early_and_gets_ground_force() {
     let mut c = controller(ControllerKind::CentroidalSmc);
-    let trot = Command { trot: true, ..stand() };
+    let trot = Command { gait: Gait::Trot, ..stand() };
     let mut s = standing(0.0);
     s.contacts = Some([true; 4]);
     c.tick(&s, &trot).unwrap();
@@ -279,7 +281,7 @@ fn a_foot_on_the_ground_after_mid_swing_has_touched_down_early_and_gets_ground_f
 fn a_foot_still_in_the_air_when_its_stance_is_due_reaches_down_for_the_ground() {
     let mut c = controller(ControllerKind::CentroidalSmc);
     let p = c.params().swing.clone();
-    let trot = Command { trot: true, ..stand() };
+    let trot = Command { gait: Gait::Trot, ..stand() };
     let mut s = standing(0.0);
     s.contacts = Some([true; 4]);
     c.tick(&s, &trot).unwrap();

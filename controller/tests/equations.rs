@@ -3,7 +3,7 @@
 //! and the VMC baseline's wrench and distribution.
 
 use centroidal::ContactProblem;
-use controller::gait::{GaitMode, GaitScheduler, LegPhase};
+use controller::gait::{Gait, GaitMode, GaitScheduler, LegPhase};
 use controller::models::Description;
 use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
 use controller::stance::{TorsoFrame, task_space_acceleration};
@@ -180,15 +180,15 @@ fn on_a_point_mass_the_height_and_the_mass_converge() {
 #[test]
 fn the_trot_alternates_diagonal_pairs() {
     let mut gait = GaitScheduler::new(gait());
-    assert!(gait.update(0.0, false).iter().all(LegPhase::is_stance));
+    assert!(gait.update(0.0, Gait::Stand).iter().all(LegPhase::is_stance));
     assert_eq!(gait.mode(), GaitMode::Standing);
-    let phases = *gait.update(1.0, true); // the cycle starts now: FL and RR lift first
-    assert_eq!(gait.mode(), GaitMode::Trotting);
+    let phases = *gait.update(1.0, Gait::Trot); // the cycle starts now: FL and RR lift first
+    assert_eq!(gait.mode(), GaitMode::Stepping);
     assert!(matches!(phases[0], LegPhase::Swing { progress } if progress == 0.0));
     assert!(!phases[3].is_stance() && phases[1].is_stance() && phases[2].is_stance());
-    let phases = *gait.update(1.1, true);
+    let phases = *gait.update(1.1, Gait::Trot);
     assert!(matches!(phases[3], LegPhase::Swing { progress } if (progress - 0.4).abs() < 1e-12));
-    let phases = *gait.update(1.3, true);
+    let phases = *gait.update(1.3, Gait::Trot);
     assert!(
         phases[0].is_stance()
             && phases[3].is_stance()
@@ -201,25 +201,102 @@ fn the_trot_alternates_diagonal_pairs() {
 #[test]
 fn stopping_finishes_the_swing_in_progress_then_stands() {
     let mut gait = GaitScheduler::new(gait());
-    gait.update(0.0, true);
-    gait.update(0.1, true);
-    let phases = *gait.update(0.2, false); // FL/RR are 80 % through their swing
+    gait.update(0.0, Gait::Trot);
+    gait.update(0.1, Gait::Trot);
+    let phases = *gait.update(0.2, Gait::Stand); // FL/RR are 80 % through their swing
     assert_eq!(gait.mode(), GaitMode::Stopping);
     assert!(!phases[0].is_stance() && phases[1].is_stance());
-    let phases = *gait.update(0.24, false);
+    let phases = *gait.update(0.24, Gait::Stand);
     assert!(!phases[0].is_stance() && gait.mode() == GaitMode::Stopping);
-    let phases = *gait.update(0.26, false); // FL/RR have landed; FR/RL must not lift
+    let phases = *gait.update(0.26, Gait::Stand); // FL/RR have landed; FR/RL must not lift
     assert!(phases.iter().all(LegPhase::is_stance));
     assert_eq!(gait.mode(), GaitMode::Standing);
-    assert!(gait.update(0.5, false).iter().all(LegPhase::is_stance));
+    assert!(gait.update(0.5, Gait::Stand).iter().all(LegPhase::is_stance));
 }
 
 #[test]
 fn a_longer_duty_gives_four_foot_support_phases() {
     let mut gait = GaitScheduler::new(GaitParams { duty: 0.6, ..gait() });
-    gait.update(0.0, true);
-    let phases = *gait.update(0.22, true); // FL/RR swing for 0.2 s: all four are down
+    gait.update(0.0, Gait::Trot);
+    let phases = *gait.update(0.22, Gait::Trot); // FL/RR swing for 0.2 s: all four are down
     assert!(phases.iter().all(LegPhase::is_stance), "{phases:?}");
+}
+
+#[test]
+fn each_gait_s_pattern_comes_from_the_trot_by_the_table() {
+    let trot = gait();
+    assert_eq!(Gait::Stand.pattern(&trot), None);
+    assert_eq!(Gait::Trot.pattern(&trot), Some(trot.clone()));
+    let walk = Gait::Walk.pattern(&trot).unwrap();
+    // The trot's 0.25 s swing: a 1 s period at duty 0.75.
+    assert_eq!((walk.period, walk.duty, walk.offsets), (1.0, 0.75, [0.75, 0.25, 0.0, 0.5]));
+    let pace = Gait::Pace.pattern(&trot).unwrap();
+    assert_eq!((pace.period, pace.duty, pace.offsets), (0.25, 0.5, [0.0, 0.5, 0.0, 0.5]));
+    let bound = Gait::Bound.pattern(&trot).unwrap();
+    assert_eq!((bound.period, bound.duty, bound.offsets), (0.25, 0.5, [0.0, 0.0, 0.5, 0.5]));
+    assert!([walk, pace, bound].iter().all(|g| g.early_touchdown == trot.early_touchdown));
+    for g in Gait::ALL {
+        assert_eq!(Gait::from_name(g.name()), Some(g));
+    }
+    assert_eq!(Gait::from_name("gallop"), None);
+}
+
+/// The legs in swing at each 5 ms over `cycles` periods of `gait` started at 0.
+fn swinging(gait_wanted: Gait, cycles: f64) -> Vec<Vec<usize>> {
+    let mut scheduler = GaitScheduler::new(gait());
+    let period = gait_wanted.pattern(&gait()).unwrap().period;
+    (0..(cycles * period / 0.005).round() as usize)
+        .map(|k| {
+            let phases = *scheduler.update(k as f64 * 0.005, gait_wanted);
+            (0..4).filter(|&leg| !phases[leg].is_stance()).collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_walk_lifts_one_foot_at_a_time_rl_fl_rr_fr() {
+    let swings = swinging(Gait::Walk, 2.0);
+    assert!(swings.iter().all(|s| s.len() == 1), "three feet down throughout");
+    let mut order: Vec<usize> = swings.iter().map(|s| s[0]).collect();
+    order.dedup();
+    // FL, FR, RL, RR are 0, 1, 2, 3.
+    assert_eq!(order, [2, 0, 3, 1, 2, 0, 3, 1]);
+    // A quarter of the 1 s period each.
+    assert_eq!(swings.iter().take_while(|s| s[0] == 2).count(), 50);
+}
+
+#[test]
+fn pace_pairs_the_sides_and_bound_the_front_and_back() {
+    for (gait_wanted, first, second) in
+        [(Gait::Pace, vec![0, 2], vec![1, 3]), (Gait::Bound, vec![0, 1], vec![2, 3])]
+    {
+        let swings = swinging(gait_wanted, 2.0);
+        let half = swings.len() / 4;
+        assert!(swings[..half].iter().all(|s| *s == first), "{gait_wanted}: {swings:?}");
+        assert!(swings[half..2 * half].iter().all(|s| *s == second), "{gait_wanted}: {swings:?}");
+    }
+}
+
+#[test]
+fn a_change_of_gait_lands_the_swings_then_starts_the_new_gait() {
+    let mut scheduler = GaitScheduler::new(gait());
+    scheduler.update(0.0, Gait::Trot);
+    let phases = *scheduler.update(0.2, Gait::Walk); // FL/RR are 80 % through their swing
+    assert_eq!((scheduler.mode(), scheduler.gait()), (GaitMode::Stopping, Gait::Trot));
+    assert!(!phases[0].is_stance() && !phases[3].is_stance());
+    assert!(phases[1].is_stance() && phases[2].is_stance(), "FR/RL do not lift");
+    let phases = *scheduler.update(0.26, Gait::Walk); // FL/RR are down: the walk starts, RL first
+    assert_eq!((scheduler.mode(), scheduler.gait()), (GaitMode::Stepping, Gait::Walk));
+    assert!(matches!(phases[2], LegPhase::Swing { progress } if progress == 0.0));
+    assert!(phases[0].is_stance() && phases[1].is_stance() && phases[3].is_stance());
+    assert_eq!((scheduler.stance_duration(), scheduler.swing_duration()), (0.75, 0.25));
+    // Back to the trot before the walk's first swing is done: RL lands first.
+    let phases = *scheduler.update(0.3, Gait::Trot);
+    assert_eq!((scheduler.mode(), scheduler.gait()), (GaitMode::Stopping, Gait::Walk));
+    assert!(!phases[2].is_stance());
+    let phases = *scheduler.update(0.52, Gait::Trot);
+    assert_eq!((scheduler.mode(), scheduler.gait()), (GaitMode::Stepping, Gait::Trot));
+    assert!(!phases[0].is_stance() && !phases[3].is_stance());
 }
 
 #[test]

@@ -8,7 +8,7 @@ mod support;
 use centroidal::QpSettings;
 use controller::models::{Description, UrdfSource};
 use controller::{
-    Command, Controller, ControllerKind, GaitParams, Output, Params, RobotParams, RobotState,
+    Command, Controller, ControllerKind, Gait, GaitParams, Output, Params, RobotParams, RobotState,
     SmcParams, StanceParams, SwingParams, Terrain, TorsoGains, VmcParams,
 };
 use spatial::Model;
@@ -230,8 +230,13 @@ fn joints_are_found_by_name_so_a_renamed_robot_gets_the_same_physical_torques() 
     assert_eq!(params, vehicle_params);
 
     let stand = Command::standing(robot.standing_height);
-    let trot =
-        Command { forward_speed: 0.8, lateral_speed: -0.2, yaw_rate: 0.1, trot: true, ..stand };
+    let trot = Command {
+        forward_speed: 0.8,
+        lateral_speed: -0.2,
+        yaw_rate: 0.1,
+        gait: Gait::Trot,
+        ..stand
+    };
     for kind in ControllerKind::ALL {
         let mut a = vehicle_controller(kind);
         let mut b = Controller::new(&robot, params.clone(), kind).unwrap();

@@ -4,10 +4,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use controller::ControllerKind;
+use controller::{ControllerKind, Gait};
 use trot::metrics::Summary;
 use trot::run::Ending;
-use trot::spec::{self, Ground, Load, Push, RunSpec, SmcOverrides, StateSource};
+use trot::spec::{self, GaitChange, Ground, Load, Push, RunSpec, SmcOverrides, StateSource};
 
 /// Trotting a load-carrying quadruped whose weight changes: the paper's controller (centroidal
 /// dynamics with adaptive sliding-mode height control, CD+SMC) against virtual model control
@@ -87,6 +87,14 @@ struct RunArgs {
     /// Lateral speed command (m/s, positive to the left, -1 to 1).
     #[arg(long, default_value_t = -0.2, allow_negative_numbers = true)]
     vy: f64,
+    /// The gait: trot (the paper's), walk (four beats, three feet down: slow heavy carrying),
+    /// pace (the legs of one side together), bound (front pair, back pair) or stand.
+    #[arg(long, default_value = "trot", value_parser = spec::parse_gait, value_name = "GAIT")]
+    gait: Gait,
+    /// From T s on, gait GAIT (as --gait): the swings in progress end, then the new gait
+    /// starts with all four feet down. Repeatable, in time order.
+    #[arg(long = "gait-change", value_name = "GAIT@T", value_parser = spec::parse_gait_change)]
+    gait_changes: Vec<GaitChange>,
     /// Desired torso height above the ground, along its normal (m, 0.65 to 1.05 times the
     /// robot's standing height). Default: the robot's standing height (the vehicle's 0.687).
     #[arg(long, allow_negative_numbers = true)]
@@ -191,6 +199,8 @@ impl RunArgs {
             ground: self.terrain,
             vx: self.vx,
             vy: self.vy,
+            gait: self.gait,
+            gait_changes: self.gait_changes.clone(),
             loads,
             pushes: self.pushes.clone(),
             smc: SmcOverrides {

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::run::{Ending, RunResult};
-use crate::spec::{Load, SmcOverrides, TRANSIENT};
+use crate::spec::{GaitChange, Load, SmcOverrides, TRANSIENT};
 
 pub use closed_loop::metrics::{
     Errors, EstimationErrors, SETTLE_BAND, errors, estimation_errors, max_over, mean_over,
@@ -55,6 +55,10 @@ pub struct Summary {
     pub vy_mean_err: Option<f64>,
     /// Terrain (`flat` or `slope:DEG`).
     pub terrain: String,
+    /// The gait commanded from the start (`trot`, `walk`, `pace`, `bound` or `stand`).
+    pub gait: String,
+    /// The changes of gait commanded, in time order.
+    pub gait_changes: Vec<GaitChange>,
     /// Commanded forward speed (m/s).
     pub vx_des: f64,
     /// Commanded lateral speed (m/s).
@@ -141,6 +145,8 @@ impl Summary {
             vx_mean_err: e.map(|e| e.vx_mean),
             vy_mean_err: e.map(|e| e.vy_mean),
             terrain: r.spec.ground.to_string(),
+            gait: r.spec.gait.name().into(),
+            gait_changes: r.spec.gait_changes.clone(),
             vx_des: r.spec.vx,
             vy_des: r.spec.vy,
             height_des_m: r.spec.height,

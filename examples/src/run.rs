@@ -127,7 +127,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
             lateral_speed: vy,
             yaw_rate: 0.0,
             height: spec.height,
-            trot: true,
+            gait: spec.gait_at(state.time),
         };
         let t0 = Instant::now();
         let out = match rig.control(&state, &command) {

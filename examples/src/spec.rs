@@ -8,7 +8,7 @@ pub use closed_loop::StateSource;
 use closed_loop::loads;
 pub use closed_loop::loads::Load;
 use controller::models::Description;
-use controller::{ControllerKind, Params};
+use controller::{ControllerKind, Gait, Params};
 use serde::Serialize;
 
 /// Where a slope begins: this far ahead of the torso's start (m), a flat run-up of 1.5 m for
@@ -107,6 +107,15 @@ pub enum Profile {
     },
 }
 
+/// A change of gait during a run: from `time` (s) on, `gait` is commanded.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GaitChange {
+    /// The gait commanded from `time` on.
+    pub gait: Gait,
+    /// When (s).
+    pub time: f64,
+}
+
 /// The sliding-mode parameters asked for on the command line; `None` keeps the robot's
 /// (`Params::for_robot`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -138,6 +147,11 @@ pub struct RunSpec {
     pub vy: f64,
     /// How the speed command is applied over time.
     pub profile: Profile,
+    /// The gait commanded from the start.
+    pub gait: Gait,
+    /// Changes of gait, in time order (the controller finishes the swings in progress, then
+    /// starts the new gait with all four feet down).
+    pub gait_changes: Vec<GaitChange>,
     /// Desired torso height (m).
     pub height: f64,
     /// Loads, in time order, not overlapping.
@@ -178,6 +192,8 @@ impl Default for RunSpec {
             vx: 0.8,
             vy: -0.2,
             profile: Profile::Constant,
+            gait: Gait::Trot,
+            gait_changes: Vec::new(),
             loads: vec![Load { mass: 60.0, t0: 5.0, t1: 8.0 }],
             pushes: Vec::new(),
             smc: SmcOverrides::default(),
@@ -230,6 +246,22 @@ pub fn parse_ground(text: &str) -> Result<Ground, String> {
         ));
     }
     Ok(if deg == 0.0 { Ground::Flat } else { Ground::Slope(deg) })
+}
+
+/// Parses `--gait`: one of [`Gait::ALL`]'s names.
+pub fn parse_gait(text: &str) -> Result<Gait, String> {
+    Gait::from_name(text).ok_or_else(|| {
+        let names: Vec<&str> = Gait::ALL.iter().map(|g| g.name()).collect();
+        format!("'{text}' is not a gait: one of {}", names.join(", "))
+    })
+}
+
+/// Parses `--gait-change GAIT@T` (the time is checked by [`RunSpec::validate`]).
+pub fn parse_gait_change(text: &str) -> Result<GaitChange, String> {
+    let form = || format!("'{text}' is not of the form GAIT@T (e.g. walk@4)");
+    let (gait, time) = text.split_once('@').ok_or_else(form)?;
+    let time = time.trim().parse::<f64>().ok().filter(|t| t.is_finite()).ok_or_else(form)?;
+    Ok(GaitChange { gait: parse_gait(gait)?, time })
 }
 
 /// Parses `VALUE@T0-T1` into its three numbers.
@@ -291,6 +323,7 @@ impl RunSpec {
             limits::HEIGHT_RATIO.map(|r| (r * self.robot.standing_height * 1e3).round() / 1e3);
         range("--height", self.height, low, high, "m")?;
         self.validate_loads()?;
+        self.validate_gait_changes()?;
         for p in &self.pushes {
             let flag = format!("--push {}@{}-{}", p.force, p.t0, p.t1);
             let max = limits::MAX_PUSH_RATIO * self.robot_mass() * 9.81;
@@ -347,6 +380,24 @@ impl RunSpec {
         }
         // What the controller itself refuses, said with the flag's name.
         self.params()?.validate().map_err(|e| bad("the sliding-mode parameters", e.to_string()))?;
+        Ok(())
+    }
+
+    fn validate_gait_changes(&self) -> Result<(), SpecError> {
+        let mut last = 0.0;
+        for c in &self.gait_changes {
+            let flag = format!("--gait-change {}@{}", c.gait, c.time);
+            if !(c.time.is_finite() && c.time > last && c.time < self.duration) {
+                return Err(bad(
+                    flag,
+                    format!(
+                        "the time must be after 0 s and the change before it ({last} s) and before the end of the run ({} s)",
+                        self.duration
+                    ),
+                ));
+            }
+            last = c.time;
+        }
         Ok(())
     }
 
@@ -469,6 +520,11 @@ impl RunSpec {
             integration,
             ..sim::Scenario::default()
         }
+    }
+
+    /// The gait commanded at `t`: the last change's at or before `t`, else [`RunSpec::gait`].
+    pub fn gait_at(&self, t: f64) -> Gait {
+        self.gait_changes.iter().rev().find(|c| c.time <= t).map_or(self.gait, |c| c.gait)
     }
 
     /// The speed command at `t`: (forward, lateral).

@@ -230,3 +230,26 @@ fn help_explains_every_flag() {
         "{help}"
     );
 }
+
+#[test]
+fn an_unknown_gait_is_refused() {
+    refused(
+        "gallop",
+        &["--gait", "gallop"],
+        &["--gait", "gallop", "stand, trot, walk, pace, bound"],
+    );
+    refused(
+        "gallop-change",
+        &["--gait-change", "gallop@3"],
+        &["--gait-change", "gallop", "stand, trot, walk, pace, bound"],
+    );
+}
+
+#[test]
+fn a_gait_change_after_the_run_is_refused() {
+    refused(
+        "late-gait",
+        &["--gait-change", "walk@20"],
+        &["--gait-change walk@20", "end of the run"],
+    );
+}

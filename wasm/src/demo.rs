@@ -24,7 +24,7 @@
 
 use closed_loop::{Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads};
 use controller::estimation::EstimationParams;
-use controller::gait::{GaitMode, LegPhase};
+use controller::gait::{Gait, GaitMode, LegPhase};
 use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Params, SmcParams};
 use sim::{Event, Scenario, Terrain};
@@ -510,7 +510,7 @@ impl Demo {
         Command {
             forward_speed: forward,
             lateral_speed: lateral,
-            trot,
+            gait: if trot { Gait::Trot } else { Gait::Stand },
             ..Command::standing(self.robot.standing_height)
         }
     }

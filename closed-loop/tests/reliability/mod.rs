@@ -8,7 +8,7 @@
 
 pub mod soak;
 
-use closed_loop::controller::{Command, ControllerKind, Output, Terrain};
+use closed_loop::controller::{Command, ControllerKind, Gait, Output, Terrain};
 use closed_loop::models::Description;
 use closed_loop::sim::Scenario;
 use closed_loop::{Asked, Rig, Sample, Stop};
@@ -54,7 +54,7 @@ impl ClosedLoop {
         Command {
             forward_speed: forward,
             lateral_speed: lateral,
-            trot: true,
+            gait: Gait::Trot,
             ..Command::standing(self.rig.robot().standing_height)
         }
     }

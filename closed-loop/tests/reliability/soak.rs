@@ -27,7 +27,7 @@
 
 use std::time::{Duration, Instant};
 
-use closed_loop::controller::Command;
+use closed_loop::controller::{Command, Gait};
 use closed_loop::loads;
 use closed_loop::metrics::BOUNCE;
 use closed_loop::sim::{Event, Push, Scenario};
@@ -112,7 +112,7 @@ fn schedule(seconds: f64, seed: u64) -> Schedule {
             forward_speed: forward,
             lateral_speed: lateral,
             yaw_rate: yaw,
-            trot,
+            gait: if trot { Gait::Trot } else { Gait::Stand },
             ..Command::standing(robot.standing_height)
         };
         commands.push((t, command));
@@ -323,8 +323,8 @@ pub fn soak(seconds: f64, seed: u64, mut progress: impl FnMut(f64)) -> SoakRepor
                 });
                 let c = l.command;
                 report.falls.push(format!(
-                    "t = {at:.1} s: {stop} [{load}; command ({:.2}, {:.2}) m/s, {:.2} rad/s, trot {}]",
-                    c.forward_speed, c.lateral_speed, c.yaw_rate, c.trot
+                    "t = {at:.1} s: {stop} [{load}; command ({:.2}, {:.2}) m/s, {:.2} rad/s, gait {}]",
+                    c.forward_speed, c.lateral_speed, c.yaw_rate, c.gait
                 ));
                 offset = at + 1.0;
                 continue 'episodes;
@@ -429,7 +429,7 @@ fn trace_line(l: &ClosedLoop, t: f64) -> String {
         c.forward_speed,
         c.lateral_speed,
         c.yaw_rate,
-        c.trot,
+        c.gait,
         d.mode,
         d.stance.map(u8::from),
         d.mass_estimate,
