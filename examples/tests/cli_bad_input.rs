@@ -257,3 +257,26 @@ fn a_load_off_the_top_face_is_refused() {
     refused("off-face", &["--load", "40@3-9:0.9,0"], &["--load 40@3-9:0.9,0", "0.55 m"]);
     refused("bad-offset", &["--load", "40@3-9:0.9"], &["--load", "DX,DY"]);
 }
+
+#[test]
+fn an_unknown_gait_is_refused() {
+    refused(
+        "gallop",
+        &["--gait", "gallop"],
+        &["--gait", "gallop", "stand, trot, walk, pace, bound"],
+    );
+    refused(
+        "gallop-change",
+        &["--gait-change", "gallop@3"],
+        &["--gait-change", "gallop", "stand, trot, walk, pace, bound"],
+    );
+}
+
+#[test]
+fn a_gait_change_after_the_run_is_refused() {
+    refused(
+        "late-gait",
+        &["--gait-change", "walk@20"],
+        &["--gait-change walk@20", "end of the run"],
+    );
+}
