@@ -1,7 +1,9 @@
-//! The numbers of a run, one definition each: tracking errors over a window, the mass
-//! estimate's settle times, and the load's bounces bridged in the true mass.
+//! The numbers of a run, one definition each: tracking errors over a window, the heading's
+//! drift, the mass estimate's settle times, and the load's bounces bridged in the true mass.
 
 use serde::Serialize;
+
+use controller::heading::wrap;
 
 use crate::sample::Sample;
 
@@ -50,7 +52,7 @@ pub fn settle_times(trace: &[Sample], changes: &[f64]) -> Vec<Option<f64>> {
 }
 
 /// Tracking errors from `from` on: height RMS and largest absolute error, mean absolute speed
-/// errors, mean signed speed errors.
+/// and yaw-rate errors, mean signed speed errors.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Errors {
     /// RMS of z - z_des (m).
@@ -61,6 +63,8 @@ pub struct Errors {
     pub vx_mean_abs: f64,
     /// Mean |vy - vy_des| (m/s).
     pub vy_mean_abs: f64,
+    /// Mean |yaw_rate - yaw_rate_des| (rad/s).
+    pub yaw_rate_mean_abs: f64,
     /// Mean vx - vx_des (m/s).
     pub vx_mean: f64,
     /// Mean vy - vy_des (m/s).
@@ -75,9 +79,25 @@ pub fn errors(trace: &[Sample], from: f64, to: f64) -> Option<Errors> {
         height_max_abs: max_over(trace, from, to, |s| dz(s).abs())?,
         vx_mean_abs: mean_over(trace, from, to, |s| (s.vx - s.vx_des).abs())?,
         vy_mean_abs: mean_over(trace, from, to, |s| (s.vy - s.vy_des).abs())?,
+        yaw_rate_mean_abs: mean_over(trace, from, to, |s| (s.yaw_rate - s.yaw_rate_des).abs())?,
         vx_mean: mean_over(trace, from, to, |s| s.vx - s.vx_des)?,
         vy_mean: mean_over(trace, from, to, |s| s.vy - s.vy_des)?,
     })
+}
+
+/// How far the heading strayed from the commanded one: the largest |yaw - yaw_c| over the
+/// trace (rad), with `yaw_c` the first sample's yaw plus the commanded yaw rate integrated
+/// (trapezoids between samples), the difference wrapped to `[-pi, pi)`. None for an empty
+/// trace.
+pub fn heading_drift(trace: &[Sample]) -> Option<f64> {
+    let first = trace.first()?;
+    let mut commanded = first.yaw;
+    let mut worst: f64 = 0.0;
+    for w in trace.windows(2) {
+        commanded += 0.5 * (w[0].yaw_rate_des + w[1].yaw_rate_des) * (w[1].t - w[0].t);
+        worst = worst.max(wrap(w[1].yaw - commanded).abs());
+    }
+    Some(worst)
 }
 
 /// The largest `f` over the samples from `settle` seconds after each change of the true mass

@@ -32,6 +32,11 @@ pub struct Sample {
     pub vy: f64,
     /// Lateral speed commanded (m/s).
     pub vy_des: f64,
+    /// Yaw rate of the torso about the terrain's normal (world z on flat ground) (rad/s,
+    /// positive counter-clockwise seen from above).
+    pub yaw_rate: f64,
+    /// Yaw rate commanded (rad/s).
+    pub yaw_rate_des: f64,
     /// The controller's mass (kg): the sliding-mode estimate (CD+SMC), the fixed nominal mass
     /// (VMC).
     pub mass_est: f64,
@@ -120,6 +125,8 @@ pub struct Asked {
     pub height: f64,
     /// Commanded forward and lateral speeds (m/s).
     pub speed: (f64, f64),
+    /// Commanded yaw rate (rad/s).
+    pub yaw_rate: f64,
     /// The controller's mass (kg).
     pub mass_estimate: f64,
     /// Whether the controller clamped a torque.
@@ -132,6 +139,7 @@ impl Asked {
         Asked {
             height: command.height,
             speed: (command.forward_speed, command.lateral_speed),
+            yaw_rate: command.yaw_rate,
             mass_estimate: output.diagnostics.mass_estimate,
             saturated: output.diagnostics.saturated,
         }
@@ -180,6 +188,7 @@ impl Sample {
         let terrain = plant.terrain();
         let rotation = orientation(q);
         let velocity = rotation * Vector3::new(v[0], v[1], v[2]);
+        let angular_velocity = rotation * Vector3::new(v[3], v[4], v[5]);
         let truth = Believed::at(&Vector3::new(q[0], q[1], q[2]), &rotation, &velocity, terrain);
         let (axes, slope) = heading_frame(terrain, q);
         let report = plant.report();
@@ -198,6 +207,8 @@ impl Sample {
             vx_des: asked.speed.0,
             vy: truth.vy,
             vy_des: asked.speed.1,
+            yaw_rate: (axes.inverse() * angular_velocity).z,
+            yaw_rate_des: asked.yaw_rate,
             mass_est: asked.mass_estimate,
             mass_true: robot_mass + if report.load_on { load_mass } else { 0.0 },
             load_on: report.load_on,

@@ -8,17 +8,18 @@ use centroidal::{
     stance_leg_torques,
 };
 use models::Description;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Vector3, Vector6};
 use serde::Serialize;
 use spatial::{Force, Model};
 
 use crate::gait::{GaitMode, GaitScheduler, LegPhase};
+use crate::heading::HeadingHold;
 use crate::robot::Robot;
 use crate::smc::{HeightControl, HeightSmc, HeightTracking};
 use crate::stance::{TorsoFrame, task_space_acceleration};
 use crate::state::{Command, JOINTS, LEGS, RobotState};
 use crate::swing::{
-    FootTarget, FootholdInputs, foothold, inertial_torques, swing_target, swing_torques,
+    FootTarget, FootholdInputs, foothold, joint_accelerations, swing_target, swing_torques,
     virtual_force,
 };
 use crate::{Error, Params, Result, vmc};
@@ -122,12 +123,17 @@ pub struct Controller {
     qp: GrfQp,
     smc: HeightSmc,
     gait: GaitScheduler,
+    /// The desired heading, from the torso's at the first tick on.
+    heading: HeadingHold,
     /// Where each foot lifted off, for its swing trajectory.
     lift_off: [Vector3<f64>; LEGS],
     /// Where each swing foot is headed: the swing's last target, from which a foot that
     /// has not touched down at the end of its swing reaches down.
     landing: [Vector3<f64>; LEGS],
     last_time: Option<f64>,
+    /// What this tick's free legs' accelerations ask of the base: the base rows of `M(q)`
+    /// times their joint accelerations (base frame, at its origin, linear first).
+    swing_reaction: Vector6<f64>,
     output: Output,
     /// Set by [`Controller::inject_qp_fault`]: corrupt the next tick's contact problem.
     qp_fault: bool,
@@ -168,9 +174,11 @@ impl Controller {
             qp: GrfQp::new(params.qp.clone())?,
             smc: HeightSmc::new(params.smc.clone())?,
             gait: GaitScheduler::new(params.gait.clone()),
+            heading: HeadingHold::new(),
             lift_off: [Vector3::zeros(); LEGS],
             landing: [Vector3::zeros(); LEGS],
             last_time: None,
+            swing_reaction: Vector6::zeros(),
             output,
             qp_fault: false,
             torso,
@@ -207,10 +215,12 @@ impl Controller {
         self.qp_fault = true;
     }
 
-    /// Back to standing, with the mass estimate at its initial value and no time history.
+    /// Back to standing, with the mass estimate at its initial value and no time history (the
+    /// desired heading is taken again from the next tick's state).
     pub fn reset(&mut self) -> Result<()> {
         self.gait.reset();
         self.smc.reset();
+        self.heading.reset();
         self.torso.set_mass(self.params.smc.initial_mass)?;
         self.last_time = None;
         self.output = initial_output(self.kind, &self.params);
@@ -255,7 +265,8 @@ impl Controller {
         (d.time, d.mode, d.phases, d.stance, d.height) =
             (state.time, self.gait.mode(), phases, stance, frame.height);
         self.free_legs(state, &frame, command, &previous, &stance);
-        let wrench = self.torso_wrench(state, &frame, command, &rotation, dt)?;
+        let heading_error = self.heading.update(frame.yaw, command.yaw_rate, dt);
+        let wrench = self.torso_wrench(state, &frame, command, heading_error, &rotation, dt)?;
         self.stance_legs(state, &frame, &rotation, wrench, &stance);
         self.clamp_torques(&frame.normal(), &stance);
         Ok(&self.output)
@@ -303,6 +314,7 @@ impl Controller {
     ) {
         let p = &self.params.swing;
         let phases = self.output.diagnostics.phases;
+        self.swing_reaction = Vector6::zeros();
         for leg in 0..LEGS {
             let kin = self.robot.legs()[leg];
             if stance[leg] {
@@ -351,17 +363,14 @@ impl Controller {
             };
             let force = virtual_force(&target, &kin.position, &kin.velocity, p);
             let compensation = if p.compensate_dynamics { kin.bias } else { Vector3::zeros() };
-            let inertial = if p.feed_forward {
-                inertial_torques(
-                    &kin.jacobian,
-                    &kin.inertia,
-                    &kin.drift,
-                    &target.acceleration,
-                    p.feed_forward_damping,
-                )
-            } else {
-                Vector3::zeros()
-            };
+            let qdd = joint_accelerations(
+                &kin.jacobian,
+                &kin.drift,
+                &target.acceleration,
+                p.feed_forward_damping,
+            );
+            let inertial = if p.feed_forward { kin.inertia * qdd } else { Vector3::zeros() };
+            self.swing_reaction += kin.coupling * qdd;
             let torques = swing_torques(&kin.jacobian, &force) + compensation + inertial;
             set_leg(&mut self.output.torques, &self.robot.joint_v()[leg], torques);
             self.output.diagnostics.foot_targets[leg] = target;
@@ -384,32 +393,42 @@ impl Controller {
             state.base_linear_velocity - state.base_linear_velocity.dot(&normal) * normal;
         let inputs = FootholdInputs {
             hip,
+            base: state.base_position,
+            normal,
             velocity,
             desired_velocity: frame.desired_velocity(command),
+            yaw_rate: frame.angular_velocity.z,
+            desired_yaw_rate: command.yaw_rate,
+            height: command.height,
+            gravity: self.robot.model().gravity().norm(),
             time_to_touchdown,
             stance_duration: self.gait.stance_duration(),
         };
         frame.above_ground(&foothold(&inputs, &self.params.swing), self.robot.foot_radius()[leg])
     }
 
-    /// The wrench the ground should apply on the torso, by the controller's method.
+    /// The wrench the ground should apply on the torso, by the controller's method, with
+    /// `heading_error` the desired heading minus the torso's (rad).
     fn torso_wrench(
         &mut self,
         state: &RobotState,
         frame: &TorsoFrame,
         command: &Command,
+        heading_error: f64,
         rotation: &Matrix3<f64>,
         dt: f64,
     ) -> Result<Force> {
         let gravity = self.robot.model().gravity();
+        let reaction = self.swing_reaction_moment(&state.base_position, rotation, &frame.normal());
         let d = &mut self.output.diagnostics;
         let wrench = match self.kind {
             ControllerKind::Vmc => {
                 d.mass_estimate = self.params.vmc.nominal_mass;
-                vmc::virtual_wrench(&self.params.vmc, frame, command, &gravity)
+                vmc::virtual_wrench(&self.params.vmc, frame, command, heading_error, &gravity)
             }
             ControllerKind::CentroidalSmc => {
-                let acc = task_space_acceleration(&self.params.torso, frame, command);
+                let acc =
+                    task_space_acceleration(&self.params.torso, frame, command, heading_error);
                 let mut wrench = desired_wrench(
                     &self.torso,
                     rotation,
@@ -418,6 +437,9 @@ impl Controller {
                     &gravity,
                 );
                 d.mass_estimate = self.torso.mass();
+                if self.params.stance.swing_reaction {
+                    wrench += reaction;
+                }
                 if self.params.smc.enabled {
                     // Eq. 38 with this tick's estimate replaces the height row; eq. 39's new
                     // estimate is the mass of the next tick's model (section 5.2).
@@ -442,6 +464,27 @@ impl Controller {
         };
         self.output.diagnostics.desired_wrench = wrench;
         Ok(wrench)
+    }
+
+    /// The yaw moment (about the terrain `normal`) that the free legs' accelerations ask of the
+    /// ground ([`StanceParams`]'s `swing_reaction`), in world axes, for the torso at `position`
+    /// with orientation `rotation`. Only that part: roll and pitch already have eq. 13's stiff
+    /// loops, and two diagonal feet cannot push sideways without a moment about the line
+    /// between them (with the force part Go1's load slid off at the trot's footfalls; with the
+    /// roll and pitch parts ANYmal C's estimate strayed twice as far at a load's landing).
+    ///
+    /// [`StanceParams`]: crate::StanceParams
+    fn swing_reaction_moment(
+        &self,
+        position: &Vector3<f64>,
+        rotation: &Matrix3<f64>,
+        normal: &Vector3<f64>,
+    ) -> Force {
+        let r = &self.swing_reaction;
+        let force = rotation * Vector3::new(r[0], r[1], r[2]);
+        let com = self.torso.com_in_world(position, rotation);
+        let moment = rotation * Vector3::new(r[3], r[4], r[5]) + (position - com).cross(&force);
+        Force::new(Vector3::zeros(), normal * moment.dot(normal))
     }
 
     /// Distributes `wrench` to the stance feet (QP or least squares) and sets their torques

@@ -10,6 +10,8 @@
 //! - [`gait`]: the trot schedule (diagonal pairs), with standing, starting and stopping.
 //! - [`swing`]: footholds (Raibert's rule), lift-and-touchdown profiles, and the swing legs'
 //!   virtual spring-dampers (eqs. 17-18) with an inertial feed-forward.
+//! - [`heading`]: the desired heading, integrating the commanded yaw rate, that both torso
+//!   controllers hold (our addition to eq. 13's yaw row).
 //! - [`stance`]: the torso's task-space PD (eq. 13), giving the accelerations that
 //!   [`centroidal`] turns into a wrench (eq. 14), forces (eq. 15) and torques (eq. 16).
 //! - [`smc`]: the adaptive sliding-mode height controller and the mass identification
@@ -57,6 +59,7 @@ mod controller;
 mod error;
 pub mod estimation;
 pub mod gait;
+pub mod heading;
 mod params;
 mod robot;
 pub mod rules;

@@ -150,11 +150,16 @@ pub struct StanceParams {
     /// Add the leg's own `C(q, v) v + g(q)` (eq. 6's leg rows without the acceleration terms)
     /// to eq. 16's `-J^T f`, so that the foot pushes with the QP's force. Default on.
     pub compensate_dynamics: bool,
+    /// CD+SMC: add to eq. 14's desired moment the yaw moment (about the terrain normal) that
+    /// the legs off the ground ask of the torso as they follow their trajectories, from the
+    /// base rows of `M(q)` times their joint accelerations (our addition: the paper's torso
+    /// model neglects the legs, and a turn's sideways swings would shake the yaw). Default on.
+    pub swing_reaction: bool,
 }
 
 impl Default for StanceParams {
     fn default() -> Self {
-        Self { compensate_dynamics: true }
+        Self { compensate_dynamics: true, swing_reaction: true }
     }
 }
 
@@ -169,6 +174,10 @@ pub struct TorsoGains {
     pub pitch: [f64; 2],
     /// Yaw rate `k_psi` (1/s). Default 10.
     pub yaw_rate: f64,
+    /// Heading `k_heading` (1/s^2), our addition to eq. 13's yaw row: a spring on the error
+    /// from the desired heading, which integrates the commanded yaw rate. Default 25,
+    /// `k_psi^2 / 4`: critically damped with the yaw-rate loop.
+    pub heading: f64,
     /// Forward speed `k_x` (1/s). Default 20 (a 0.05 s time constant).
     pub forward: f64,
     /// Lateral speed `k_y` (1/s). Default 20.
@@ -187,6 +196,7 @@ impl Default for TorsoGains {
             roll: [1500.0, 80.0],
             pitch: [600.0, 50.0],
             yaw_rate: 10.0,
+            heading: 25.0,
             forward: 20.0,
             lateral: 20.0,
             max_acceleration: 3.0,
@@ -259,6 +269,10 @@ pub struct VmcParams {
     pub pitch: [f64; 2],
     /// Yaw-rate damper (N m s/rad). By rule `0.71 m l^2 / tau`; the vehicle: 200.
     pub yaw_rate: f64,
+    /// Heading spring (N m/rad) on the error from the desired heading (module `heading`), our
+    /// addition beside the yaw-rate damper. By rule `0.25 m l^2 / tau^2`, critically damped
+    /// with that damper on the vehicle's yaw inertia; the vehicle: 292.
+    pub heading: f64,
     /// Forward-speed damper (N s/m). By rule `1.14 m / tau`; the vehicle: 1000.
     pub forward: f64,
     /// Lateral-speed damper (N s/m). By rule `1.14 m / tau`; the vehicle: 1000.
@@ -272,8 +286,8 @@ pub struct RobotParams {
     /// Clamp torques to the model's effort limits (an infinite limit is none, 0 holds the
     /// torque at 0). Default on.
     pub clamp_torques: bool,
-    /// Longest time step the sliding-mode adaptation integrates at once (s); a longer gap
-    /// between ticks is integrated as this much. Default 0.02.
+    /// Longest time step the sliding-mode adaptation and the desired heading integrate at
+    /// once (s); a longer gap between ticks is integrated as this much. Default 0.02.
     pub max_dt: f64,
 }
 

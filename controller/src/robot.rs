@@ -2,7 +2,7 @@
 //! the per-tick kinematics (foot positions, velocities, leg Jacobians, leg dynamics) computed
 //! into preallocated buffers.
 
-use nalgebra::{Matrix3, Matrix6xX, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Matrix6x3, Matrix6xX, UnitQuaternion, Vector3};
 use spatial::{Data, Model, ReferenceFrame};
 
 use models::Description;
@@ -25,6 +25,9 @@ pub(crate) struct LegKinematics {
     pub inertia: Matrix3<f64>,
     /// The foot centre's acceleration at zero joint and base acceleration, `J' v` (world).
     pub drift: Vector3<f64>,
+    /// The base rows of `M(q)` in the leg's columns: the wrench on the base (base frame, at
+    /// its origin, linear first) that unit joint accelerations of the leg ask for.
+    pub coupling: Matrix6x3<f64>,
 }
 
 /// The model, its workspace and the leg layout.
@@ -158,6 +161,7 @@ impl Robot {
             let columns = self.joint_v[leg];
             let m = self.data.mass_matrix();
             self.legs[leg].inertia = Matrix3::from_fn(|r, c| m[(columns[r], columns[c])]);
+            self.legs[leg].coupling = Matrix6x3::from_fn(|r, c| m[(r, columns[c])]);
         }
         spatial::nonlinear_effects(&self.model, &mut self.data, &self.q, &self.v)?;
         spatial::compute_joint_jacobians(&self.model, &mut self.data, &self.q)?;

@@ -145,6 +145,9 @@ impl Params {
             roll: [s.similar(3.0, 1, 2, -2), s.similar(0.66, 1, 2, -1)],
             pitch: [s.similar(8.13, 1, 2, -2), s.similar(2.85, 1, 2, -1)],
             yaw_rate: s.similar(0.71, 1, 2, -1),
+            // Critically damped with the yaw-rate damper on the vehicle's whole-body yaw
+            // inertia, 0.503 m l^2: d^2 / (4 I_z) = 0.71^2 / (4 * 0.503) m l^2 / tau^2.
+            heading: s.similar(0.25, 1, 2, -2),
             forward: s.similar(1.14, 1, 0, -1),
             lateral: s.similar(1.14, 1, 0, -1),
         };

@@ -19,6 +19,8 @@ use crate::state::{Command, Terrain};
 pub struct TorsoFrame {
     /// `T` in world axes (columns: forward, left, terrain normal).
     pub axes: Matrix3<f64>,
+    /// The heading: `T`'s yaw about world z, that of the torso's x axis (rad, in `[-pi, pi]`).
+    pub yaw: f64,
     /// Roll of the torso relative to `T` (rad).
     pub roll: f64,
     /// Pitch of the torso relative to `T` (rad).
@@ -53,6 +55,7 @@ impl TorsoFrame {
         let pitch = (-relative[(2, 0)]).clamp(-1.0, 1.0).asin();
         Self {
             axes,
+            yaw,
             roll,
             pitch,
             angular_velocity: axes.transpose() * angular_velocity,
@@ -86,16 +89,19 @@ impl TorsoFrame {
 /// rate, forward and lateral speed and height, all in the terrain-heading frame with
 /// `alpha_d = beta_d = 0` relative to it and `z_d' = 0`. Angular accelerations about `T`'s
 /// axes stand for the roll, pitch and yaw accelerations (small-angle reading of eq. 13).
+/// Our addition: the yaw row adds `k_heading` times `heading_error`, the desired heading minus
+/// the torso's (rad, module `heading`).
 pub fn task_space_acceleration(
     gains: &TorsoGains,
     frame: &TorsoFrame,
     command: &Command,
+    heading_error: f64,
 ) -> TorsoAcceleration {
     let w = &frame.angular_velocity;
     let angular = Vector3::new(
         -gains.roll[0] * frame.roll - gains.roll[1] * w.x,
         -gains.pitch[0] * frame.pitch - gains.pitch[1] * w.y,
-        gains.yaw_rate * (command.yaw_rate - w.z),
+        gains.yaw_rate * (command.yaw_rate - w.z) + gains.heading * heading_error,
     );
     let v = &frame.velocity;
     let mut linear = Vector3::new(

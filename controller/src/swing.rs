@@ -14,19 +14,26 @@
 //!
 //! The foothold is re-planned every tick (the target moves smoothly, so the swing follows
 //! velocity changes), in the horizontal plane:
-//! `p_f = hip(t_touchdown) + v_d T_stance / 2 + k_v (v - v_d)`, where `hip(t_touchdown)` is
-//! the point below the hip (the foot's nominal position) carried forward at the measured
-//! velocity `v` over the rest of the swing, `v_d T_stance / 2` centres the stance on the hip,
-//! and `k_v (v - v_d)` steps towards a velocity error to correct it. The step from the hip is
-//! limited to a maximum length, and the foot centre is placed one foot radius above the
-//! terrain plane.
+//! `p_f = hip(t_touchdown) + R (u_d T_stance / 2 + k_v (u - u_d) - (h / g) w_d n x v_d)`.
+//! `hip(t_touchdown)` is the point below the hip (the foot's nominal position) carried over
+//! the rest of the swing by the torso's measured twist (its velocity `v` and its yaw rate `w`
+//! about the terrain normal `n`, held in the torso's frame: the torso travels along an arc and
+//! the hip turns with it by `R`, the rotation of `w t_touchdown` about `n`). `u = v + w n x r`
+//! is the hip's velocity, `r` its offset from the torso's origin, and `u_d = v_d + w_d n x r`
+//! the one the command asks for: `u_d T_stance / 2` centres the stance on the hip, and
+//! `k_v (u - u_d)` steps towards a velocity error to correct it, so that in a turn the feet
+//! step around it. The last term puts the feet outward of a turn by `h / g` (`h` the desired
+//! height) times its centripetal acceleration `w_d n x v_d`: the offset at which the inverted
+//! pendulum over them supplies it (a trot's two diagonal feet cannot push sideways otherwise).
+//! The step from the hip is limited to a maximum length, and the foot centre is placed one
+//! foot radius above the terrain plane.
 //!
 //! The swing torques are eq. 18's `J^T F` of eq. 17's spring-damper, plus the leg's own
 //! `C(q, v) v + g(q)` and its inertia times the trajectory's acceleration
 //! ([`inertial_torques`]): the spring-damper is left to correct errors rather than drag the
 //! foot along.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use crate::params::SwingParams;
 
@@ -100,12 +107,25 @@ pub fn swing_target(
 /// The horizontal inputs of the foothold rule, world frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FootholdInputs {
-    /// The point below the hip now: the foot's nominal position.
+    /// The point below the hip now: the foot's nominal position, in the plane through `base`
+    /// across `normal`.
     pub hip: Vector3<f64>,
+    /// The torso frame's origin now.
+    pub base: Vector3<f64>,
+    /// The terrain normal (unit), the axis the torso turns about.
+    pub normal: Vector3<f64>,
     /// The torso's measured velocity along the ground.
     pub velocity: Vector3<f64>,
     /// The commanded velocity along the ground.
     pub desired_velocity: Vector3<f64>,
+    /// The torso's measured yaw rate about `normal` (rad/s).
+    pub yaw_rate: f64,
+    /// The commanded yaw rate (rad/s).
+    pub desired_yaw_rate: f64,
+    /// The torso's desired height above the terrain (m).
+    pub height: f64,
+    /// Gravity's magnitude (m/s^2).
+    pub gravity: f64,
     /// Time left before touchdown (s).
     pub time_to_touchdown: f64,
     /// Duration of the coming stance (s).
@@ -115,15 +135,40 @@ pub struct FootholdInputs {
 /// The foothold rule (see the module docs), in the horizontal plane: the returned point has
 /// the hip point's height; the caller puts it on the terrain.
 pub fn foothold(inputs: &FootholdInputs, params: &SwingParams) -> Vector3<f64> {
-    let under_hip = inputs.hip + inputs.velocity * inputs.time_to_touchdown;
-    let mut step = inputs.desired_velocity * (inputs.stance_duration / 2.0)
-        + params.velocity_gain * (inputs.velocity - inputs.desired_velocity);
+    let (n, t) = (inputs.normal, inputs.time_to_touchdown);
+    let offset = inputs.hip - inputs.base;
+    let turn = Rotation3::from_axis_angle(&Unit::new_normalize(n), inputs.yaw_rate * t);
+    let under_hip = inputs.base + arc(&inputs.velocity, &n, inputs.yaw_rate, t) + turn * offset;
+    let hip_velocity =
+        |velocity: &Vector3<f64>, yaw_rate: f64| velocity + yaw_rate * n.cross(&offset);
+    let actual = hip_velocity(&inputs.velocity, inputs.yaw_rate);
+    let desired = hip_velocity(&inputs.desired_velocity, inputs.desired_yaw_rate);
+    // The turn's centripetal acceleration, which a trot gets from its footholds: the linear
+    // inverted pendulum over them accelerates by g / h times the torso's offset from them.
+    let centripetal = inputs.desired_yaw_rate * n.cross(&inputs.desired_velocity);
+    let mut step = turn
+        * (desired * (inputs.stance_duration / 2.0) + params.velocity_gain * (actual - desired)
+            - centripetal * (inputs.height / inputs.gravity));
     step.z = 0.0;
     let length = step.norm();
     if length > params.max_step {
         step *= params.max_step / length;
     }
     Vector3::new(under_hip.x + step.x, under_hip.y + step.y, under_hip.z)
+}
+
+/// How far a body moving at `velocity` (perpendicular to `normal`) travels in `t` while it
+/// turns at `yaw_rate` about `normal` with its velocity fixed in its own frame: the integral
+/// over `[0, t]` of `velocity` rotated by `yaw_rate s`, an arc (`velocity t` without turning).
+fn arc(velocity: &Vector3<f64>, normal: &Vector3<f64>, yaw_rate: f64, t: f64) -> Vector3<f64> {
+    if yaw_rate == 0.0 {
+        return velocity * t;
+    }
+    let angle = yaw_rate * t;
+    // (sin a) / w along the velocity, (1 - cos a) / w across it, the latter written without
+    // the cancellation of a small angle.
+    let across = 2.0 * (0.5 * angle).sin().powi(2) / yaw_rate;
+    velocity * (angle.sin() / yaw_rate) + normal.cross(velocity) * across
 }
 
 /// Eq. 17: the virtual spring-damper force on a foot (world frame, N), pulling it to
@@ -147,9 +192,7 @@ pub fn swing_torques(jacobian: &Matrix3<f64>, force: &Vector3<f64>) -> Vector3<f
 
 /// The joint torques that give the foot the acceleration `acceleration` through the leg's own
 /// inertia (a computed-torque feed-forward to eq. 17's spring-damper): `M_l qdd` with `qdd`
-/// the joint accelerations for which `J qdd + J' v = acceleration`, found by damped least
-/// squares (`damping`, m) so that they stay bounded as the leg straightens. The torso's own
-/// acceleration is neglected.
+/// the [`joint_accelerations`] for it. The torso's own acceleration is neglected.
 pub fn inertial_torques(
     jacobian: &Matrix3<f64>,
     inertia: &Matrix3<f64>,
@@ -157,9 +200,19 @@ pub fn inertial_torques(
     acceleration: &Vector3<f64>,
     damping: f64,
 ) -> Vector3<f64> {
+    inertia * joint_accelerations(jacobian, drift, acceleration, damping)
+}
+
+/// The joint accelerations `qdd` for which `J qdd + J' v = acceleration` (`drift` is `J' v`),
+/// found by damped least squares (`damping`, m) so that they stay bounded as the leg
+/// straightens.
+pub fn joint_accelerations(
+    jacobian: &Matrix3<f64>,
+    drift: &Vector3<f64>,
+    acceleration: &Vector3<f64>,
+    damping: f64,
+) -> Vector3<f64> {
     let jt = jacobian.transpose();
     let normal = jt * jacobian + Matrix3::identity() * (damping * damping);
-    let qdd =
-        normal.cholesky().map_or(Vector3::zeros(), |c| c.solve(&(jt * (acceleration - drift))));
-    inertia * qdd
+    normal.cholesky().map_or(Vector3::zeros(), |c| c.solve(&(jt * (acceleration - drift))))
 }

@@ -2,7 +2,8 @@
 //!
 //! Virtual spring-dampers act on the torso in the terrain-heading frame: a spring-damper on
 //! the height, torsional spring-dampers on roll and pitch, and dampers on the yaw rate and on
-//! the forward and lateral speed errors; gravity is compensated with a **fixed** nominal mass
+//! the forward and lateral speed errors, with a torsional spring on the heading error (module
+//! `heading`) beside the yaw-rate damper; gravity is compensated with a **fixed** nominal mass
 //! and nothing adapts. The virtual wrench is shared among the stance feet by weighted least
 //! squares with the QP's weights `S` and `W` but without its constraints (the pseudo-inverse
 //! of classical VMC, regularised so that two feet can carry it); a foot asked to pull is given
@@ -17,11 +18,13 @@ use crate::stance::TorsoFrame;
 use crate::state::Command;
 
 /// The virtual wrench on the torso (world axes, at the centre of mass): the spring-dampers of
-/// the module docs plus `-m_nominal g`.
+/// the module docs plus `-m_nominal g`, with `heading_error` the desired heading minus the
+/// torso's (rad).
 pub fn virtual_wrench(
     params: &VmcParams,
     frame: &TorsoFrame,
     command: &Command,
+    heading_error: f64,
     gravity: &Vector3<f64>,
 ) -> Force {
     let (v, w) = (&frame.velocity, &frame.angular_velocity);
@@ -33,7 +36,7 @@ pub fn virtual_wrench(
     let moment = Vector3::new(
         -params.roll[0] * frame.roll - params.roll[1] * w.x,
         -params.pitch[0] * frame.pitch - params.pitch[1] * w.y,
-        params.yaw_rate * (command.yaw_rate - w.z),
+        params.yaw_rate * (command.yaw_rate - w.z) + params.heading * heading_error,
     );
     Force::new(frame.axes * force - params.nominal_mass * gravity, frame.axes * moment)
 }

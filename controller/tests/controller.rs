@@ -172,6 +172,31 @@ fn standing_the_torso_holds_still_whatever_the_speeds_say_and_trotting_follows_t
 }
 
 #[test]
+fn the_heading_of_the_first_tick_is_held_and_a_reset_takes_it_afresh() {
+    let yawed = |time: f64, yaw: f64| RobotState {
+        base_orientation: UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
+        ..standing(time)
+    };
+    let yaw_moment = |c: &mut Controller, state: &RobotState| {
+        c.tick(state, &stand()).unwrap().diagnostics.desired_wrench.angular.z
+    };
+    for kind in ControllerKind::ALL {
+        let mut c = controller(kind);
+        assert!(yaw_moment(&mut c, &yawed(0.0, 0.1)).abs() < 1e-9, "{kind:?}: held where it is");
+        // Turned on by 0.05 rad, the torso is turned back.
+        let back = yaw_moment(&mut c, &yawed(0.01, 0.15));
+        match kind {
+            ControllerKind::Vmc => {
+                assert!((back + 0.05 * params().vmc.heading).abs() < 1e-9, "{kind:?}: {back}")
+            }
+            ControllerKind::CentroidalSmc => assert!(back < -1.0, "{kind:?}: {back}"),
+        }
+        c.reset().unwrap();
+        assert!(yaw_moment(&mut c, &yawed(0.0, 0.15)).abs() < 1e-9, "{kind:?}: after a reset");
+    }
+}
+
+#[test]
 fn in_trot_the_swing_feet_carry_no_force_and_follow_their_trajectory() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = controller(kind);

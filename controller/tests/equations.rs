@@ -1,15 +1,16 @@
 //! Each equation on its own: the sliding-mode controller (eqs. 26-27, 36-39), the gait
-//! schedule, the swing profile and foothold rule (eqs. 17-18), the task-space PD (eq. 13),
-//! and the VMC baseline's wrench and distribution.
+//! schedule, the swing profile and foothold rule (eqs. 17-18), the task-space PD (eq. 13) with
+//! the heading hold, and the VMC baseline's wrench and distribution.
 
 use centroidal::ContactProblem;
 use controller::gait::{GaitMode, GaitScheduler, LegPhase};
+use controller::heading::{HeadingHold, MAX_HEADING_ERROR, wrap};
 use controller::models::Description;
 use controller::smc::{HeightSmc, HeightTracking, boundary_distance, sat};
 use controller::stance::{TorsoFrame, task_space_acceleration};
 use controller::swing::{
-    FootholdInputs, foothold, inertial_torques, lift, lift_curvature, smoothstep,
-    smoothstep_curvature, swing_target,
+    FootholdInputs, foothold, inertial_torques, joint_accelerations, lift, lift_curvature,
+    smoothstep, smoothstep_curvature, swing_target,
 };
 use controller::{Command, GaitParams, Params, SmcParams, Terrain, TorsoGains, vmc};
 use nalgebra::{Matrix3, Rotation3, Vector3};
@@ -294,6 +295,7 @@ fn the_inertial_feed_forward_is_the_leg_inertia_times_the_joint_accelerations_as
     // Undamped, the joint accelerations reproduce the foot's acceleration exactly.
     let tau = inertial_torques(&jacobian, &inertia, &drift, &wanted, 0.0);
     let qdd = inertia.try_inverse().unwrap() * tau;
+    assert!((qdd - joint_accelerations(&jacobian, &drift, &wanted, 0.0)).norm() < 1e-9);
     assert!((jacobian * qdd + drift - wanted).norm() < 1e-9, "{}", jacobian * qdd + drift);
     // Damped, they are smaller, and bounded for a singular leg.
     let damped = inertia.try_inverse().unwrap()
@@ -311,8 +313,14 @@ fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
     let hip = Vector3::new(1.0, 0.26, 0.0);
     let still = FootholdInputs {
         hip,
+        base: Vector3::new(0.525, 0.0, 0.0),
+        normal: Vector3::z(),
         velocity: Vector3::zeros(),
         desired_velocity: Vector3::zeros(),
+        yaw_rate: 0.0,
+        desired_yaw_rate: 0.0,
+        height: 0.687,
+        gravity: G,
         time_to_touchdown: 0.1,
         stance_duration: 0.25,
     };
@@ -337,6 +345,83 @@ fn the_foothold_is_under_the_hip_plus_half_the_stride_plus_the_error_term() {
     );
 }
 
+#[test]
+fn turning_the_foothold_follows_the_hip_around_the_turn() {
+    let params = vehicle().swing;
+    let (base, offset) = (Vector3::new(0.3, -0.2, 0.0), Vector3::new(0.475, 0.26, 0.0));
+    // The hip's velocity w z x r for a yaw rate w.
+    let spin = |w: f64| w * Vector3::new(-offset.y, offset.x, 0.0);
+    let turning = FootholdInputs {
+        hip: base + offset,
+        base,
+        normal: Vector3::z(),
+        velocity: Vector3::zeros(),
+        desired_velocity: Vector3::zeros(),
+        yaw_rate: 0.5,
+        desired_yaw_rate: 0.5,
+        height: 0.687,
+        gravity: G,
+        time_to_touchdown: 0.1,
+        stance_duration: 0.25,
+    };
+    // Turning on the spot: the hip turns 0.05 rad by touchdown, and the foot lands half the
+    // hip's stance travel ahead of it along the turn.
+    let turn = Rotation3::from_euler_angles(0.0, 0.0, 0.05);
+    let expected = base + turn * (offset + spin(0.5) * 0.125);
+    assert!((foothold(&turning, &params) - expected).norm() < 1e-12);
+    // Turning slower than asked: the yaw-rate error is stepped towards, as a speed error is.
+    let slow = FootholdInputs { yaw_rate: 0.4, ..turning };
+    let turn = Rotation3::from_euler_angles(0.0, 0.0, 0.04);
+    let expected =
+        base + turn * (offset + spin(0.5) * 0.125 + params.velocity_gain * (spin(0.4) - spin(0.5)));
+    assert!((foothold(&slow, &params) - expected).norm() < 1e-12);
+    // Trotting round a turn: the torso travels along the arc of radius v / w, and the foot is
+    // placed outward by h / g times the centripetal acceleration v w.
+    let (v, w, t): (f64, f64, f64) = (0.3, 0.5, 0.1);
+    let arcing = FootholdInputs {
+        velocity: Vector3::new(v, 0.0, 0.0),
+        desired_velocity: Vector3::new(v, 0.0, 0.0),
+        ..turning
+    };
+    let turn = Rotation3::from_euler_angles(0.0, 0.0, w * t);
+    let arc = Vector3::new((w * t).sin(), 1.0 - (w * t).cos(), 0.0) * (v / w);
+    let outward = Vector3::new(0.0, -v * w * 0.687 / G, 0.0);
+    let stride = (Vector3::new(v, 0.0, 0.0) + spin(w)) * 0.125;
+    let expected = base + arc + turn * (offset + stride + outward);
+    let got = foothold(&arcing, &params);
+    assert!((got - expected).norm() < 1e-12, "{got} against {expected}");
+    // Without a turn the rule is the straight one.
+    let straight = FootholdInputs { yaw_rate: 0.0, desired_yaw_rate: 0.0, ..arcing };
+    let expected = base + offset + Vector3::new(v * t + v * 0.125, 0.0, 0.0);
+    assert!((foothold(&straight, &params) - expected).norm() < 1e-12);
+}
+
+#[test]
+fn the_desired_heading_integrates_the_yaw_rate_and_is_dragged_past_its_bound() {
+    let mut hold = HeadingHold::new();
+    assert_eq!(hold.desired(), None);
+    // The first update takes the torso's heading, whatever the yaw rate says.
+    assert_eq!(hold.update(0.3, 0.5, 0.1), 0.0);
+    assert_eq!(hold.desired(), Some(0.3));
+    // Then it integrates the command: 0.5 rad/s over 0.1 s ahead of a torso that did not turn.
+    assert!((hold.update(0.3, 0.5, 0.1) - 0.05).abs() < 1e-12);
+    // The error is the short way round across +-pi.
+    let mut across = HeadingHold::new();
+    across.update(3.1, 0.0, 0.0);
+    let error = across.update(-3.1, 0.0, 0.01);
+    assert!((error - (6.2 - std::f64::consts::TAU)).abs() < 1e-12, "{error}");
+    // A push that turns the torso by 1 rad: the error is bounded, the desired heading dragged.
+    let mut pushed = HeadingHold::new();
+    pushed.update(0.0, 0.0, 0.0);
+    assert_eq!(pushed.update(1.0, 0.0, 0.001), -MAX_HEADING_ERROR);
+    assert!((pushed.desired().unwrap() - (1.0 - MAX_HEADING_ERROR)).abs() < 1e-12);
+    // A reset takes the heading afresh.
+    pushed.reset();
+    assert_eq!(pushed.update(-2.0, 0.0, 0.01), 0.0);
+    assert_eq!(pushed.desired(), Some(-2.0));
+    assert!((wrap(7.0) - (7.0 - std::f64::consts::TAU)).abs() < 1e-12 && wrap(-0.5) == -0.5);
+}
+
 fn level_frame(
     roll: f64,
     pitch: f64,
@@ -355,19 +440,24 @@ fn the_task_space_pd_pushes_back_on_every_error() {
     let command = Command { forward_speed: 0.1, lateral_speed: -0.05, yaw_rate: 0.1, ..stand() };
     let frame = level_frame(0.05, -0.04, Vector3::zeros(), Vector3::zeros(), 0.687);
     assert!((frame.roll - 0.05).abs() < 1e-12 && (frame.pitch + 0.04).abs() < 1e-12);
-    let acc = task_space_acceleration(&gains, &frame, &command);
+    let acc = task_space_acceleration(&gains, &frame, &command, 0.0);
     let local_ang = frame.axes.transpose() * acc.angular;
     let local_lin = frame.axes.transpose() * acc.linear;
     assert!(
         (local_ang.x + 1500.0 * 0.05).abs() < 1e-9 && (local_ang.y - 600.0 * 0.04).abs() < 1e-9
     );
     assert!((local_ang.z - 10.0 * 0.1).abs() < 1e-9, "eq. 13's first y row is the yaw-rate loop");
+    // The heading hold adds its spring to that row.
+    let held =
+        frame.axes.transpose() * task_space_acceleration(&gains, &frame, &command, 0.02).angular;
+    assert!((held.z - (10.0 * 0.1 + 25.0 * 0.02)).abs() < 1e-9, "{held}");
+    assert!((held.xy() - local_ang.xy()).norm() < 1e-12, "and to no other");
     assert!(
         (local_lin - Vector3::new(gains.forward * 0.1, gains.lateral * -0.05, 0.0)).norm() < 1e-9
     );
     // A large speed error asks at most `max_acceleration` along the ground, in its direction.
     let fast = Command { forward_speed: 0.8, lateral_speed: -0.2, ..stand() };
-    let local = frame.axes.transpose() * task_space_acceleration(&gains, &frame, &fast).linear;
+    let local = frame.axes.transpose() * task_space_acceleration(&gains, &frame, &fast, 0.0).linear;
     assert!((local.xy().norm() - gains.max_acceleration).abs() < 1e-9, "{local}");
     assert!((local.y / local.x - (gains.lateral * -0.2) / (gains.forward * 0.8)).abs() < 1e-9);
 }
@@ -403,13 +493,18 @@ fn vmc_compensates_a_fixed_weight_and_distributes_it() {
     let params = vehicle().vmc;
     let frame = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.687);
     let gravity = Vector3::new(0.0, 0.0, -G);
-    let w = vmc::virtual_wrench(&params, &frame, &stand(), &gravity);
+    let w = vmc::virtual_wrench(&params, &frame, &stand(), 0.0, &gravity);
     assert!(
         (w.linear - Vector3::new(0.0, 0.0, 210.0 * G)).norm() < 1e-9 && w.angular.norm() < 1e-9
     );
     let sagging = level_frame(0.0, 0.0, Vector3::zeros(), Vector3::zeros(), 0.657);
-    let w_sag = vmc::virtual_wrench(&params, &sagging, &stand(), &gravity);
+    let w_sag = vmc::virtual_wrench(&params, &sagging, &stand(), 0.0, &gravity);
     assert!((w_sag.linear.z - 210.0 * G - 20000.0 * 0.03).abs() < 1e-6, "the spring adds k dz");
+    // The heading spring: 0.25 m l^2 / tau^2 = 0.25 m l g by rule, 292 N m/rad on the vehicle,
+    // about the terrain normal.
+    assert!((params.heading - 292.1).abs() < 0.1, "{}", params.heading);
+    let turned = vmc::virtual_wrench(&params, &frame, &stand(), -0.1, &gravity);
+    assert!((turned.angular - Vector3::new(0.0, 0.0, -0.1 * params.heading)).norm() < 1e-9);
 
     let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
         .map(|(x, y)| Vector3::new(x, y, -0.687));

@@ -41,11 +41,12 @@ fn papers_set_up() -> Params {
             feed_forward: true,
             feed_forward_damping: 0.02,
         },
-        stance: StanceParams { compensate_dynamics: true },
+        stance: StanceParams { compensate_dynamics: true, swing_reaction: true },
         torso: TorsoGains {
             roll: [1500.0, 80.0],
             pitch: [600.0, 50.0],
             yaw_rate: 10.0,
+            heading: 25.0,
             forward: 20.0,
             lateral: 20.0,
             max_acceleration: 3.0,
@@ -76,11 +77,24 @@ fn papers_set_up() -> Params {
             roll: [3500.0, 185.0],
             pitch: [9500.0, 800.0],
             yaw_rate: 200.0,
+            heading: vmc_heading_by_rule(),
             forward: 1000.0,
             lateral: 1000.0,
         },
         robot: RobotParams { clamp_torques: true, max_dt: 0.02 },
     }
+}
+
+/// VMC's heading spring on the vehicle, which its description leaves to the rule:
+/// `0.25 m l^2 / tau^2 = 0.25 m g l`, about 292 N m/rad for its legs' 0.567 m.
+fn vmc_heading_by_rule() -> f64 {
+    let (robot, model) = (vehicle(), vehicle().model().unwrap());
+    let torso = centroidal::TorsoModel::from_model(&model).unwrap();
+    let s = controller::rules::Scales::of(&robot, &model, &torso).unwrap();
+    // The rule's own arithmetic, so that the comparison below can be exact.
+    let heading = 0.25 * s.mass * s.leg_length.powi(2) * s.tau.powi(-2);
+    assert!((heading - 292.1).abs() < 0.1, "{heading}");
+    heading
 }
 
 #[test]

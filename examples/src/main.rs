@@ -87,6 +87,10 @@ struct RunArgs {
     /// Lateral speed command (m/s, positive to the left, -1 to 1).
     #[arg(long, default_value_t = -0.2, allow_negative_numbers = true)]
     vy: f64,
+    /// Yaw rate command about the terrain's normal (rad/s, positive counter-clockwise seen from
+    /// above, -2 to 2). With 0 the robot holds its starting heading.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_name = "RAD_PER_S")]
+    yaw_rate: f64,
     /// Desired torso height above the ground, along its normal (m, 0.65 to 1.05 times the
     /// robot's standing height). Default: the robot's standing height (the vehicle's 0.687).
     #[arg(long, allow_negative_numbers = true)]
@@ -191,6 +195,7 @@ impl RunArgs {
             ground: self.terrain,
             vx: self.vx,
             vy: self.vy,
+            yaw_rate: self.yaw_rate,
             loads,
             pushes: self.pushes.clone(),
             smc: SmcOverrides {

@@ -7,8 +7,8 @@ use crate::run::{Ending, RunResult};
 use crate::spec::{Load, SmcOverrides, TRANSIENT};
 
 pub use closed_loop::metrics::{
-    Errors, EstimationErrors, SETTLE_BAND, errors, estimation_errors, max_over, mean_over,
-    settle_times,
+    Errors, EstimationErrors, SETTLE_BAND, errors, estimation_errors, heading_drift, max_over,
+    mean_over, settle_times,
 };
 
 /// summary.json. The first twelve fields are the issue's; the rest say more about the run.
@@ -85,6 +85,13 @@ pub struct Summary {
     pub est_position_drift_m: Option<f64>,
     /// True horizontal distance travelled (m).
     pub distance_m: Option<f64>,
+    /// Commanded yaw rate (rad/s).
+    pub yaw_rate_des: f64,
+    /// Mean absolute yaw-rate error from the end of the first second (rad/s).
+    pub yaw_rate_mean_abs_err: Option<f64>,
+    /// The largest distance of the heading from the commanded one (the start's plus the
+    /// commanded yaw rate integrated) over the run (rad).
+    pub heading_drift_rad: Option<f64>,
 }
 
 /// The sliding-mode parameters a run used.
@@ -162,6 +169,9 @@ impl Summary {
             est_height_rmse_m: est.map(|e| e.height_rms),
             est_position_drift_m: est.map(|e| e.position_drift),
             distance_m: est.map(|e| e.distance),
+            yaw_rate_des: r.spec.yaw_rate,
+            yaw_rate_mean_abs_err: e.map(|e| e.yaw_rate_mean_abs),
+            heading_drift_rad: heading_drift(trace),
         }
     }
 }

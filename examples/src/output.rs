@@ -48,7 +48,7 @@ pub fn write(path: &Path, text: &str) -> Result<(), OutputError> {
 }
 
 /// The columns of trace.csv, in order.
-pub const COLUMNS: [&str; 31] = [
+pub const COLUMNS: [&str; 33] = [
     "t",
     "x",
     "y",
@@ -61,6 +61,8 @@ pub const COLUMNS: [&str; 31] = [
     "vx_des",
     "vy",
     "vy_des",
+    "yaw_rate",
+    "yaw_rate_des",
     "mass_est",
     "mass_true",
     "load_on",
@@ -90,7 +92,7 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     for s in trace.iter().step_by(every.max(1)) {
         let _ = writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6}",
+            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6}",
             s.t,
             s.x,
             s.y,
@@ -103,6 +105,8 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
             s.vx_des,
             s.vy,
             s.vy_des,
+            s.yaw_rate,
+            s.yaw_rate_des,
             s.mass_est,
             s.mass_true,
             u8::from(s.resting),

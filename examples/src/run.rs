@@ -105,6 +105,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     let asked = |t: f64, out: Option<&controller::Output>| Asked {
         height: spec.height,
         speed: spec.speed_at(t),
+        yaw_rate: spec.yaw_rate_at(t),
         mass_estimate: out.map_or(initial_mass, |o| o.diagnostics.mass_estimate),
         saturated: out.is_some_and(|o| o.diagnostics.saturated),
     };
@@ -125,7 +126,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         let command = Command {
             forward_speed: vx,
             lateral_speed: vy,
-            yaw_rate: 0.0,
+            yaw_rate: spec.yaw_rate_at(state.time),
             height: spec.height,
             trot: true,
         };

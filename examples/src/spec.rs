@@ -30,6 +30,8 @@ pub mod limits {
     pub const MAX_VX: f64 = 2.0;
     /// Largest lateral speed (m/s, either way).
     pub const MAX_VY: f64 = 1.0;
+    /// Largest yaw rate (rad/s, either way): a turn on the spot in about 3 s.
+    pub const MAX_YAW_RATE: f64 = 2.0;
     /// Torso height range, as fractions of the robot's standing height: from a deep crouch to
     /// nearly straight legs (the paper's vehicle: 0.45 to 0.72 m).
     pub const HEIGHT_RATIO: [f64; 2] = [0.65, 1.05];
@@ -90,7 +92,7 @@ pub struct Push {
     pub t1: f64,
 }
 
-/// The commanded speeds over time.
+/// The commanded speeds and yaw rate over time.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub enum Profile {
     /// The command from the start (the vehicle starts trotting at once).
@@ -136,7 +138,9 @@ pub struct RunSpec {
     pub vx: f64,
     /// Lateral speed command (m/s).
     pub vy: f64,
-    /// How the speed command is applied over time.
+    /// Yaw rate command (rad/s, positive counter-clockwise seen from above).
+    pub yaw_rate: f64,
+    /// How the speed and yaw-rate commands are applied over time.
     pub profile: Profile,
     /// Desired torso height (m).
     pub height: f64,
@@ -177,6 +181,7 @@ impl Default for RunSpec {
             ground: Ground::Flat,
             vx: 0.8,
             vy: -0.2,
+            yaw_rate: 0.0,
             profile: Profile::Constant,
             loads: vec![Load { mass: 60.0, t0: 5.0, t1: 8.0 }],
             pushes: Vec::new(),
@@ -286,6 +291,8 @@ impl RunSpec {
         };
         range("--vx", self.vx, -limits::MAX_VX, limits::MAX_VX, "m/s")?;
         range("--vy", self.vy, -limits::MAX_VY, limits::MAX_VY, "m/s")?;
+        let max_yaw_rate = limits::MAX_YAW_RATE;
+        range("--yaw-rate", self.yaw_rate, -max_yaw_rate, max_yaw_rate, "rad/s")?;
         // To the millimetre, as the message shows them.
         let [low, high] =
             limits::HEIGHT_RATIO.map(|r| (r * self.robot.standing_height * 1e3).round() / 1e3);
@@ -473,7 +480,18 @@ impl RunSpec {
 
     /// The speed command at `t`: (forward, lateral).
     pub fn speed_at(&self, t: f64) -> (f64, f64) {
-        let s = match self.profile {
+        let s = self.profile_at(t);
+        (s * self.vx, s * self.vy)
+    }
+
+    /// The yaw-rate command at `t` (rad/s), on the speeds' profile.
+    pub fn yaw_rate_at(&self, t: f64) -> f64 {
+        self.profile_at(t) * self.yaw_rate
+    }
+
+    /// The fraction of the commands the profile applies at `t`.
+    fn profile_at(&self, t: f64) -> f64 {
+        match self.profile {
             Profile::Constant => 1.0,
             Profile::Trapezoid { up, down, end } => {
                 if t < up {
@@ -484,8 +502,7 @@ impl RunSpec {
                     ((end - t) / (end - down)).clamp(0.0, 1.0)
                 }
             }
-        };
-        (s * self.vx, s * self.vy)
+        }
     }
 }
 

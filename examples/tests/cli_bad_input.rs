@@ -102,6 +102,13 @@ fn speeds_and_heights_out_of_range_are_refused() {
 }
 
 #[test]
+fn a_yaw_rate_not_finite_or_out_of_range_is_refused() {
+    refused("yaw-rate-nan", &["--yaw-rate", "nan"], &["--yaw-rate NaN", "-2 and 2 rad/s"]);
+    refused("yaw-rate-inf", &["--yaw-rate", "inf"], &["--yaw-rate inf", "-2 and 2 rad/s"]);
+    refused("yaw-rate-fast", &["--yaw-rate", "-2.5"], &["--yaw-rate -2.5", "-2 and 2 rad/s"]);
+}
+
+#[test]
 fn sliding_mode_parameters_out_of_range_are_refused() {
     refused("lambda", &["--lambda", "-1"], &["--lambda -1", "positive"]);
     refused("eta", &["--eta", "0"], &["--eta 0", "positive"]);

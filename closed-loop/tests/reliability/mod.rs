@@ -74,6 +74,7 @@ impl ClosedLoop {
         let asked = Asked {
             height: c.height,
             speed: (c.forward_speed, c.lateral_speed),
+            yaw_rate: c.yaw_rate,
             mass_estimate: out.diagnostics.mass_estimate,
             saturated: out.diagnostics.saturated,
         };
