@@ -11,6 +11,8 @@
 //!   starting, stopping and changing gait at run time.
 //! - [`swing`]: footholds (Raibert's rule), lift-and-touchdown profiles, and the swing legs'
 //!   virtual spring-dampers (eqs. 17-18) with an inertial feed-forward.
+//! - [`heading`]: the desired heading, integrating the commanded yaw rate, that both torso
+//!   controllers hold (our addition to eq. 13's yaw row).
 //! - [`stance`]: the torso's task-space PD (eq. 13), giving the accelerations that
 //!   [`centroidal`] turns into a wrench (eq. 14), forces (eq. 15) and torques (eq. 16).
 //! - [`smc`]: the adaptive sliding-mode height controller and the mass identification
@@ -59,6 +61,7 @@ mod controller;
 mod error;
 pub mod estimation;
 pub mod gait;
+pub mod heading;
 mod params;
 mod robot;
 pub mod rules;

@@ -109,6 +109,10 @@ struct RunArgs {
     /// starts with all four feet down. Repeatable, in time order.
     #[arg(long = "gait-change", value_name = "GAIT@T", value_parser = spec::parse_gait_change)]
     gait_changes: Vec<GaitChange>,
+    /// Yaw rate command about the terrain's normal (rad/s, positive counter-clockwise seen from
+    /// above, -2 to 2). With 0 the robot holds its starting heading.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_name = "RAD_PER_S")]
+    yaw_rate: f64,
     /// Desired torso height above the ground, along its normal (m, 0.65 to 1.05 times the
     /// robot's standing height). Default: the robot's standing height (the vehicle's 0.687).
     #[arg(long, allow_negative_numbers = true)]
@@ -219,6 +223,7 @@ impl RunArgs {
             vy: self.vy,
             gait: self.gait,
             gait_changes: self.gait_changes.clone(),
+            yaw_rate: self.yaw_rate,
             loads,
             pushes: self.pushes.clone(),
             smc: SmcOverrides {

@@ -48,7 +48,7 @@ pub fn write(path: &Path, text: &str) -> Result<(), OutputError> {
 }
 
 /// The columns of trace.csv, in order.
-pub const COLUMNS: [&str; 35] = [
+pub const COLUMNS: [&str; 37] = [
     "t",
     "x",
     "y",
@@ -61,6 +61,8 @@ pub const COLUMNS: [&str; 35] = [
     "vx_des",
     "vy",
     "vy_des",
+    "yaw_rate",
+    "yaw_rate_des",
     "mass_est",
     "mass_true",
     "load_on",
@@ -94,7 +96,7 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     for s in trace.iter().step_by(every.max(1)) {
         let _ = writeln!(
             out,
-            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.5}",
+            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.5}",
             s.t,
             s.x,
             s.y,
@@ -107,6 +109,8 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
             s.vx_des,
             s.vy,
             s.vy_des,
+            s.yaw_rate,
+            s.yaw_rate_des,
             s.mass_est,
             s.mass_true,
             u8::from(s.resting),
