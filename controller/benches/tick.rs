@@ -4,21 +4,16 @@
 
 use std::hint::black_box;
 
-use controller::{Command, ControllerKind, Gait, Terrain};
+use controller::{ControllerKind, Terrain};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 
 #[path = "../tests/support/mod.rs"]
 mod support;
-use support::{trotting_state, vehicle_controller};
+use support::{trotting_command, trotting_state, vehicle_controller};
 
 fn ticks(c: &mut Criterion) {
-    let command = Command {
-        forward_speed: 0.8,
-        lateral_speed: -0.2,
-        gait: Gait::Trot,
-        ..Command::standing(0.687)
-    };
+    let command = trotting_command(0.687);
     for (name, kind) in [
         ("tick CD+SMC trot", ControllerKind::CentroidalSmc),
         ("tick VMC trot", ControllerKind::Vmc),
@@ -38,12 +33,7 @@ fn ticks(c: &mut Criterion) {
 fn estimation(c: &mut Criterion) {
     use controller::estimation::{Estimation, EstimationParams, Readings};
     use controller::estimator::{ImuMount, ImuSample};
-    let command = Command {
-        forward_speed: 0.8,
-        lateral_speed: -0.2,
-        gait: Gait::Trot,
-        ..Command::standing(0.687)
-    };
+    let command = trotting_command(0.687);
     let mut controller = vehicle_controller(ControllerKind::CentroidalSmc);
     let robot = controller::models::Description::builtin("vehicle").unwrap();
     let mut s = trotting_state(0.0, Terrain::default());

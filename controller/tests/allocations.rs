@@ -5,8 +5,8 @@
 mod support;
 
 use alloc_count::{CountingAllocator, count};
-use controller::{Command, ControllerKind, Gait, Terrain};
-use support::{trotting_state, vehicle_controller};
+use controller::{Command, ControllerKind, Terrain};
+use support::{trotting_command, trotting_state, vehicle_controller};
 
 #[global_allocator]
 static ALLOCATOR: CountingAllocator = CountingAllocator;
@@ -16,13 +16,7 @@ fn a_tick_allocates_nothing() {
     for kind in [ControllerKind::CentroidalSmc, ControllerKind::Vmc] {
         let mut c = vehicle_controller(kind);
         let stand = Command::standing(0.687);
-        let trot = Command {
-            forward_speed: 0.8,
-            lateral_speed: -0.2,
-            yaw_rate: 0.1,
-            gait: Gait::Trot,
-            ..stand
-        };
+        let trot = trotting_command(0.687);
         // Standing, starting, trotting through both pairs, a foot out of contact, stopping.
         let (mut worst, mut solves) = (0, 0);
         for k in 0..600 {

@@ -8,11 +8,11 @@ mod support;
 use centroidal::QpSettings;
 use controller::models::{Description, UrdfSource};
 use controller::{
-    BalanceParams, Command, Controller, ControllerKind, Gait, GaitParams, Output, Params,
-    RobotParams, RobotState, SmcParams, StanceParams, SwingParams, Terrain, TorsoGains, VmcParams,
+    BalanceParams, Command, Controller, ControllerKind, GaitParams, Output, Params, RobotParams,
+    RobotState, SmcParams, StanceParams, SwingParams, Terrain, TorsoGains, VmcParams,
 };
 use spatial::Model;
-use support::{trotting_state, vehicle_controller};
+use support::{trotting_command, trotting_state, vehicle_controller};
 
 fn vehicle() -> Description {
     Description::builtin("vehicle").unwrap()
@@ -247,13 +247,7 @@ fn joints_are_found_by_name_so_a_renamed_robot_gets_the_same_physical_torques() 
     assert_eq!(params, vehicle_params);
 
     let stand = Command::standing(robot.standing_height);
-    let trot = Command {
-        forward_speed: 0.8,
-        lateral_speed: -0.2,
-        yaw_rate: 0.1,
-        gait: Gait::Trot,
-        ..stand
-    };
+    let trot = trotting_command(robot.standing_height);
     for kind in ControllerKind::ALL {
         let mut a = vehicle_controller(kind);
         let mut b = Controller::new(&robot, params.clone(), kind).unwrap();

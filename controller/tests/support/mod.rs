@@ -2,7 +2,7 @@
 //! open loop (no plant): `allocations.rs`, `robots.rs` and `benches/tick.rs`.
 
 use controller::models::Description;
-use controller::{Controller, ControllerKind, Params, RobotState, Terrain};
+use controller::{Command, Controller, ControllerKind, Gait, Params, RobotState, Terrain};
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// A controller of `kind` for the paper's vehicle (the built-in description), with the
@@ -11,6 +11,18 @@ pub fn vehicle_controller(kind: ControllerKind) -> Controller {
     let robot = Description::builtin("vehicle").unwrap();
     let params = Params::for_robot(&robot, &robot.model().unwrap()).unwrap();
     Controller::new(&robot, params, kind).unwrap()
+}
+
+/// Trotting at (0.8, -0.2) m/s and turning at 0.1 rad/s, `height` m high: the command of
+/// [`trotting_state`].
+pub fn trotting_command(height: f64) -> Command {
+    Command {
+        forward_speed: 0.8,
+        lateral_speed: -0.2,
+        yaw_rate: 0.1,
+        gait: Gait::Trot,
+        ..Command::standing(height)
+    }
 }
 
 /// The vehicle trotting at about (0.8, -0.2) m/s at `time`, a little off its nominal posture
