@@ -3,17 +3,20 @@
 //! Variables are the forces of the stance feet in a contact frame whose third axis is the
 //! terrain normal, so that the friction pyramid `|f_x|, |f_y| <= mu / sqrt(2) f_z` and the
 //! bounds `f_min <= f_z <= f_max` are the same constant rows whatever the terrain. Each stance
-//! leg's joint torques, `bias - J^T f` (eq. 16 and the leg's own dynamics), are kept within the
-//! joints' effort limits by six more rows a foot, rewritten each tick from the leg's Jacobian
-//! ([`LegActuation`]): the forces are then ones the actuators can give, and the wrench they
-//! cannot give is traded off by the cost rather than clipped joint by joint. The cost is
+//! leg's joint torques, `bias - J^T f` (eq. 16 and the leg's own dynamics), must stay within
+//! the joints' effort limits ([`LegActuation`]): when the forces of the QP without them ask a
+//! joint for more, the QP is solved again with six more rows a foot, written from the legs'
+//! Jacobians, so that the forces are ones the actuators can give and the wrench they cannot
+//! give is traded off by the cost rather than clipped joint by joint. (A convex problem's
+//! optimum that meets the extra rows is the optimum with them, so the first answer stands
+//! whenever it meets them, and the cheaper problem is the one solved on most ticks.) The cost is
 //! the paper's `(A f - b)^T S (A f - b) + f^T W f`, with `A` the grasp matrix of the stance
 //! feet about the centre of mass and `b` the desired wrench; clarabel minimises
 //! `1/2 x^T P x + q^T x`, so `P = A^T S A + W` and `q = -A^T S b` (the factor 2 drops out).
 //!
-//! One clarabel solver exists per contact pattern (the 15 non-empty subsets of the four feet),
-//! all built by [`GrfQp::new`]. A tick only writes new values into `P`, `q` and the torque
-//! rows of `A` and `b` of the pattern's solver (`update_P`, `update_q`, `update_A`,
+//! Two clarabel solvers exist per contact pattern (the 15 non-empty subsets of the four feet),
+//! without and with the torque rows, all built by [`GrfQp::new`]. A tick only writes new values
+//! into `P`, `q` and the torque rows of `A` and `b` of the pattern's solvers (`update_P`, `update_q`, `update_A`,
 //! `update_b`: the sparsity never changes, and presolve and equilibration are off so that
 //! clarabel accepts the updates) and solves.
 //!
@@ -40,8 +43,6 @@ const MAX_VARS: usize = 3 * FEET;
 const FORCE_ROWS: usize = 6;
 /// Torque-limit rows per stance foot: each of its three joints' torque, from above and below.
 const TORQUE_ROWS: usize = 6;
-/// Constraint rows per stance foot.
-const ROWS_PER_FOOT: usize = FORCE_ROWS + TORQUE_ROWS;
 
 /// The weights and limits of the force QP, ours (the paper gives none):
 /// [`QpSettings::for_weight`] gives them for a robot, as the field docs say.
@@ -68,9 +69,7 @@ pub struct QpSettings {
     /// rules raise it to carry heavier loads; the legs' torque limits, [`LegActuation`], bound
     /// the forces further.) It is also the unit clarabel's variables are scaled by.
     pub max_normal_force: f64,
-    /// clarabel's absolute and relative gap and feasibility tolerances: 1e-8. With the
-    /// torque rows' barrier terms, 1e-6 left a standing robot's four-foot distribution (whose
-    /// internal forces only `W` determines) a few newtons off the optimum.
+    /// clarabel's absolute and relative gap and feasibility tolerances: 1e-6.
     pub tolerance: f64,
     /// clarabel's iteration limit: 50 (the problems here take 4 to 15).
     pub max_iterations: u32,
@@ -94,7 +93,7 @@ impl QpSettings {
             friction: 0.6,
             min_normal_force: 0.005 * weight,
             max_normal_force: 1.5 * weight,
-            tolerance: 1e-8,
+            tolerance: 1e-6,
             max_iterations: 50,
             iterative_refinement: false,
         }
@@ -234,6 +233,8 @@ struct PatternSolver {
     /// The stance feet, in increasing order; only the first `count` entries are used.
     feet: [usize; FEET],
     count: usize,
+    /// Whether it has the torque rows.
+    limited: bool,
     solver: DefaultSolver<f64>,
     /// Upper triangle of `P`, column by column (the dense pattern clarabel was built with).
     p_values: Vec<f64>,
@@ -247,7 +248,7 @@ struct PatternSolver {
 }
 
 impl PatternSolver {
-    fn new(pattern: usize, settings: &QpSettings) -> Result<Self> {
+    fn new(pattern: usize, limited: bool, settings: &QpSettings) -> Result<Self> {
         let mut feet = [0; FEET];
         let mut count = 0;
         for foot in (0..FEET).filter(|f| pattern & (1 << f) != 0) {
@@ -256,16 +257,27 @@ impl PatternSolver {
         }
         let n = 3 * count;
         let p = dense_upper_triangle(n);
-        let (a, b) = constraints(count, settings);
+        let (a, b) = constraints(count, limited, settings);
         let q = vec![0.0; n];
-        let cones = [SupportedConeT::NonnegativeConeT(ROWS_PER_FOOT * count)];
+        let cones = [SupportedConeT::NonnegativeConeT(rows_per_foot(limited) * count)];
         let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, solver_settings(settings)?)
             .map_err(|_| Error::SolverSetup { pattern })?;
         // A first solve creates clarabel's internal bookkeeping (its timers), so that the
         // control loop's first tick costs what every other tick costs.
         solver.solve();
-        let torque_entries = torque_entries(&a, count);
-        Ok(Self { feet, count, solver, p_values: p.nzval, q, a_values: a.nzval, b, torque_entries })
+        let torque_entries =
+            if limited { torque_entries(&a, count) } else { [[[0; 3]; TORQUE_ROWS]; FEET] };
+        Ok(Self {
+            feet,
+            count,
+            limited,
+            solver,
+            p_values: p.nzval,
+            q,
+            a_values: a.nzval,
+            b,
+            torque_entries,
+        })
     }
 
     /// Writes the torque rows of this tick's legs into `a_values` and `b`: for joint `j` of a
@@ -283,7 +295,7 @@ impl PatternSolver {
             let foot = self.feet[i];
             let leg = &problem.legs[foot];
             let m = leg.jacobian.transpose() * problem.frame;
-            let base = ROWS_PER_FOOT * i + FORCE_ROWS;
+            let base = rows_per_foot(true) * i + FORCE_ROWS;
             for joint in 0..3 {
                 let (effort, bias) = (leg.effort[joint], leg.bias[joint]);
                 // The most torque a force within the pyramid and `f_z <= F` can take.
@@ -326,11 +338,14 @@ impl PatternSolver {
     }
 }
 
-/// The force QP of eq. 15 with its 15 prebuilt solvers.
+/// The force QP of eq. 15 with its 30 prebuilt solvers.
 pub struct GrfQp {
     settings: QpSettings,
-    /// Indexed by contact pattern (bit `i` for foot `i`); entry 0 (no contact) is `None`.
+    /// Without the torque rows, indexed by contact pattern (bit `i` for foot `i`); entry 0 (no
+    /// contact) is `None`.
     patterns: Vec<Option<PatternSolver>>,
+    /// The same with the torque rows.
+    limited: Vec<Option<PatternSolver>>,
     solution: GrfSolution,
 }
 
@@ -344,18 +359,22 @@ impl std::fmt::Debug for GrfQp {
 }
 
 impl GrfQp {
-    /// Validates `settings` and builds (and solves once) one solver for every non-empty
-    /// contact pattern: about 1 ms. Afterwards a solve allocates nothing, with the clarabel of
+    /// Validates `settings` and builds (and solves once) two solvers for every non-empty
+    /// contact pattern: about 2 ms. Afterwards a solve allocates nothing, with the clarabel of
     /// this workspace (0.11.1 with its timers patched, see `vendor/README.md`); the upstream
     /// 0.11.1 allocates one small block per solve inside its timers.
     pub fn new(settings: QpSettings) -> Result<Self> {
         settings.validate()?;
-        let mut patterns = Vec::with_capacity(1 << FEET);
-        patterns.push(None);
-        for pattern in 1..1 << FEET {
-            patterns.push(Some(PatternSolver::new(pattern, &settings)?));
-        }
-        Ok(Self { settings, patterns, solution: GrfSolution::zero() })
+        let build = |limited: bool| -> Result<Vec<Option<PatternSolver>>> {
+            let mut solvers = Vec::with_capacity(1 << FEET);
+            solvers.push(None);
+            for pattern in 1..1 << FEET {
+                solvers.push(Some(PatternSolver::new(pattern, limited, &settings)?));
+            }
+            Ok(solvers)
+        };
+        let (patterns, limited) = (build(false)?, build(true)?);
+        Ok(Self { settings, patterns, limited, solution: GrfSolution::zero() })
     }
 
     /// The settings the solvers were built with.
@@ -386,11 +405,22 @@ impl GrfQp {
             Some(_) if !is_finite(problem) => {
                 fallback(settings, problem, &grasp_matrix(problem), FallbackReason::NonFiniteInput)
             }
-            Some(solver) => {
+            Some(free) => {
                 let a = grasp_matrix(problem);
-                match run(solver, problem, &a, settings) {
-                    Ok((status, iterations)) => {
-                        in_world(problem, &a, &solver.forces(settings), status, iterations)
+                let first = run(free, problem, &a, settings)
+                    .map(|(status, iterations)| (free.forces(settings), status, iterations));
+                let answer = match first {
+                    Ok((forces, ..)) if !within_limits(problem, &forces) => {
+                        let limited = self.limited[pattern].as_mut().expect("built with the free");
+                        run(limited, problem, &a, settings).map(|(status, iterations)| {
+                            (limited.forces(settings), status, iterations)
+                        })
+                    }
+                    first => first,
+                };
+                match answer {
+                    Ok((forces, status, iterations)) => {
+                        in_world(problem, &a, &forces, status, iterations)
                     }
                     Err(reason) => fallback(settings, problem, &a, reason),
                 }
@@ -493,11 +523,13 @@ fn run(
         }
         p.q[j] = gradient[gj] / settings.max_normal_force;
     }
-    p.write_torque_rows(problem, settings);
     p.solver.update_P(&p.p_values).map_err(|_| FallbackReason::UpdateRejected)?;
     p.solver.update_q(&p.q).map_err(|_| FallbackReason::UpdateRejected)?;
-    p.solver.update_A(&p.a_values).map_err(|_| FallbackReason::UpdateRejected)?;
-    p.solver.update_b(&p.b).map_err(|_| FallbackReason::UpdateRejected)?;
+    if p.limited {
+        p.write_torque_rows(problem, settings);
+        p.solver.update_A(&p.a_values).map_err(|_| FallbackReason::UpdateRejected)?;
+        p.solver.update_b(&p.b).map_err(|_| FallbackReason::UpdateRejected)?;
+    }
     p.solver.solve();
     let iterations = p.solver.solution.iterations;
     match p.solver.solution.status {
@@ -510,6 +542,21 @@ fn run(
         SolverStatus::MaxIterations | SolverStatus::MaxTime => Err(FallbackReason::IterationLimit),
         _ => Err(FallbackReason::NumericalError),
     }
+}
+
+/// Whether the contact-frame `forces` leave every stance leg's joint torques within their
+/// effort limits ([`LegActuation`]).
+fn within_limits(problem: &ContactProblem, forces: &[Vector3<f64>; FEET]) -> bool {
+    (0..FEET).filter(|&f| problem.stance[f]).all(|foot| {
+        let leg = &problem.legs[foot];
+        let torques = leg.bias - leg.jacobian.transpose() * (problem.frame * forces[foot]);
+        torques.iter().zip(leg.effort.iter()).all(|(tau, effort)| tau.abs() <= *effort)
+    })
+}
+
+/// Constraint rows per stance foot, with the torque rows or without.
+fn rows_per_foot(limited: bool) -> usize {
+    if limited { FORCE_ROWS + TORQUE_ROWS } else { FORCE_ROWS }
 }
 
 fn stance_count(problem: &ContactProblem) -> usize {
@@ -548,16 +595,17 @@ fn dense_upper_triangle(n: usize) -> CscMatrix<f64> {
 
 /// The rows `A x <= b` of `count` stance feet: per foot the constant
 /// `f_x - k f_z <= 0`, `-f_x - k f_z <= 0`, the same for `f_y`, `f_z <= f_max`,
-/// `-f_z <= -f_min`, with `k = mu / sqrt(2)`; then the six torque rows, each with all three of
-/// the foot's forces stored (placeholder values, rewritten each tick by
+/// `-f_z <= -f_min`, with `k = mu / sqrt(2)`; then, if `limited`, the six torque rows, each
+/// with all three of the foot's forces stored (placeholder values, rewritten each tick by
 /// `PatternSolver::write_torque_rows`).
-fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>) {
+fn constraints(count: usize, limited: bool, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>) {
     let k = settings.pyramid_slope();
-    let rows = ROWS_PER_FOOT * count;
+    let per_foot = rows_per_foot(limited);
+    let rows = per_foot * count;
     let mut dense = vec![vec![0.0; 3 * count]; rows];
     let mut b = vec![0.0; rows];
     for foot in 0..count {
-        let (r, c) = (ROWS_PER_FOOT * foot, 3 * foot);
+        let (r, c) = (per_foot * foot, 3 * foot);
         for (face, (axis, sign)) in
             [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)].into_iter().enumerate()
         {
@@ -568,10 +616,10 @@ fn constraints(count: usize, settings: &QpSettings) -> (CscMatrix<f64>, Vec<f64>
         b[r + 4] = 1.0;
         dense[r + 5][c + 2] = -1.0;
         b[r + 5] = -settings.min_normal_force / settings.max_normal_force;
-        for row in &mut dense[r + FORCE_ROWS..r + ROWS_PER_FOOT] {
+        for row in &mut dense[r + FORCE_ROWS..r + per_foot] {
             row[c..c + 3].fill(1.0);
         }
-        b[r + FORCE_ROWS..r + ROWS_PER_FOOT].fill(1.0);
+        b[r + FORCE_ROWS..r + per_foot].fill(1.0);
     }
     (CscMatrix::from(&dense), b)
 }
@@ -582,7 +630,7 @@ fn torque_entries(a: &CscMatrix<f64>, count: usize) -> [[[usize; 3]; TORQUE_ROWS
     for (foot, rows) in entries.iter_mut().enumerate().take(count) {
         for (r, row) in rows.iter_mut().enumerate() {
             for (k, entry) in row.iter_mut().enumerate() {
-                let (column, wanted) = (3 * foot + k, ROWS_PER_FOOT * foot + FORCE_ROWS + r);
+                let (column, wanted) = (3 * foot + k, rows_per_foot(true) * foot + FORCE_ROWS + r);
                 *entry = (a.colptr[column]..a.colptr[column + 1])
                     .find(|&at| a.rowval[at] == wanted)
                     .expect("every torque row stores all three of its foot's forces");

@@ -70,7 +70,7 @@ fn papers_set_up() -> Params {
             min_normal_force: 10.0,
             // The rule's (1 + 1.5) W: a foot may carry the vehicle with its heaviest load.
             max_normal_force: 2.5 * 210.0 * 9.81,
-            tolerance: 1e-8,
+            tolerance: 1e-6,
             max_iterations: 50,
             iterative_refinement: false,
         },
