@@ -564,9 +564,16 @@ fn stance_count(problem: &ContactProblem) -> usize {
 }
 
 fn is_finite(problem: &ContactProblem) -> bool {
-    let feet = (0..FEET)
-        .filter(|&f| problem.stance[f])
-        .all(|f| problem.feet[f].iter().all(|x| x.is_finite()));
+    // A leg's effort limit may be infinite (no limit), never NaN.
+    let feet = (0..FEET).filter(|&f| problem.stance[f]).all(|f| {
+        let leg = &problem.legs[f];
+        problem.feet[f]
+            .iter()
+            .chain(leg.jacobian.iter())
+            .chain(leg.bias.iter())
+            .all(|x| x.is_finite())
+            && !leg.effort.iter().any(|x| x.is_nan())
+    });
     feet && problem
         .wrench
         .to_vector()

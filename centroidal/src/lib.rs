@@ -10,8 +10,8 @@
 //! - [`desired_wrench`]: eq. 14, the contact wrench that gives the torso desired accelerations.
 //! - [`GrfQp`]: eq. 15, the ground reaction forces of the stance feet that best reproduce that
 //!   wrench within friction pyramids, normal-force bounds and the legs' torque limits
-//!   ([`LegActuation`]), on clarabel, with one solver per contact pattern built once and
-//!   updated every tick.
+//!   ([`LegActuation`]), on clarabel, with two solvers per contact pattern (without and with
+//!   the torque rows) built once and updated every tick.
 //! - [`stance_leg_torques`]: eq. 16, the joint torques that make a foot push on the ground.
 //!
 //! Conventions are Pinocchio's: six-dimensional quantities are linear first (the paper writes

@@ -281,13 +281,16 @@ impl Rig {
                 if std::mem::take(&mut self.imu_fault) {
                     imu.gyroscope.x = f64::NAN;
                 }
-                // The ground below each foot where the last estimate put it: the terrain the
-                // robot knows, as for its torso below.
+                // With the map, the ground below each foot where the last estimate put it
+                // anchors the estimate's height, as the map gives the torso's terrain below;
+                // on its footholds the robot knows no ground but what it stood on.
                 let feet = &estimation.estimate().feet;
                 let radius = self.robot.legs.each_ref().map(|l| l.foot_radius);
                 let terrain = self.plant.terrain();
-                let ground = std::array::from_fn(|leg| {
-                    terrain.height_at(feet[leg].x, feet[leg].y) + radius[leg]
+                let ground = (self.terrain_source == TerrainSource::Map).then(|| {
+                    std::array::from_fn(|leg| {
+                        terrain.height_at(feet[leg].x, feet[leg].y) + radius[leg]
+                    })
                 });
                 let readings = Readings::new(
                     obs.time,
@@ -295,7 +298,7 @@ impl Rig {
                     &obs.joint_positions,
                     &obs.joint_velocities,
                     contacts,
-                    Some(ground),
+                    ground,
                 )
                 .map_err(Stop::Observation)?;
                 estimation.update(&readings, &self.controller).map_err(Stop::Observation)?

@@ -163,8 +163,7 @@ pub fn heading_frame(terrain: &sim::Terrain, q: &[f64]) -> (Rotation3<f64>, f64)
 
 /// The terrain-heading frame at `(x, y)` with heading `yaw`, and the slope there.
 fn heading_axes(terrain: &sim::Terrain, x: f64, y: f64, yaw: f64) -> (Rotation3<f64>, f64) {
-    // The slope under the torso: the plane through the ground 0.1 mm either side.
-    let slope = terrain.plane_between(x, y, yaw, 1e-4).1;
+    let slope = terrain.slope_along(x, y, yaw);
     let axes = Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
         * Rotation3::from_axis_angle(&Vector3::y_axis(), -slope);
     (axes, slope)

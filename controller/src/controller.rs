@@ -135,6 +135,8 @@ pub struct Controller {
     torso_com: Vector3<f64>,
     /// The mass of the legs (kg): the whole robot's less its torso body's.
     leg_mass: f64,
+    /// The angular acceleration eq. 13 asked this tick (world axes), for the identification.
+    attitude_acceleration: Vector3<f64>,
     gait: GaitScheduler,
     /// The desired heading, from the torso's at the first tick on.
     heading: HeadingHold,
@@ -190,6 +192,7 @@ impl Controller {
             balance: ComOffset::new(params.balance.clone(), params.gait.period),
             torso_com: *torso.com(),
             leg_mass,
+            attitude_acceleration: Vector3::zeros(),
             gait: GaitScheduler::new(params.gait.clone()),
             heading: HeadingHold::new(),
             lift_off: [Vector3::zeros(); LEGS],
@@ -241,6 +244,7 @@ impl Controller {
         self.heading.reset();
         self.torso.set_mass(self.params.smc.initial_mass)?;
         self.torso.set_com(self.torso_com)?;
+        self.attitude_acceleration = Vector3::zeros();
         self.last_time = None;
         self.output = initial_output(self.kind, &self.params);
         Ok(())
@@ -288,6 +292,9 @@ impl Controller {
         let wrench = self.torso_wrench(state, &frame, command, heading_error, &rotation, dt)?;
         let withheld = self.stance_legs(state, &frame, &rotation, wrench, &stance);
         self.clamp_torques(&frame.normal(), &stance, withheld);
+        if self.kind == ControllerKind::CentroidalSmc {
+            self.identify_offset(&rotation, self.robot.model().gravity().norm(), dt)?;
+        }
         Ok(&self.output)
     }
 
@@ -478,7 +485,7 @@ impl Controller {
                     set_force_along(&mut wrench, &frame.normal(), d.height_control.force);
                     self.torso.set_mass(self.smc.mass())?;
                 }
-                self.identify_offset(rotation, &acc.angular, gravity.norm(), dt)?;
+                self.attitude_acceleration = acc.angular;
                 wrench
             }
         };
@@ -486,18 +493,11 @@ impl Controller {
         Ok(wrench)
     }
 
-    /// One step of the load's offset identification from the attitude acceleration `angular`
-    /// (world axes) asked this tick; the next tick's torso model has its centre there
-    /// (module `balance`).
-    fn identify_offset(
-        &mut self,
-        rotation: &Matrix3<f64>,
-        angular: &Vector3<f64>,
-        gravity: f64,
-        dt: f64,
-    ) -> Result<()> {
+    /// One step of the load's offset identification from the attitude acceleration asked this
+    /// tick; the next tick's torso model has its centre there (module `balance`).
+    fn identify_offset(&mut self, rotation: &Matrix3<f64>, gravity: f64, dt: f64) -> Result<()> {
         let mass = self.torso.mass();
-        let moment = self.torso.inertia() * (rotation.transpose() * angular);
+        let moment = self.torso.inertia() * (rotation.transpose() * self.attitude_acceleration);
         let carried = mass - self.leg_mass;
         let standing = self.output.diagnostics.stance.contains(&true);
         let offset = self.balance.update(&moment, gravity * carried, standing, dt);
@@ -511,8 +511,7 @@ impl Controller {
     /// ground ([`StanceParams`]'s `swing_reaction`), in world axes, for the torso at `position`
     /// with orientation `rotation`. Only that part: roll and pitch already have eq. 13's stiff
     /// loops, and two diagonal feet cannot push sideways without a moment about the line
-    /// between them (with the force part Go1's load slid off at the trot's footfalls; with the
-    /// roll and pitch parts ANYmal C's estimate strayed twice as far at a load's landing).
+    /// between them (`docs/tuning.md` gives what the other parts did).
     ///
     /// [`StanceParams`]: crate::StanceParams
     fn swing_reaction_moment(
@@ -564,7 +563,8 @@ impl Controller {
                     self.qp.solve(&problem)
                 };
                 (d.qp_status, d.qp_iterations) = (Some(solution.status), solution.iterations);
-                withheld = (wrench.linear - solution.achieved.linear).dot(&frame.normal());
+                // Only a shortfall: more push than asked (the minimum normal force) hides none.
+                withheld = (wrench.linear - solution.achieved.linear).dot(&frame.normal()).max(0.0);
                 solution.forces
             }
             ControllerKind::Vmc => vmc::distribute(&problem, &self.params.qp),

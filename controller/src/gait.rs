@@ -63,9 +63,9 @@ impl Gait {
     /// the trot's swing time, to which the swing legs' gains are sized (`controller::rules`).
     /// Pace and bound stand on a line of two feet that does not pass below the centre of mass
     /// (a side, or the front or back pair): the torso tips about it, and the ground can give no
-    /// moment about that line to stop it, until the other pair lands. Halving the swing
-    /// quarters that tip (on the vehicle at 0.5 m/s, trot-length swings tipped it by up to
-    /// 0.6 rad; half-length ones by 0.06). A leg of offset `o` lifts off `1 - o` periods into
+    /// moment about that line to stop it, until the other pair lands; the tip grows with the
+    /// square of the swing's length, so halving the swing quarters it (README gives the
+    /// figures). A leg of offset `o` lifts off `1 - o` periods into
     /// the cycle (offset 0 at its start), so the walk lifts RL, FL, RR, FR a quarter period
     /// apart with the other three feet down. The early-touchdown threshold is the trot's.
     pub fn pattern(self, trot: &GaitParams) -> Option<GaitParams> {

@@ -11,6 +11,8 @@
 //!   starting, stopping and changing gait at run time.
 //! - [`swing`]: footholds (Raibert's rule), lift-and-touchdown profiles, and the swing legs'
 //!   virtual spring-dampers (eqs. 17-18) with an inertial feed-forward.
+//! - [`balance`]: the identification of where the load's weight acts (our addition).
+//! - [`terrain`]: the ground as the robot's own footholds show it.
 //! - [`heading`]: the desired heading, integrating the commanded yaw rate, that both torso
 //!   controllers hold (our addition to eq. 13's yaw row).
 //! - [`stance`]: the torso's task-space PD (eq. 13), giving the accelerations that

@@ -140,8 +140,8 @@ impl Params {
             disturbance_bound: 0.0146 * weight,
             gamma: s.similar(3.97, 1, -2, 2),
             initial_mass: s.torso_mass,
-            // Up to the robot with its heaviest load: a higher ceiling lets a landing's
-            // transient run the estimate further (ANYmal C settled 0.45 s later with 3 m).
+            // Up to the robot with its heaviest load, and no higher: a higher ceiling lets a
+            // landing's transient run the estimate further.
             mass_range: [0.1 * s.mass, (1.0 + MAX_LOAD_RATIO) * s.mass],
             enabled: true,
         };

@@ -145,10 +145,12 @@ pub fn foothold(inputs: &FootholdInputs, params: &SwingParams) -> Vector3<f64> {
     let desired = hip_velocity(&inputs.desired_velocity, inputs.desired_yaw_rate);
     // The turn's centripetal acceleration, which a trot gets from its footholds: the linear
     // inverted pendulum over them accelerates by g / h times the torso's offset from them.
+    // Without gravity there is no pendulum, and no such term.
     let centripetal = inputs.desired_yaw_rate * n.cross(&inputs.desired_velocity);
+    let lean = if inputs.gravity > 0.0 { inputs.height / inputs.gravity } else { 0.0 };
     let mut step = turn
         * (desired * (inputs.stance_duration / 2.0) + params.velocity_gain * (actual - desired)
-            - centripetal * (inputs.height / inputs.gravity));
+            - centripetal * lean);
     step.z = 0.0;
     let length = step.norm();
     if length > params.max_step {

@@ -40,7 +40,9 @@ impl FootholdTerrain {
         radius: &[f64; LEGS],
         stance: &[bool; LEGS],
     ) {
-        for leg in (0..LEGS).filter(|&l| stance[l]) {
+        // A non-finite foot tells nothing: it would stay in the filtered plane for good.
+        let finite = |leg: usize| feet[leg].iter().all(|x| x.is_finite());
+        for leg in (0..LEGS).filter(|&l| stance[l] && finite(l)) {
             self.footholds[leg] = Some(feet[leg] - radius[leg] * Vector3::z());
         }
         let Some(fit) = self.fit() else { return };

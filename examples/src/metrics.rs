@@ -53,7 +53,7 @@ pub struct Summary {
     pub vx_mean_err: Option<f64>,
     /// Mean signed lateral speed error (m/s).
     pub vy_mean_err: Option<f64>,
-    /// Terrain (`flat` or `slope:DEG`).
+    /// Terrain, as `--terrain` gives it (`flat`, `slope:DEG`, `steps:H@X ...` or `rough:AMP`).
     pub terrain: String,
     /// The gait commanded from the start (`trot`, `walk`, `pace`, `bound` or `stand`).
     pub gait: String,

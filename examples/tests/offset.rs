@@ -51,6 +51,9 @@ fn a_load_forward_of_the_centre_is_identified_and_the_torso_kept_level() {
             "the load rests forward: {:?}",
             last.com_offset_true
         );
+        // Identified, not merely near a small truth: the estimate is most of the way there.
+        let share = last.com_offset_est[0] / last.com_offset_true[0];
+        assert!(share > 0.5, "the estimate is {share} of the offset forward");
         assert!(roll <= 0.05 && pitch <= 0.05, "roll {roll}, pitch {pitch}");
         assert!(error <= 0.03, "the offset is {error} m off");
     }

@@ -3,8 +3,8 @@
 //! ground is not told to the controller):
 //! - the paper's vehicle with 30 kg at 0.3 m/s climbs an 8 cm step at x = 2 m and goes on past
 //!   it, all four feet on the step;
-//! - with 30 kg at 0.4 m/s it crosses a 3 cm rough field for 12 s without falling, for three
-//!   fields.
+//! - with 30 kg at 0.4 m/s it crosses a 3 cm rough field for 12 s without falling and with the
+//!   torso within 5 cm of its height, for three fields.
 //!
 //! Release only: `cargo test --release -p trot --test terrain -- --nocapture`.
 
@@ -59,6 +59,7 @@ fn the_vehicle_crosses_a_3_cm_rough_field_with_30_kg() {
             1e3 * worst
         );
         assert_eq!(r.ending, Ending::Completed, "seed {seed}");
+        assert!(worst <= 0.05, "seed {seed}: the height strayed {worst} m");
         assert!(last.x > trot::spec::SLOPE_START + 1.5, "seed {seed}: it reached x = {} m", last.x);
     }
 }

@@ -199,10 +199,23 @@ impl Terrain {
         };
         match self {
             Terrain::Steps { steps } => {
-                let deepest = risen(steps)
-                    .filter_map(|(x, top)| pressed(Plane::off_step(x, top, center)))
-                    .max_by(|a, b| a.1.total_cmp(&b.1));
-                [pressed(Plane::level(0.0)), deepest]
+                // The deepest level face (the floor or a tread) and the deepest riser or edge:
+                // in a corner of the staircase both push, as the two faces of a valley.
+                let deepest = |a: Option<(Plane, f64)>, b: (Plane, f64)| match a {
+                    Some(a) if a.1 >= b.1 => Some(a),
+                    _ => Some(b),
+                };
+                let (mut level, mut upright) = (pressed(Plane::level(0.0)), None);
+                for (x, top) in risen(steps) {
+                    if let Some(touch) = pressed(Plane::off_step(x, top, center)) {
+                        if touch.0.normal == Vector3::z() {
+                            level = deepest(level, touch);
+                        } else {
+                            upright = deepest(upright, touch);
+                        }
+                    }
+                }
+                [level, upright]
             }
             Terrain::Rough { .. } => {
                 let (h, slope) = self.field(center.x, center.y);
@@ -290,15 +303,18 @@ impl Terrain {
         (fade * bumps, nalgebra::Vector2::new(fade * d_x + d_fade * bumps, fade * d_y))
     }
 
-    /// The slope of the face below `x` (rad, rising along +x): the incline's angle, the
-    /// slope's angle from its start on, and 0 on flat ground.
-    pub fn slope_at(&self, x: f64) -> f64 {
+    /// The slope of the face below `(x, y)` along the heading `yaw` (rad, positive rising
+    /// ahead): the incline's or the slope's angle along it, a rough field's gradient along it,
+    /// and 0 on flat ground and on a step's tread (a riser is no face to stand on).
+    pub fn slope_along(&self, x: f64, y: f64, yaw: f64) -> f64 {
+        let along_x = |angle: f64| (angle.tan() * yaw.cos()).atan();
         match *self {
-            Terrain::Incline { angle } => angle,
-            Terrain::FlatThenSlope { start, angle } if x >= start => angle,
-            // A step's tread is level; a rough field's slope is that along x below the
-            // middle of the path.
-            Terrain::Rough { .. } => self.field(x, 0.0).1.x.atan(),
+            Terrain::Incline { angle } => along_x(angle),
+            Terrain::FlatThenSlope { start, angle } if x >= start => along_x(angle),
+            Terrain::Rough { .. } => {
+                let (_, gradient) = self.field(x, y);
+                (gradient.x * yaw.cos() + gradient.y * yaw.sin()).atan()
+            }
             _ => 0.0,
         }
     }
@@ -402,7 +418,7 @@ mod tests {
         assert_eq!(plane.normal, -Vector3::x());
         assert!((depth - 0.01).abs() < 1e-12, "{depth}");
         // On the tread: pushed up.
-        let (plane, depth) = steps.touches(&Vector3::new(2.2, 0.0, 0.105), r)[1].unwrap();
+        let (plane, depth) = steps.touches(&Vector3::new(2.2, 0.0, 0.105), r)[0].unwrap();
         assert_eq!(plane.normal, Vector3::z());
         assert!((depth - 0.005).abs() < 1e-12, "{depth}");
         // On the edge: along the line from the edge to the centre.
@@ -416,6 +432,17 @@ mod tests {
     }
 
     #[test]
+    fn in_a_corner_of_the_staircase_the_tread_and_the_next_riser_both_push() {
+        let steps = Terrain::Steps {
+            steps: vec![Step { x: 1.0, height: 0.1 }, Step { x: 1.5, height: 0.1 }],
+        };
+        let t = steps.touches(&Vector3::new(1.48, 0.0, 0.12), 0.03);
+        let (tread, riser) = (t[0].expect("the tread pushes"), t[1].expect("the riser pushes"));
+        assert_eq!((tread.0.normal, riser.0.normal), (Vector3::z(), -Vector3::x()));
+        assert!((tread.1 - 0.01).abs() < 1e-12 && (riser.1 - 0.01).abs() < 1e-12, "{t:?}");
+    }
+
+    #[test]
     fn steps_stack_into_a_staircase() {
         let steps = Terrain::Steps {
             steps: vec![Step { x: 1.0, height: 0.1 }, Step { x: 1.5, height: 0.05 }],
@@ -423,7 +450,7 @@ mod tests {
         assert_eq!(steps.height_at(1.2, 0.0), 0.1);
         assert!((steps.height_at(1.6, 0.0) - 0.15).abs() < 1e-15);
         // A foot on the second tread is pushed by it, not by the first step below it.
-        let (plane, depth) = steps.touches(&Vector3::new(1.7, 0.0, 0.17), 0.03)[1].unwrap();
+        let (plane, depth) = steps.touches(&Vector3::new(1.7, 0.0, 0.17), 0.03)[0].unwrap();
         assert_eq!(plane.normal, Vector3::z());
         assert!((depth - 0.01).abs() < 1e-12);
     }
@@ -448,6 +475,20 @@ mod tests {
         let other = Terrain::Rough { amplitude: 0.03, cell: 0.5, start: 2.0, seed: 8 };
         assert_eq!(rough.height_at(4.3, 0.2), rough.clone().height_at(4.3, 0.2));
         assert_ne!(rough.height_at(4.3, 0.2), other.height_at(4.3, 0.2));
+    }
+
+    #[test]
+    fn the_slope_along_a_heading_is_that_of_the_face_below() {
+        let incline = Terrain::Incline { angle: 0.2 };
+        assert!((incline.slope_along(1.0, 0.0, 0.0) - 0.2).abs() < 1e-15);
+        assert!(incline.slope_along(1.0, 0.0, std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        let steps = Terrain::Steps { steps: vec![Step { x: 2.0, height: 0.08 }] };
+        assert_eq!(steps.slope_along(2.0, 0.0, 0.0), 0.0, "at the riser the tread is level");
+        let rough = Terrain::Rough { amplitude: 0.03, cell: 0.5, start: 0.0, seed: 3 };
+        let (x, y, yaw, e) = (1.3, 0.4, 0.7f64, 1e-6);
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let rise = rough.height_at(x + e * c, y + e * s) - rough.height_at(x - e * c, y - e * s);
+        assert!((rough.slope_along(x, y, yaw) - (rise / (2.0 * e)).atan()).abs() < 1e-8);
     }
 
     #[test]
