@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use controller::models::{BUILTIN, Description, UrdfSource};
 
-use crate::demo::{Demo, DemoState, TerrainChoice, parse_estimator, parse_kind};
+use crate::demo::{Demo, DemoState, TerrainChoice, parse_estimator, parse_gait, parse_kind};
 use crate::dynamics::{AbaDerivatives, Dynamics, RneaDerivatives};
 use crate::kernels::KernelBench;
 
@@ -233,6 +233,11 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
         ("vyCommand", s.vy_command),
         ("vxTarget", s.vx_target),
         ("vyTarget", s.vy_target),
+        ("yawRateCommand", s.yaw_rate_command),
+        ("yawRateTarget", s.yaw_rate_target),
+        ("yawRate", s.yaw_rate),
+        ("pushX", s.push[0]),
+        ("pushY", s.push[1]),
         ("massEstimate", s.mass_estimate),
         ("massTrue", s.mass_true),
         ("loadMass", s.load_mass),
@@ -246,6 +251,8 @@ fn state_object(s: &DemoState, fault: Option<&str>) -> Object {
     }
     set(&o, "controller", JsValue::from_str(s.controller.name()));
     set(&o, "estimator", JsValue::from_str(s.estimator.name()));
+    set(&o, "gait", JsValue::from_str(s.gait.name()));
+    set(&o, "gaitRunning", JsValue::from_str(s.gait_running.name()));
     set(&o, "pendingController", s.pending.map_or(JsValue::NULL, |k| JsValue::from_str(k.name())));
     for (key, value) in [
         ("fallen", s.fallen),
@@ -311,6 +318,41 @@ impl Simulation {
         self.demo.set_command(forward, lateral).map_err(error)
     }
 
+    /// The operator's target yaw rate (rad/s, counter-clockwise seen from above), within
+    /// `scene().yawRateMax` either way.
+    #[wasm_bindgen(js_name = setYawRate)]
+    pub fn set_yaw_rate(&mut self, rate: f64) -> Result<(), JsError> {
+        self.demo.set_yaw_rate(rate).map_err(error)
+    }
+
+    /// The gait, one of `scene().gaits`: `"stand"`, `"trot"`, `"walk"`, `"pace"` or
+    /// `"bound"`. The controller finishes the swings in progress, then starts it.
+    #[wasm_bindgen(js_name = setGait)]
+    pub fn set_gait(&mut self, name: &str) -> Result<(), JsError> {
+        self.demo.set_gait(parse_gait(name).map_err(error)?);
+        Ok(())
+    }
+
+    /// The gait chosen.
+    #[wasm_bindgen(getter)]
+    pub fn gait(&self) -> String {
+        self.demo.gait().name().to_string()
+    }
+
+    /// Pushes the torso by a drag of `dx`, `dy` m (world): a horizontal force of
+    /// `scene().push.gain` N/m times the drag, clamped at `scene().push.max` N, until
+    /// `releasePush()`. Returns the force `[fx, fy]` (N).
+    #[wasm_bindgen(js_name = dragPush)]
+    pub fn drag_push(&mut self, dx: f64, dy: f64) -> Result<Vec<f64>, JsError> {
+        self.demo.drag_push([dx, dy]).map(|f| f.to_vec()).map_err(error)
+    }
+
+    /// Ends the push.
+    #[wasm_bindgen(js_name = releasePush)]
+    pub fn release_push(&mut self) {
+        self.demo.release_push();
+    }
+
     /// `"cd-smc"` or `"vmc"`; takes over at the next trot cycle.
     #[wasm_bindgen(js_name = setController)]
     pub fn set_controller(&mut self, name: &str) -> Result<(), JsError> {
@@ -353,12 +395,23 @@ impl Simulation {
     }
 
     /// Drops a load of `mass` kg onto the torso now, from `dropHeight` m above it (default
-    /// 7 % of the robot's standing height: 0.05 m on the vehicle).
+    /// 7 % of the robot's standing height: 0.05 m on the vehicle), its centre `forward` and
+    /// `left` m from the top face's centre (default 0; within `scene().load.offsetRange`).
     #[wasm_bindgen(js_name = dropLoad)]
-    pub fn drop_load(&mut self, mass: f64, drop_height: Option<f64>) -> Result<(), JsError> {
+    pub fn drop_load(
+        &mut self,
+        mass: f64,
+        drop_height: Option<f64>,
+        forward: Option<f64>,
+        left: Option<f64>,
+    ) -> Result<(), JsError> {
+        let offset = [forward.unwrap_or(0.0), left.unwrap_or(0.0)];
         match drop_height {
-            Some(height) => self.demo.drop_load_from(mass, height),
-            None => self.demo.drop_load(mass),
+            Some(height) => self.demo.drop_load_at(mass, height, offset),
+            None => {
+                let height = self.demo.default_drop_height();
+                self.demo.drop_load_at(mass, height, offset)
+            }
         }
         .map_err(error)
     }
@@ -375,21 +428,22 @@ impl Simulation {
         self.demo.reset(terrain).map_err(error)
     }
 
-    /// Starts again on `"flat"` or `"slope"`.
+    /// Starts again on `"flat"`, `"slope"` or `"step"`.
     #[wasm_bindgen(js_name = setTerrain)]
     pub fn set_terrain(&mut self, name: &str) -> Result<(), JsError> {
         let terrain = TerrainChoice::parse(name).map_err(error)?;
         self.demo.reset(terrain).map_err(error)
     }
 
-    /// `"flat"` or `"slope"`.
+    /// `"flat"`, `"slope"` or `"step"`.
     #[wasm_bindgen(getter)]
     pub fn terrain(&self) -> String {
         self.demo.terrain().name().to_string()
     }
 
-    /// `{t, z, zDes, vx, vy, vxCommand, vyCommand, vxTarget, vyTarget, massEstimate, massTrue,
-    /// loadMass, x, y, zEstimate, vxEstimate, vyEstimate, controller, estimator,
+    /// `{t, z, zDes, vx, vy, vxCommand, vyCommand, vxTarget, vyTarget, yawRateCommand,
+    /// yawRateTarget, yawRate, pushX, pushY, massEstimate, massTrue, loadMass, x, y,
+    /// zEstimate, vxEstimate, vyEstimate, controller, estimator, gait, gaitRunning,
     /// pendingController, fallen, loadPresent, loadCarried, loadOn, trotting, contacts, fault}`.
     /// `zEstimate`, `vxEstimate` and `vyEstimate` are the state the controller was given (the
     /// truth under `"truth"`).
@@ -413,8 +467,9 @@ impl Simulation {
         self.demo.take_samples()
     }
 
-    /// The scene to draw: `{links, shapes: [{link, name, shape, placement}], load: {size},
-    /// terrain, samplePeriod, sampleWidth, controlPeriod}`.
+    /// The scene to draw: `{links, shapes: [{link, name, shape, placement}], load: {size,
+    /// range, offsetRange}, push: {gain, max}, step: {x, height}, yawRateMax, gaits,
+    /// standingHeight, terrain, samplePeriod, sampleWidth, controlPeriod}`.
     pub fn scene(&self) -> Result<JsValue, JsError> {
         js_sys::JSON::parse(&self.demo.scene_json())
             .map_err(|_| error("the scene is not valid JSON".into()))

@@ -9,7 +9,8 @@
 //! - **Commands** are ramped at [`SPEED_RAMP`] toward the operator's target; the speed errors
 //!   are measured against the ramped command, which is what the controller is given.
 //! - **Switching controller** (or changing the sliding-mode parameters) takes effect at the
-//!   next start of a trot cycle, when FL and RR lift off, or at once while standing. A new
+//!   next start of a gait cycle (in the trot, when FL and RR lift off), or at once while
+//!   standing. A new
 //!   controller starts its gait cycle there, so its schedule lines up with the old one's and no
 //!   foot is yanked out of its phase. A change of the sliding-mode parameters keeps the current
 //!   mass estimate; switching from VMC to CD+SMC starts the estimate from its initial value,
@@ -19,15 +20,21 @@
 //!   [`Rig::use_estimator`]). The estimator starts from the robot at rest, so switching starts
 //!   the run again, as a change of terrain does. The plot samples and the state carry the
 //!   estimate beside the truth.
+//! - **Yaw rate and gait**: the operator's yaw rate is ramped at [`YAW_RAMP`] as the speeds
+//!   are; the gait chosen ([`Demo::set_gait`]) is commanded from the trot's start on, and the
+//!   controller finishes the swings in progress before it starts a new one.
+//! - **Pushes** ([`Demo::drag_push`]): a horizontal force on the torso proportional to the
+//!   operator's drag, [`push_gain`], clamped at [`MAX_PUSH_RATIO`] times the robot's weight,
+//!   given to the plant as pushes of [`PUSH_SLICE`] s while the drag lasts.
 //! - **Fallen**: `closed_loop`'s fall rule, or a fault of the plant or the controller (then
 //!   the simulation stops and [`Demo::fault`] says why). It stays set until [`Demo::reset`].
 
-use closed_loop::{Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads};
+use closed_loop::{Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads, orientation};
 use controller::estimation::EstimationParams;
 use controller::gait::{Gait, GaitMode, LegPhase};
 use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Params, SmcParams};
-use sim::{Event, Scenario, Terrain};
+use sim::{Event, Push, Scenario, Step, Terrain};
 use spatial::{Data, FrameKind};
 
 /// The paper's flat-ground command, the vehicle's default target: 0.8 m/s forward, 0.2 m/s to
@@ -51,6 +58,21 @@ pub const LOAD_RANGE: [f64; 2] = [0.005, 1.5];
 /// moments of a 0.8 m/s trot under CD+SMC, the load slid off the vehicle's torso 6 times and the
 /// vehicle fell 4 times; from 0.05 m, never (0.1 m: once off).
 pub const LOAD_DROP_FRACTION: f64 = 0.073;
+/// Largest yaw rate the demo accepts (rad/s, either way): the trot CLI has no yaw command to
+/// borrow a limit from, so this one is ours. 0.5 rad/s turns the vehicle's 0.95 m body at its
+/// ends by about 0.24 m/s, below its lateral speed limit [`MAX_LATERAL`].
+pub const MAX_YAW_RATE: f64 = 0.5;
+/// How fast the yaw rate command follows the operator's target (rad/s^2).
+pub const YAW_RAMP: f64 = 1.0;
+/// The step of the demo's step terrain: its riser 2 m ahead of the start (where the slope
+/// starts), its height this fraction of the robot's standing height: 8 cm on the vehicle's
+/// 0.687 m, the step the trot CLI's tests climb.
+pub const STEP: (f64, f64) = (2.0, 0.08 / 0.687);
+/// Largest push, as a multiple of the robot's weight: the trot CLI's `--push` limit.
+pub const MAX_PUSH_RATIO: f64 = 1.5;
+/// How long each push given to the plant lasts while a drag goes on (s): the force follows the
+/// drag in these slices, and acts this long at most after the release.
+pub const PUSH_SLICE: f64 = 0.02;
 /// The slope of the demo's slope terrain: 0.1 rad (5.7 degrees) from 2 m ahead of the start.
 pub const SLOPE: (f64, f64) = (2.0, 0.1);
 /// The longest stretch [`Demo::advance`] takes in one call (s).
@@ -78,6 +100,9 @@ pub enum TerrainChoice {
     Flat,
     /// Flat, then a 0.1 rad slope rising from 2 m ahead of the start ([`SLOPE`]).
     Slope,
+    /// Flat, then a step up across the path 2 m ahead of the start, its height scaled to the
+    /// robot ([`STEP`]).
+    Step,
 }
 
 impl TerrainChoice {
@@ -86,24 +111,47 @@ impl TerrainChoice {
         match name {
             "flat" => Ok(Self::Flat),
             "slope" => Ok(Self::Slope),
-            other => Err(format!("unknown terrain '{other}': use \"flat\" or \"slope\"")),
+            "step" => Ok(Self::Step),
+            other => Err(format!("unknown terrain '{other}': use \"flat\", \"slope\" or \"step\"")),
         }
     }
 
-    /// `"flat"` or `"slope"`.
+    /// `"flat"`, `"slope"` or `"step"`.
     pub fn name(self) -> &'static str {
         match self {
             Self::Flat => "flat",
             Self::Slope => "slope",
+            Self::Step => "step",
         }
     }
 
-    fn terrain(self) -> Terrain {
+    /// The ground for `robot`.
+    fn terrain(self, robot: &Description) -> Terrain {
         match self {
             Self::Flat => Terrain::Flat { height: 0.0 },
             Self::Slope => Terrain::FlatThenSlope { start: SLOPE.0, angle: SLOPE.1 },
+            Self::Step => Terrain::Steps { steps: vec![step(robot)] },
         }
     }
+}
+
+/// The step of [`TerrainChoice::Step`] for `robot` ([`STEP`]).
+pub fn step(robot: &Description) -> Step {
+    Step { x: STEP.0, height: STEP.1 * robot.standing_height }
+}
+
+/// The push per metre of drag (N/m): the robot's weight per standing height, so that a drag
+/// as long as the robot stands tall pushes with its weight (the vehicle: 3.0 kN/m).
+pub fn push_gain(mass: f64, gravity: f64, standing_height: f64) -> f64 {
+    mass * gravity / standing_height
+}
+
+/// From one of [`Gait::ALL`]'s names.
+pub fn parse_gait(name: &str) -> Result<Gait, String> {
+    Gait::from_name(name).ok_or_else(|| {
+        let names: Vec<String> = Gait::ALL.iter().map(|g| format!("\"{}\"", g.name())).collect();
+        format!("unknown gait '{name}': use one of {}", names.join(", "))
+    })
 }
 
 /// From `"cd-smc"` or `"vmc"` ([`ControllerKind::name`]).
@@ -143,6 +191,18 @@ pub struct DemoState {
     pub vx_target: f64,
     /// The operator's lateral target (m/s).
     pub vy_target: f64,
+    /// The ramped yaw rate command the controller is given (rad/s, counter-clockwise).
+    pub yaw_rate_command: f64,
+    /// The operator's yaw rate target (rad/s).
+    pub yaw_rate_target: f64,
+    /// The torso's yaw rate (rad/s, world z).
+    pub yaw_rate: f64,
+    /// The gait the operator chose, commanded from the trot's start on.
+    pub gait: Gait,
+    /// The gait the controller's schedule runs (the previous one while it finishes swings).
+    pub gait_running: Gait,
+    /// The push on the torso now (N, world x and y), zero without a drag.
+    pub push: [f64; 2],
     /// The mass the controller's torso model uses (kg): CD+SMC's estimate, VMC's fixed mass.
     pub mass_estimate: f64,
     /// The true mass on the feet: the robot's, plus the load while it is on (kg).
@@ -176,8 +236,16 @@ pub struct DemoState {
     pub y: f64,
     /// Feet in contact: FL, FR, RL, RR.
     pub contacts: [bool; 4],
-    /// Whether the gait is trotting.
+    /// Whether the gait is stepping (any gait but standing, or finishing its swings).
     pub trotting: bool,
+}
+
+/// The operator's push: the force and until when the plant has it.
+#[derive(Clone, Copy, Debug)]
+struct Drag {
+    force: [f64; 2],
+    /// The end of the last push slice given to the plant (s).
+    until: f64,
 }
 
 /// The controller and what it needs to be rebuilt.
@@ -196,6 +264,9 @@ pub struct Demo {
     params: Params,
     pending: Option<Pending>,
     ramp: SpeedRamp,
+    yaw_target: f64,
+    gait: Gait,
+    drag: Option<Drag>,
     command: Command,
     fault: Option<String>,
     fallen: bool,
@@ -251,6 +322,9 @@ impl Demo {
             params,
             pending: None,
             ramp,
+            yaw_target: 0.0,
+            gait: Gait::Trot,
+            drag: None,
             fault: None,
             fallen: false,
             data,
@@ -285,6 +359,7 @@ impl Demo {
         self.next_sample = SAMPLE_PERIOD;
         self.ticks = 0;
         self.ramp.command = (0.0, 0.0);
+        self.drag = None;
         self.command = self.next_command(0.0);
         Ok(())
     }
@@ -349,6 +424,28 @@ impl Demo {
         Ok(())
     }
 
+    /// Sets the operator's target yaw rate (rad/s, counter-clockwise seen from above).
+    pub fn set_yaw_rate(&mut self, rate: f64) -> Result<(), String> {
+        if !(rate.is_finite() && rate.abs() <= MAX_YAW_RATE) {
+            return Err(format!(
+                "yaw rate {rate} rad/s is outside [-{MAX_YAW_RATE}, {MAX_YAW_RATE}]"
+            ));
+        }
+        self.yaw_target = rate;
+        Ok(())
+    }
+
+    /// Chooses the gait, commanded from the trot's start on: the controller finishes the
+    /// swings in progress, then starts it ([`Gait::Stand`]: stands).
+    pub fn set_gait(&mut self, gait: Gait) {
+        self.gait = gait;
+    }
+
+    /// The gait chosen.
+    pub fn gait(&self) -> Gait {
+        self.gait
+    }
+
     /// Asks for another controller; it takes over at the next trot cycle (at once while
     /// standing).
     pub fn set_controller(&mut self, kind: ControllerKind) {
@@ -407,14 +504,36 @@ impl Demo {
         LOAD_RANGE.map(|r| r * self.rig.robot_mass())
     }
 
-    /// Drops a load of `mass` kg onto the torso now, from [`LOAD_DROP_FRACTION`] of the robot's
-    /// standing height above it.
+    /// Drops a load of `mass` kg onto the torso now, from [`Demo::default_drop_height`].
     pub fn drop_load(&mut self, mass: f64) -> Result<(), String> {
-        self.drop_load_from(mass, LOAD_DROP_FRACTION * self.robot.standing_height)
+        self.drop_load_from(mass, self.default_drop_height())
+    }
+
+    /// The gap the load falls from by default (m): [`LOAD_DROP_FRACTION`] of the robot's
+    /// standing height.
+    pub fn default_drop_height(&self) -> f64 {
+        LOAD_DROP_FRACTION * self.robot.standing_height
     }
 
     /// Drops a load of `mass` kg onto the torso now, from `height` (m, up to 1) above it.
     pub fn drop_load_from(&mut self, mass: f64, height: f64) -> Result<(), String> {
+        self.drop_load_at(mass, height, [0.0; 2])
+    }
+
+    /// The largest load offsets the demo accepts (m, forward and to the left, either way): the
+    /// load's whole footprint stays on the top face, half the face's side less half the load's
+    /// (the vehicle: 0.25 m forward, 0.025 m to the side). The plant bears the load at points
+    /// over the face only, so an overhanging load rests on its middle row and rolls off: 5 cm to
+    /// the side, within the face's half width, rolled the vehicle's off in 0.4 s.
+    pub fn load_offset_range(&self) -> [f64; 2] {
+        let face = &self.robot.top_face;
+        let load = face.load_size();
+        [0.5 * (face.size[0] - load[0]), 0.5 * (face.size[1] - load[1])]
+    }
+
+    /// Drops a load of `mass` kg now, from `height` (m, up to 1) above the torso, its centre
+    /// `offset` (m, forward and to the left, along the torso) from the top face's centre.
+    pub fn drop_load_at(&mut self, mass: f64, height: f64, offset: [f64; 2]) -> Result<(), String> {
         let [low, high] = self.load_range();
         if !(mass.is_finite() && (low..=high).contains(&mass)) {
             return Err(format!("load mass {mass} kg is outside [{low}, {high}]"));
@@ -422,7 +541,16 @@ impl Demo {
         if !(height.is_finite() && (0.0..=1.0).contains(&height)) {
             return Err(format!("drop height {height} m is outside [0, 1]"));
         }
-        let drop = loads::drop_now(&self.robot, self.rig.plant().time(), mass, height, [0.0; 2]);
+        let range = self.load_offset_range();
+        for ((name, value), max) in ["forward", "left"].iter().zip(offset).zip(range) {
+            if !(value.is_finite() && value.abs() <= max) {
+                return Err(format!(
+                    "load offset {name} {value} m puts the load over the top face's edge: \
+                     within [-{max:.3}, {max:.3}] m"
+                ));
+            }
+        }
+        let drop = loads::drop_now(&self.robot, self.rig.plant().time(), mass, height, offset);
         self.rig.plant_mut().schedule(Event::LoadDrop(drop)).map_err(|e| e.to_string())
     }
 
@@ -430,6 +558,60 @@ impl Demo {
     pub fn remove_load(&mut self) -> Result<(), String> {
         let removal = loads::lift_now(self.rig.plant().time());
         self.rig.plant_mut().schedule(Event::LoadRemoval(removal)).map_err(|e| e.to_string())
+    }
+
+    /// The push per metre of drag (N/m, [`push_gain`]) and the largest push (N,
+    /// [`MAX_PUSH_RATIO`] times the robot's weight).
+    pub fn push_limits(&self) -> (f64, f64) {
+        let mass = self.rig.robot_mass();
+        let g = self.gravity();
+        (push_gain(mass, g, self.robot.standing_height), MAX_PUSH_RATIO * mass * g)
+    }
+
+    /// The magnitude of gravity in the plant (m/s^2).
+    fn gravity(&self) -> f64 {
+        self.rig.plant().model().gravity().norm()
+    }
+
+    /// Pushes the torso by a drag of `drag` m (world x and y): a horizontal force of
+    /// [`push_gain`] times the drag, its magnitude clamped at the largest push, acting from
+    /// now until [`Demo::release_push`]. Returns the force (N).
+    pub fn drag_push(&mut self, drag: [f64; 2]) -> Result<[f64; 2], String> {
+        if let Some(bad) = drag.iter().find(|d| !d.is_finite()) {
+            return Err(format!("push drag {bad} m is not a finite length"));
+        }
+        let (gain, max) = self.push_limits();
+        // Scaled by its largest component first, so that no finite drag overflows.
+        let largest = drag[0].abs().max(drag[1].abs());
+        let force = if largest == 0.0 {
+            [0.0; 2]
+        } else {
+            let unit = drag.map(|d| d / largest);
+            let norm = unit[0].hypot(unit[1]);
+            let magnitude = (gain * largest * norm).min(max);
+            unit.map(|u| u / norm * magnitude)
+        };
+        let until = self.drag.map_or(f64::NEG_INFINITY, |d| d.until);
+        self.drag = Some(Drag { force, until });
+        Ok(force)
+    }
+
+    /// Ends the push (the last slice given to the plant runs out, [`PUSH_SLICE`] at most).
+    pub fn release_push(&mut self) {
+        self.drag = None;
+    }
+
+    /// Gives the plant the next slice of the operator's push once the last one ends.
+    fn feed_push(&mut self) -> Result<(), String> {
+        let Some(drag) = self.drag.as_mut() else { return Ok(()) };
+        let now = self.rig.plant().time();
+        if now + 0.5 * self.rig.plant().control_period() < drag.until {
+            return Ok(());
+        }
+        let [x, y] = drag.force;
+        drag.until = now + PUSH_SLICE;
+        let push = Push { time: now, duration: PUSH_SLICE, force: [x, y, 0.0], point: [0.0; 3] };
+        self.rig.plant_mut().schedule(Event::Push(push)).map_err(|e| e.to_string())
     }
 
     /// Advances the simulation by `seconds` of simulated time (whole control periods). After
@@ -463,6 +645,7 @@ impl Demo {
             self.switch()?;
             out = self.rig.control(&state, &self.command).map_err(at)?;
         }
+        self.feed_push()?;
         match self.rig.step(&out.torques) {
             Ok(()) => {}
             Err(Stop::Fell { .. }) => self.fallen = true,
@@ -476,10 +659,15 @@ impl Demo {
         Ok(())
     }
 
-    /// Whether the tick just done started a trot cycle (FL lifted off), or the gait stands.
+    /// Whether the tick just done started a gait cycle (the leg of offset 0 lifted off: FL in
+    /// the trot, the pace and the bound, RL in the walk), or the gait stands.
     fn at_cycle_start(&self, previous: &[LegPhase; 4]) -> bool {
         let d = &self.rig.controller().output().diagnostics;
-        d.mode == GaitMode::Standing || (previous[0].is_stance() && !d.phases[0].is_stance())
+        let lead = d
+            .gait
+            .pattern(&self.params.gait)
+            .map_or(0, |p| p.offsets.iter().position(|&o| o == 0.0).unwrap_or(0));
+        d.mode == GaitMode::Standing || (previous[lead].is_stance() && !d.phases[lead].is_stance())
     }
 
     /// The pending controller takes over.
@@ -507,12 +695,21 @@ impl Demo {
     fn next_command(&mut self, dt: f64) -> Command {
         let trot = self.rig.plant().time() >= TROT_START - 1e-9;
         let (forward, lateral) = if trot { self.ramp.advance(dt) } else { (0.0, 0.0) };
+        let yaw_rate = if trot { self.ramped_yaw_rate(dt) } else { 0.0 };
         Command {
             forward_speed: forward,
             lateral_speed: lateral,
-            gait: if trot { Gait::Trot } else { Gait::Stand },
+            yaw_rate,
+            gait: if trot { self.gait } else { Gait::Stand },
             ..Command::standing(self.robot.standing_height)
         }
+    }
+
+    /// The yaw rate command moved toward the target by at most [`YAW_RAMP`] over `dt`.
+    fn ramped_yaw_rate(&self, dt: f64) -> f64 {
+        let now = self.command.yaw_rate;
+        let step = YAW_RAMP * dt;
+        now + (self.yaw_target - now).clamp(-step, step)
     }
 
     fn record(&mut self) {
@@ -538,7 +735,7 @@ impl Demo {
     /// What the page shows now.
     pub fn state(&self) -> DemoState {
         let plant = self.rig.plant();
-        let q = plant.q();
+        let (q, v) = (plant.q(), plant.v());
         let d = &self.rig.controller().output().diagnostics;
         let velocity = heading_velocity(plant);
         let load = plant.load();
@@ -556,6 +753,12 @@ impl Demo {
             vy_command: self.command.lateral_speed,
             vx_target: self.ramp.target.0,
             vy_target: self.ramp.target.1,
+            yaw_rate_command: self.command.yaw_rate,
+            yaw_rate_target: self.yaw_target,
+            yaw_rate: (orientation(q) * nalgebra::Vector3::new(v[3], v[4], v[5])).z,
+            gait: self.gait,
+            gait_running: d.gait,
+            push: self.drag.map_or([0.0; 2], |d| d.force),
             mass_estimate: d.mass_estimate,
             mass_true: self.rig.robot_mass()
                 + if carried { load.as_ref().map_or(0.0, |l| l.mass) } else { 0.0 },
@@ -612,7 +815,8 @@ impl Demo {
 
     /// The scene for the renderer as JSON: the robot's name, the links (names), the shapes on
     /// them with their placement in the link (column-major 4 x 4; [`crate::scene::shapes`]),
-    /// the load's size, the load masses accepted, and the terrain.
+    /// the load's size, the load masses and offsets accepted, the push's gain and limit, the
+    /// yaw rate limit, the gaits, the step of the step terrain, and the terrain.
     pub fn scene_json(&self) -> String {
         let plant = self.rig.plant();
         let shapes = crate::scene::shapes(plant.model(), &self.robot, &self.links);
@@ -621,12 +825,26 @@ impl Demo {
             TerrainChoice::Slope => {
                 serde_json::json!({"type": "slope", "start": SLOPE.0, "angle": SLOPE.1})
             }
+            TerrainChoice::Step => {
+                let Step { x, height } = step(&self.robot);
+                serde_json::json!({"type": "step", "x": x, "height": height})
+            }
         };
+        let (gain, max_push) = self.push_limits();
+        let gaits: Vec<&str> = Gait::ALL.iter().map(|g| g.name()).collect();
         serde_json::json!({
             "robot": self.robot.name,
             "links": self.link_names(),
             "shapes": shapes,
-            "load": {"size": self.robot.top_face.load_size(), "range": self.load_range()},
+            "load": {
+                "size": self.robot.top_face.load_size(),
+                "range": self.load_range(),
+                "offsetRange": self.load_offset_range(),
+            },
+            "push": {"gain": gain, "max": max_push},
+            "step": step(&self.robot),
+            "yawRateMax": MAX_YAW_RATE,
+            "gaits": gaits,
             "standingHeight": self.robot.standing_height,
             "terrain": terrain,
             "samplePeriod": SAMPLE_PERIOD,
@@ -646,7 +864,7 @@ fn new_rig(
     params: &Params,
     estimator: StateSource,
 ) -> Result<Rig, String> {
-    let scenario = Scenario { terrain: terrain.terrain(), ..Scenario::default() };
+    let scenario = Scenario { terrain: terrain.terrain(robot), ..Scenario::default() };
     let mut rig =
         Rig::new(robot, scenario, kind, Some(params.clone()), true).map_err(|e| e.to_string())?;
     if estimator == StateSource::Estimator {

@@ -7,8 +7,9 @@
 //!   momentum matrix `Ag`, frame placements for given `q`, `v`, `a` on typed arrays
 //!   ([`dynamics`]).
 //! - `Simulation`: a robot (the paper's vehicle, another built-in robot, or a URDF described
-//!   on the fly) on the plant with the paper's controller, commanded, loaded and unloaded,
-//!   switched between CD+SMC and VMC, with its state, its plot samples and the world
+//!   on the fly) on the plant with the paper's controller, commanded (speeds, yaw rate, gait),
+//!   pushed, loaded (off centre too) and unloaded, on flat ground, a slope or a step, switched
+//!   between CD+SMC and VMC, with its state, its plot samples and the world
 //!   transforms of every link, the feet and the load for rendering ([`demo`], drawn as
 //!   [`scene`] says).
 //! - `KernelBench`: the dynamics kernels timed in WebAssembly against native ([`kernels`]).

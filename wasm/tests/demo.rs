@@ -3,8 +3,11 @@
 
 use closed_loop::StateSource;
 use controller::ControllerKind;
+use controller::gait::Gait;
+use controller::models::Description;
 use trot_wasm::demo::{
-    Demo, LOAD_DROP_FRACTION, SAMPLE_WIDTH, TerrainChoice, parse_estimator, parse_kind,
+    Demo, LOAD_DROP_FRACTION, MAX_PUSH_RATIO, SAMPLE_WIDTH, TerrainChoice, parse_estimator,
+    parse_gait, parse_kind,
 };
 use trot_wasm::dynamics::Dynamics;
 
@@ -118,7 +121,7 @@ fn out_of_range_input_is_refused_with_a_message() {
         "sliding-mode parameter D = inf is outside (0, 10000]",
         "cannot advance by -1 s: give a time in [0, 600] s",
         "unknown controller 'pid': use \"cd-smc\" or \"vmc\"",
-        "unknown terrain 'ice': use \"flat\" or \"slope\"",
+        "unknown terrain 'ice': use \"flat\", \"slope\" or \"step\"",
     ];
     assert_eq!(messages, expected.map(String::from));
     d.drop_load(30.0).unwrap();
@@ -223,4 +226,170 @@ fn with_the_estimator_the_run_restarts_and_the_estimate_follows_the_truth() {
     assert!((s.z_estimate - s.z).abs() < 1e-3 && (s.vx_estimate - s.vx).abs() < 0.01, "{s:?}");
     let e = parse_estimator("bogus").unwrap_err();
     assert!(e.contains("'bogus'") && e.contains("\"kf\"") && e.contains("\"truth\""), "{e}");
+}
+
+/// The mean of `f` over the states of `seconds` of simulation, sampled every 10 ms.
+fn mean_over(d: &mut Demo, seconds: f64, f: impl Fn(&trot_wasm::demo::DemoState) -> f64) -> f64 {
+    let n = (seconds / 0.01).round() as usize;
+    let mut sum = 0.0;
+    for _ in 0..n {
+        d.advance(0.01).unwrap();
+        sum += f(&d.state());
+    }
+    sum / n as f64
+}
+
+#[test]
+fn a_yaw_rate_command_turns_the_trotting_vehicle_and_a_rate_out_of_range_is_refused() {
+    let mut d = demo();
+    d.advance(1.5).unwrap();
+    d.set_yaw_rate(0.3).unwrap();
+    d.advance(1.0).unwrap();
+    let s = d.state();
+    assert!((s.yaw_rate_command - 0.3).abs() < 1e-9 && s.yaw_rate_target == 0.3, "{s:?}");
+    let rate = mean_over(&mut d, 2.0, |s| s.yaw_rate);
+    println!("yaw rate commanded 0.3 rad/s, measured {rate:.3} rad/s on average over 2 s");
+    assert!((rate - 0.3).abs() < 0.05, "mean yaw rate {rate} rad/s for 0.3");
+    assert!(!d.state().fallen);
+    assert_eq!(d.set_yaw_rate(0.6).unwrap_err(), "yaw rate 0.6 rad/s is outside [-0.5, 0.5]");
+    assert!(d.set_yaw_rate(f64::NAN).is_err());
+    assert_eq!(d.state().yaw_rate_target, 0.3, "a refused rate changes nothing");
+}
+
+#[test]
+fn a_gait_chosen_at_run_time_takes_over_after_the_swings_in_progress() {
+    let mut d = demo();
+    d.set_command(0.3, 0.0).unwrap();
+    d.advance(1.5).unwrap();
+    d.set_gait(parse_gait("walk").unwrap());
+    assert_eq!(d.gait(), Gait::Walk);
+    d.advance(1.0).unwrap();
+    assert_eq!(d.state().gait_running, Gait::Walk);
+    // The walk lifts one foot at a time: three or four down nearly always (a late touchdown
+    // leaves two for a few samples), where the trot has two.
+    let mut three = 0;
+    for _ in 0..200 {
+        d.advance(0.01).unwrap();
+        three += usize::from(d.state().contacts.iter().filter(|&&c| c).count() >= 3);
+    }
+    println!("walk: three or four feet down in {three} of 200 samples");
+    assert!(three >= 170, "three or four feet down in {three} of 200 samples");
+    // New parameters take over at the walk's cycle start, as RL lifts off after 0.75 s down
+    // (not as FL does: RL would have been swinging then), and it walks on. The new controller
+    // starts its cycle there, lifting RL.
+    d.set_smc(60.0, 1500.0, 30.0, 150.0).unwrap();
+    let (mut switched, mut three, mut rl_down) = (false, 0, Vec::new());
+    for _ in 0..200 {
+        d.advance(0.01).unwrap();
+        let s = d.state();
+        if !switched && s.pending.is_none() {
+            switched = true;
+            let before = &rl_down[rl_down.len().saturating_sub(10)..];
+            let down = before.iter().filter(|&&c| c).count();
+            assert!(
+                before.len() >= 3 && down == before.len(),
+                "RL down in {down} of the {} samples before the switch",
+                before.len()
+            );
+        }
+        rl_down.push(s.contacts[2]);
+        three += usize::from(s.contacts.iter().filter(|&&c| c).count() >= 3);
+    }
+    println!("walk after new parameters: three or four feet down in {three} of 200 samples");
+    assert!(switched && three >= 170 && !d.state().fallen, "{three} of 200 samples");
+    d.set_gait(Gait::Stand);
+    d.advance(1.0).unwrap();
+    let s = d.state();
+    assert!(!s.trotting && s.contacts == [true; 4] && !s.fallen, "{s:?}");
+    assert_eq!(
+        parse_gait("gallop").unwrap_err(),
+        "unknown gait 'gallop': use one of \"stand\", \"trot\", \"walk\", \"pace\", \"bound\""
+    );
+}
+
+#[test]
+fn the_step_terrain_has_a_step_scaled_to_the_robot_and_the_vehicle_climbs_it() {
+    let mut d = Demo::new(TerrainChoice::parse("step").unwrap()).unwrap();
+    let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
+    assert_eq!(scene["terrain"]["type"], "step");
+    assert_eq!(scene["terrain"]["x"], 2.0);
+    let height = scene["terrain"]["height"].as_f64().unwrap();
+    assert!((height - 0.08).abs() < 1e-12, "8 cm on the vehicle: {height}");
+    let go1 = Demo::with_robot(Description::builtin("go1").unwrap(), TerrainChoice::Step).unwrap();
+    let scene: serde_json::Value = serde_json::from_str(&go1.scene_json()).unwrap();
+    let expected = 0.08 / 0.687 * go1.robot().standing_height;
+    assert!((scene["terrain"]["height"].as_f64().unwrap() - expected).abs() < 1e-12);
+    d.advance(6.0).unwrap();
+    let s = d.state();
+    println!("on the step: x {:.2} m, height {:.4} m for {:.3}", s.x, s.z, s.z_des);
+    assert!(!s.fallen && s.x > 3.0, "past the step: {s:?}");
+    assert!((s.z - s.z_des).abs() < 0.02, "the height above the step: {s:?}");
+    let base_z = d.plant().q()[2];
+    assert!(base_z > 0.687 + 0.06, "the torso rose with the ground: z = {base_z}");
+}
+
+#[test]
+fn a_load_dropped_off_centre_stays_at_its_offset_and_one_over_the_edge_is_refused() {
+    let mut d = demo();
+    let [hx, hy] = d.load_offset_range();
+    let (face, load) = (d.robot().top_face.size, d.robot().top_face.load_size());
+    assert_eq!([hx, hy], [(face[0] - load[0]) / 2.0, (face[1] - load[1]) / 2.0]);
+    assert!((hx - 0.25).abs() < 1e-9 && (hy - 0.025).abs() < 1e-9, "{hx} {hy}");
+    d.advance(1.5).unwrap();
+    // At the corner of the range, trotting: it lands there and rides there.
+    let offset = [hx, -hy];
+    d.drop_load_at(60.0, d.default_drop_height(), offset).unwrap();
+    d.advance(2.0).unwrap();
+    let load = d.plant().load().expect("the load is there");
+    assert!(load.on_torso && !d.state().fallen);
+    let q = d.plant().q();
+    let centre = d.robot().top_face.center;
+    let rel = closed_loop::orientation(q).inverse()
+        * (load.position - nalgebra::Vector3::new(q[0], q[1], q[2]));
+    let landed = [rel.x - centre[0], rel.y - centre[1]];
+    println!("load offset asked {offset:?}, after 2 s of trot at {landed:?}");
+    assert!((landed[0] - offset[0]).abs() < 0.02 && (landed[1] - offset[1]).abs() < 0.02);
+    let mut d = demo();
+    assert_eq!(
+        d.drop_load_at(30.0, 0.05, [0.3, 0.0]).unwrap_err(),
+        "load offset forward 0.3 m puts the load over the top face's edge: within \
+         [-0.250, 0.250] m"
+    );
+    assert_eq!(
+        d.drop_load_at(30.0, 0.05, [0.0, -0.05]).unwrap_err(),
+        "load offset left -0.05 m puts the load over the top face's edge: within \
+         [-0.025, 0.025] m"
+    );
+    assert!(d.drop_load_at(30.0, 0.05, [f64::NAN, 0.0]).is_err());
+    assert!(!d.state().load_present, "a refused drop drops nothing");
+}
+
+#[test]
+fn a_drag_pushes_the_torso_its_way_in_proportion_clamped_at_one_and_a_half_weights() {
+    let mut d = demo();
+    d.set_command(0.0, 0.0).unwrap();
+    d.advance(1.5).unwrap();
+    let weight = 210.0 * 9.81;
+    let (gain, max) = d.push_limits();
+    assert!((gain - weight / 0.687).abs() < 1e-6 && (max - MAX_PUSH_RATIO * weight).abs() < 1e-6);
+    let force = d.drag_push([0.0, 0.1]).unwrap();
+    assert!((force[1] - 0.1 * gain).abs() < 1e-9 && force[0] == 0.0, "{force:?}");
+    let before = d.state();
+    d.advance(0.3).unwrap();
+    let pushed = d.state();
+    assert_eq!(pushed.push, force);
+    println!(
+        "a {:.0} N push to the left for 0.3 s: vy {:.3} -> {:.3} m/s, y {:.3} -> {:.3} m",
+        force[1], before.vy, pushed.vy, before.y, pushed.y
+    );
+    assert!(pushed.vy > before.vy + 0.1 && pushed.y > before.y + 0.02, "{before:?} {pushed:?}");
+    d.release_push();
+    assert_eq!(d.state().push, [0.0; 2]);
+    d.advance(2.0).unwrap();
+    assert!(!d.state().fallen);
+    // A long drag is clamped at the limit, in its direction.
+    let f = d.drag_push([-3.0, 4.0]).unwrap();
+    assert!((f[0].hypot(f[1]) - max).abs() < 1e-6 && (f[1] / f[0] + 4.0 / 3.0).abs() < 1e-12);
+    assert!(d.drag_push([f64::NAN, 0.0]).unwrap_err().contains("NaN"));
+    d.release_push();
 }

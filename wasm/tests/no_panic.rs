@@ -5,7 +5,7 @@
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use trot_wasm::demo::{Demo, TerrainChoice, parse_kind};
+use trot_wasm::demo::{Demo, TerrainChoice, parse_gait, parse_kind};
 use trot_wasm::dynamics::Dynamics;
 
 const VEHICLE: &str = include_str!("../../models/vehicle.urdf");
@@ -98,7 +98,19 @@ fn the_demo_refuses_bad_commands_parameters_and_loads() {
         assert!(no_panic("drop_load", || demo.drop_load(x)).is_err(), "mass {x}");
         assert!(no_panic("drop_load_from", || demo.drop_load_from(60.0, x)).is_err(), "height {x}");
         assert!(no_panic("advance", || demo.advance(x)).is_err(), "advance {x}");
+        assert!(no_panic("set_yaw_rate", || demo.set_yaw_rate(x)).is_err(), "yaw rate {x}");
+        for offset in [[x, 0.0], [0.0, x]] {
+            let drop = || demo.drop_load_at(60.0, 0.05, offset);
+            assert!(no_panic("drop_load_at", drop).is_err(), "offset {offset:?}");
+        }
+        // A drag of any finite length is clamped; only a non-finite one is refused.
+        match no_panic("drag_push", || demo.drag_push([x, x])) {
+            Ok(f) => assert!(x.is_finite() && f.iter().all(|f| f.is_finite()), "drag {x}: {f:?}"),
+            Err(e) => assert!(!x.is_finite(), "drag {x}: {e}"),
+        }
+        demo.release_push();
     }
+    assert!(parse_gait("").is_err() && parse_gait("Trot").is_err());
     for mass in [0.0, -1.0] {
         assert!(no_panic("drop_load", || demo.drop_load(mass)).is_err(), "mass {mass}");
     }

@@ -158,6 +158,17 @@ function buildGround(terrain) {
     slope.rotation.y = -angle; // rises along +x
     slope.position.set(start + (far / 2) * Math.cos(angle), 0, (far / 2) * Math.sin(angle));
     ground.add(flat, slope);
+  } else if (terrain.type === 'step') {
+    const { x, height } = terrain;
+    const flat = groundPlane(x + far, width);
+    flat.position.set((x - far) / 2, 0, 0);
+    const tread = groundPlane(far, width, 0xf0dfb4); // tinted, as the slope
+    tread.position.set(x + far / 2, 0, height);
+    // The step's body, its top just under the tread so that the two do not fight.
+    const riser = new THREE.Mesh(new THREE.BoxGeometry(far, width, height * 0.99), materials.step);
+    riser.position.set(x + far / 2, 0, height * 0.495);
+    riser.castShadow = riser.receiveShadow = true;
+    ground.add(flat, tread, riser);
   } else {
     ground.add(groundPlane(2 * far, width));
   }
@@ -170,6 +181,8 @@ const materials = {
   leg: new THREE.MeshStandardMaterial({ color: 0x4c535b, roughness: 0.6, metalness: 0.3 }),
   foot: new THREE.MeshStandardMaterial({ color: 0x1d1f22, roughness: 0.9 }),
   load: new THREE.MeshStandardMaterial({ color: 0xc98a43, roughness: 0.8 }),
+  step: new THREE.MeshStandardMaterial({ color: 0xb9a77c, roughness: 0.95 }),
+  push: new THREE.MeshBasicMaterial({ color: 0xd0342c, depthTest: false, transparent: true, opacity: 0.9 }),
 };
 
 /** The material of shape `name` (a link's or a foot's) on link `link` (0: the torso). */
@@ -296,6 +309,100 @@ function resize() {
   camera.updateProjectionMatrix();
 }
 
+// ---------------------------------------------------------------- pushing the torso
+
+/** A drag that started on the torso: the point grabbed (in the torso's place when grabbed,
+ * so that it moves with the torso), the pointer's last position, and the force it gives. */
+let drag = null;
+const raycaster = new THREE.Raycaster();
+/** The push's arrow along +x from its origin, drawn over everything: a shaft of unit length
+ * (scaled to the drag) and a head (scaled to the view). */
+const arrow = new THREE.Group();
+const arrowShaft = new THREE.Mesh(new THREE.CylinderGeometry(1, 1, 1, 12).rotateZ(-Math.PI / 2).translate(0.5, 0, 0), materials.push);
+const arrowHead = new THREE.Mesh(new THREE.ConeGeometry(1, 1, 16).rotateZ(-Math.PI / 2).translate(-0.5, 0, 0), materials.push);
+for (const m of [arrowShaft, arrowHead]) m.renderOrder = 10;
+arrow.add(arrowShaft, arrowHead);
+arrow.visible = false;
+scene.add(arrow);
+
+/** The ray under the pointer at client coordinates (`x`, `y`). */
+function rayAt(x, y) {
+  const r = canvas.getBoundingClientRect();
+  const ndc = new THREE.Vector2(((x - r.left) / r.width) * 2 - 1, -((y - r.top) / r.height) * 2 + 1);
+  raycaster.setFromCamera(ndc, camera);
+  return raycaster.ray;
+}
+
+/** The torso's hit under the pointer, if the pointer is on it. */
+function torsoHit(x, y) {
+  bodies.updateMatrixWorld(true);
+  rayAt(x, y);
+  return raycaster.intersectObject(links[0], true)[0] ?? null;
+}
+
+/** The drag vector now (world, horizontal): from the point grabbed, carried with the torso,
+ * to where the pointer's ray meets the horizontal plane through it. Null if the ray misses it. */
+function dragVector() {
+  const grabbed = torso.clone().add(drag.offset);
+  const plane = new THREE.Plane(new THREE.Vector3(0, 0, 1), -grabbed.z);
+  const at = rayAt(drag.x, drag.y).intersectPlane(plane, new THREE.Vector3());
+  return at ? { from: grabbed, x: at.x - grabbed.x, y: at.y - grabbed.y } : null;
+}
+
+/** Gives the simulation the push of the drag now, and draws it as an arrow along the force,
+ * from the point grabbed to the pointer. */
+function updateDrag() {
+  if (!drag) return;
+  const d = dragVector();
+  if (!d) return;
+  const [fx, fy] = sim.dragPush(d.x, d.y);
+  drag.force = [fx, fy];
+  const length = Math.hypot(d.x, d.y);
+  arrow.visible = length > 1e-4;
+  if (arrow.visible) {
+    const head = Math.min(0.12 * view.scale, 0.4 * length);
+    const radius = 0.015 * view.scale;
+    arrow.position.copy(d.from);
+    arrow.rotation.set(0, 0, Math.atan2(d.y, d.x));
+    arrowShaft.scale.set(length - head, radius, radius);
+    arrowHead.position.x = length;
+    arrowHead.scale.set(head, 2.5 * radius, 2.5 * radius);
+  }
+  dirty = true;
+}
+
+function endDrag() {
+  if (!drag) return;
+  drag = null;
+  sim.releasePush();
+  arrow.visible = false;
+  controls.enabled = true;
+  dirty = true;
+}
+
+// On the view's element, in the capture phase: a press on the torso is a push, and orbiting
+// (OrbitControls listens on the canvas) does not see it.
+$('view').addEventListener('pointerdown', (e) => {
+  if (e.button !== 0 || e.target !== canvas) return;
+  placeBodies();
+  const hit = torsoHit(e.clientX, e.clientY);
+  if (!hit) return;
+  e.stopPropagation();
+  e.preventDefault();
+  canvas.setPointerCapture(e.pointerId);
+  controls.enabled = false;
+  drag = { offset: hit.point.clone().sub(torso), x: e.clientX, y: e.clientY, force: [0, 0] };
+  updateDrag();
+}, { capture: true });
+canvas.addEventListener('pointermove', (e) => {
+  if (!drag) return;
+  drag.x = e.clientX;
+  drag.y = e.clientY;
+  updateDrag();
+});
+canvas.addEventListener('pointerup', endDrag);
+canvas.addEventListener('pointercancel', endDrag);
+
 // ---------------------------------------------------------------- plots
 
 const SAMPLE_WIDTH = sim.scene().sampleWidth;
@@ -400,6 +507,10 @@ function syncControls(state) {
   $('pause').textContent = paused ? 'Resume' : 'Pause';
   $('vx-out').textContent = Number($('vx').value).toFixed(2);
   $('vy-out').textContent = Number($('vy').value).toFixed(2);
+  $('yaw-out').textContent = Number($('yaw').value).toFixed(2);
+  $('gait').value = state.gait;
+  $('load-dx-out').textContent = Number($('load-dx').value).toFixed(3);
+  $('load-dy-out').textContent = Number($('load-dy').value).toFixed(3);
   $('mass-out').textContent = formatMass(loadMass());
   if (state.fallen) say(state.fault ? `Stopped: ${state.fault}. Press Reset.` : `The ${sim.robot === 'vehicle' ? 'vehicle' : 'robot'} has fallen. Press Reset.`, 'error', true);
 }
@@ -433,6 +544,7 @@ function applySmc(values) {
 let defaultSmc = Array.from(sim.smcParams());
 
 function afterRestart() {
+  endDrag();
   dirty = true;
   clearHistory();
   $('message').textContent = '';
@@ -450,6 +562,16 @@ function setCommandFromSliders() {
   attempt(() => sim.setCommand(Number($('vx').value), Number($('vy').value)));
 }
 
+/** The load's offset from the top face's centre, as the sliders give it (m, forward, left). */
+const loadOffset = () => [Number($('load-dx').value), Number($('load-dy').value)];
+
+/** Sets a range slider's bounds to +-`max`, its value clamped into them. */
+function symmetricRange(el, max) {
+  el.min = -max;
+  el.max = max;
+  el.value = Math.min(max, Math.max(-max, Number(el.value)));
+}
+
 // ---------------------------------------------------------------- the robot
 
 /** The picker's options: the built-in robots, then the URDFs dropped. */
@@ -462,8 +584,9 @@ function fillPicker() {
 }
 
 /** Sets the page up for the simulation now in `sim`: its bodies, the view's scale, the ground,
- * the load slider (its range scaled to the robot), the speed sliders (its default targets),
- * the sliding-mode parameters, and the picker. */
+ * the load sliders (the mass and the offsets, their ranges scaled to the robot), the speed and
+ * yaw rate sliders (its targets), the gaits, the step's height, the sliding-mode parameters,
+ * and the picker. */
 function setUpRobot() {
   const description = sim.scene();
   buildBodies(description);
@@ -475,9 +598,17 @@ function setUpRobot() {
   mass.max = max;
   mass.value = LOAD_DEFAULT * max;
   $('mass-out').textContent = formatMass(loadMass());
+  const [dxMax, dyMax] = description.load.offsetRange;
+  symmetricRange($('load-dx'), dxMax);
+  symmetricRange($('load-dy'), dyMax);
+  symmetricRange($('yaw'), description.yawRateMax);
+  $('step-height').textContent = (100 * description.step.height).toFixed(1);
+  const gait = $('gait');
+  if (gait.options.length === 0) for (const name of description.gaits) gait.add(new Option(name, name));
   const state = sim.state();
   $('vx').value = state.vxTarget;
   $('vy').value = state.vyTarget;
+  $('yaw').value = state.yawRateTarget;
   defaultSmc = Array.from(sim.smcParams());
   showSmc();
   fillPicker();
@@ -504,6 +635,10 @@ function switchTo(make, value) {
   const chosen = s.pendingController ?? s.controller;
   // A new simulation stands, so the controller chosen takes over at once.
   if (chosen !== next.state().controller) next.setController(chosen);
+  // The gait and the yaw rate chosen too (the same limits for every robot).
+  next.setGait(s.gait);
+  next.setYawRate(s.yawRateTarget);
+  endDrag();
   sim.free();
   sim = next;
   robotValue = value;
@@ -601,6 +736,11 @@ document.addEventListener('drop', (e) => {
 });
 
 $('vx').addEventListener('input', setCommandFromSliders);
+$('yaw').addEventListener('input', () => attempt(() => sim.setYawRate(Number($('yaw').value))));
+$('gait').addEventListener('change', () => attempt(() => sim.setGait($('gait').value)));
+for (const id of ['load-dx', 'load-dy']) {
+  $(id).addEventListener('input', () => { $(`${id}-out`).textContent = Number($(id).value).toFixed(3); });
+}
 $('vy').addEventListener('input', setCommandFromSliders);
 for (const r of document.querySelectorAll('input[name=controller]')) {
   r.addEventListener('change', () => attempt(() => sim.setController(r.value)));
@@ -617,7 +757,7 @@ for (const r of document.querySelectorAll('input[name=terrain]')) {
   });
 }
 $('mass').addEventListener('input', () => { $('mass-out').textContent = formatMass(loadMass()); });
-$('drop').addEventListener('click', () => attempt(() => sim.dropLoad(loadMass())));
+$('drop').addEventListener('click', () => attempt(() => sim.dropLoad(loadMass(), undefined, ...loadOffset())));
 $('remove').addEventListener('click', () => attempt(() => sim.removeLoad()));
 $('pause').addEventListener('click', () => { paused = !paused; });
 $('reset').addEventListener('click', () => { if (attempt(() => sim.reset())) afterRestart(); });
@@ -675,6 +815,8 @@ function step(now) {
     dirty = false;
     takeSamples();
     render();
+    // The camera follows the torso: the pointer, held still, now points elsewhere.
+    updateDrag();
   }
   if (now - lastPlot > 100) {
     drawPlots();
@@ -725,7 +867,38 @@ window.trotDemo = {
   message: () => ({ text: $('message').textContent, kind: $('message').className.replace('line', '').trim() }),
   /** {t, z, zDes, vx, vy, massEstimate, massTrue, controller, fallen, ...} */
   state: () => sim.state(),
-  dropLoad: (kg, height) => { sim.dropLoad(kg, height); },
+  /** Drops `kg` from `height` (default: the robot's), `forward` and `left` m off the top face's
+   * centre (default 0). */
+  dropLoad: (kg, height, forward, left) => { sim.dropLoad(kg, height, forward, left); },
+  /** The yaw rate target (rad/s), as the slider sets it. */
+  setYawRate: (rate) => {
+    sim.setYawRate(rate);
+    $('yaw').value = rate;
+  },
+  /** The gait by name, as the picker sets it. */
+  setGait: (name) => {
+    sim.setGait(name);
+    $('gait').value = name;
+  },
+  /** Where the world point `[x, y, z]` is on the page now (client pixels); the torso's centre
+   * without an argument. */
+  toScreen: (point) => {
+    const p = point ? new THREE.Vector3(...point) : torso.clone();
+    p.project(camera);
+    const r = canvas.getBoundingClientRect();
+    return { x: r.left + ((p.x + 1) / 2) * r.width, y: r.top + ((1 - p.y) / 2) * r.height };
+  },
+  /** The torso's and the load's world placements as drawn (column-major 4 x 4; the load's
+   * null while there is none). */
+  placements: () => ({ torso: Array.from(links[0].matrix.elements), load: load.visible ? Array.from(load.matrix.elements) : null }),
+  /** The drag on the torso: whether one goes on, the point grabbed (world, carried with the
+   * torso), its force (N, world x, y) and where the arrow starts (null while hidden). */
+  push: () => ({
+    dragging: drag !== null,
+    grabbed: drag ? torso.clone().add(drag.offset).toArray() : null,
+    force: drag?.force ?? [0, 0],
+    arrow: arrow.visible ? arrow.position.toArray() : null,
+  }),
   removeLoad: () => { sim.removeLoad(); },
   setCommand: (vx, vy) => {
     sim.setCommand(vx, vy);

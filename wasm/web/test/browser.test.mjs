@@ -255,6 +255,9 @@ test('bad input from JavaScript is an exception with a message, and the page liv
       advance: caught(() => d.advance(-1)),
       terrain: caught(() => d.setTerrain('ice')),
       estimator: caught(() => d.setEstimator('bogus')),
+      yaw: caught(() => d.setYawRate(0.9)),
+      gait: caught(() => d.setGait('gallop')),
+      offset: caught(() => d.dropLoad(30, undefined, 0, 0.1)),
       urdf: caught(() => new RobotModel('<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>')),
       xml: caught(() => new RobotModel('<robot')),
       q: caught(() => model.massMatrix([1, 2, 3])),
@@ -270,6 +273,9 @@ test('bad input from JavaScript is an exception with a message, and the page liv
     advance: /true: cannot advance by -1 s/,
     terrain: /true: unknown terrain 'ice'/,
     estimator: /true: unknown estimator 'bogus': use "kf" or "truth"/,
+    yaw: /true: yaw rate 0.9 rad\/s is outside \[-0.5, 0.5\]/,
+    gait: /true: unknown gait 'gallop': use one of "stand", "trot", "walk", "pace", "bound"/,
+    offset: /true: load offset left 0.1 m puts the load over the top face's edge: within \[-0.025, 0.025\] m/,
     urdf: /true: URDF: joint 'j' names link 'b', which does not exist/,
     xml: /true: URDF: malformed XML/,
     q: /true: q has length 3, but the model needs 0/,
@@ -280,6 +286,134 @@ test('bad input from JavaScript is an exception with a message, and the page liv
   }
   const r = await advance(0.5);
   assert.equal(r.state.fallen, false, 'the simulation still runs');
+});
+
+// ---------------------------------------------------------------- yaw, gaits, the step, offsets, pushes
+
+/** Sets the range input `id` to `value` as a person would (Playwright's fill fires `input`). */
+const slide = (id, value) => page.locator(`#${id}`).fill(String(value));
+
+test('the yaw rate slider turns the trotting vehicle at the rate set', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.5, 0); });
+  const shown = await inPage(() => { const el = document.getElementById('yaw'); return { min: Number(el.min), max: Number(el.max) }; });
+  assert.deepEqual(shown, { min: -0.5, max: 0.5 }, 'the slider spans the limit');
+  assert.equal(await page.locator('#yaw-out').textContent(), '0.00', 'and starts at 0');
+  await advance(1.5);
+  await slide('yaw', 0.3);
+  assert.equal((await state()).yawRateTarget, 0.3);
+  await advance(1.5);
+  const samples = await trace(1.5, 0.02);
+  const rate = mean(samples.map((x) => x.yawRate));
+  figures.yawRate = rate;
+  console.log(`yaw rate: 0.3 rad/s commanded, ${rate.toFixed(3)} rad/s on average over 1.5 s`);
+  assert.ok(Math.abs(rate - 0.3) < 0.05, `mean yaw rate ${rate} rad/s for 0.3`);
+  assert.ok(samples.every((x) => !x.fallen));
+  await slide('yaw', 0);
+  assert.equal((await state()).yawRateTarget, 0);
+});
+
+test('the gait picker walks and stands the vehicle, the swings in progress finished first', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.3, 0); });
+  const options = await inPage(() => Array.from(document.getElementById('gait').options).map((o) => o.value));
+  assert.deepEqual(options, ['stand', 'trot', 'walk', 'pace', 'bound']);
+  await advance(1.5);
+  await page.selectOption('#gait', 'walk');
+  assert.equal((await state()).gait, 'walk');
+  await advance(1);
+  const samples = await trace(2, 0.01);
+  const three = samples.filter((x) => x.contacts.filter(Boolean).length >= 3).length / samples.length;
+  console.log(`walk: three or four feet down in ${(100 * three).toFixed(0)} % of the samples`);
+  assert.ok(samples.every((x) => x.gaitRunning === 'walk' && !x.fallen));
+  assert.ok(three > 0.85, `three or four feet down in ${three} of the samples`);
+  await page.selectOption('#gait', 'stand');
+  await advance(1);
+  const s = await state();
+  assert.ok(!s.trotting && s.contacts.every(Boolean) && !s.fallen, JSON.stringify(s));
+  await page.selectOption('#gait', 'trot');
+  await advance(1.5);
+  const t = await state();
+  assert.ok(t.trotting && t.gaitRunning === 'trot', JSON.stringify(t));
+});
+
+test('the step terrain draws a step scaled to the robot, and the vehicle climbs it', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.8, 0); });
+  await page.check('input[name=terrain][value=step]');
+  const scene = await inPage(() => window.trotDemo.scene());
+  assert.equal(scene.terrain.type, 'step');
+  assert.ok(Math.abs(scene.terrain.height - 0.08) < 1e-9 && scene.terrain.x === 2, JSON.stringify(scene.terrain));
+  assert.equal(await page.locator('#step-height').textContent(), '8.0');
+  await advance(3.2);
+  await page.screenshot({ path: path.join(artifacts, 'screenshot-step.png') });
+  const samples = await trot(6);
+  const s = samples.at(-1);
+  console.log(`step: x ${s.x.toFixed(2)} m at ${s.t.toFixed(1)} s, height ${s.z.toFixed(4)} m for ${s.zDes}`);
+  assert.ok(samples.every((x) => !x.fallen) && s.x > 3.5, `past the step at x = 2: ${JSON.stringify(s)}`);
+  assert.ok(Math.abs(mean(samples.map((x) => x.z)) - s.zDes) < 0.02, 'its height above the step');
+  const torsoZ = (await inPage(() => window.trotDemo.placements())).torso[14];
+  assert.ok(torsoZ > 0.687 + 0.06, `the torso rose with the ground: z = ${torsoZ}`);
+  await page.check('input[name=terrain][value=flat]');
+  assert.equal((await inPage(() => window.trotDemo.scene())).terrain.type, 'flat');
+});
+
+test('the offset sliders drop the load off centre, within the top face', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.5, 0); });
+  const ranges = await inPage(() => ['load-dx', 'load-dy'].map((id) => Number(document.getElementById(id).max)));
+  assert.ok(Math.abs(ranges[0] - 0.25) < 1e-9 && Math.abs(ranges[1] - 0.025) < 1e-9, `${ranges}`);
+  await advance(1.5);
+  await slide('mass', 60);
+  await slide('load-dx', 0.2);
+  await slide('load-dy', -0.02);
+  await page.click('#drop');
+  await advance(1.5);
+  const s = await state();
+  assert.ok(s.loadOn && !s.fallen && Math.abs(s.loadMass - 60) < 1e-9, JSON.stringify(s));
+  const { torso, load } = await inPage(() => window.trotDemo.placements());
+  const d = [0, 1, 2].map((i) => load[12 + i] - torso[12 + i]);
+  // In the torso's frame: the rotation's columns are its axes.
+  const along = (k) => d.reduce((sum, x, i) => sum + x * torso[4 * k + i], 0);
+  const [forward, left] = [along(0), along(1)];
+  console.log(`load offset 0.2, -0.02 m asked: riding at ${forward.toFixed(3)}, ${left.toFixed(3)} m`);
+  assert.ok(Math.abs(forward - 0.2) < 0.02 && Math.abs(left + 0.02) < 0.02, `${forward}, ${left}`);
+  await slide('load-dx', 0);
+  await slide('load-dy', 0);
+});
+
+test('dragging the torso pushes it the way of the drag, with an arrow, until the release', async () => {
+  await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0, 0); });
+  await advance(1.5);
+  const scene = await inPage(() => window.trotDemo.scene());
+  const weight = 210 * 9.81;
+  assert.ok(Math.abs(scene.push.gain - weight / 0.687) < 1e-6 && Math.abs(scene.push.max - 1.5 * weight) < 1e-6, JSON.stringify(scene.push));
+  const from = await inPage(() => window.trotDemo.toScreen());
+  const before = await state();
+  const distance = (await inPage(() => window.trotDemo.view())).distance;
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  const grabbed = await inPage(() => window.trotDemo.push());
+  assert.ok(grabbed.dragging, 'the press on the torso grabbed it');
+  // 0.4 m to the left of the point grabbed, at its height.
+  const [gx, gy, gz] = grabbed.grabbed;
+  const to = await inPage((p) => window.trotDemo.toScreen(p), [gx, gy + 0.4, gz]);
+  await page.mouse.move(to.x, to.y, { steps: 5 });
+  const held = await inPage(() => window.trotDemo.push());
+  assert.ok(held.dragging && held.arrow, JSON.stringify(held));
+  const [fx, fy] = held.force;
+  console.log(`push: a drag to the left gives (${fx.toFixed(0)}, ${fy.toFixed(0)}) N`);
+  assert.ok(fy > 0.1 * scene.push.gain && Math.abs(fx) < 0.3 * fy, `the force is to the left: ${held.force}`);
+  await advance(0.2);
+  await page.screenshot({ path: path.join(artifacts, 'screenshot-push.png') });
+  const pushed = await state();
+  console.log(`push: vy ${before.vy.toFixed(3)} -> ${pushed.vy.toFixed(3)} m/s, y ${before.y.toFixed(3)} -> ${pushed.y.toFixed(3)} m`);
+  assert.ok(Math.abs(pushed.pushY - fy) < 0.2 * Math.abs(fy) + 1, `the simulation has the push: ${pushed.pushY}`);
+  assert.ok(pushed.vy > before.vy + 0.1 && pushed.y > before.y + 0.01, `it moved left: ${JSON.stringify(pushed)}`);
+  await page.mouse.up();
+  const released = await inPage(() => ({ push: window.trotDemo.push(), state: window.trotDemo.state() }));
+  assert.ok(!released.push.dragging && released.push.arrow === null, JSON.stringify(released.push));
+  assert.deepEqual([released.state.pushX, released.state.pushY], [0, 0]);
+  const after = (await inPage(() => window.trotDemo.view())).distance;
+  assert.ok(Math.abs(after - distance) < 1e-6, 'the drag did not orbit the camera');
+  const r = await advance(2);
+  assert.equal(r.state.fallen, false, 'it recovers');
 });
 
 // ---------------------------------------------------------------- robots
