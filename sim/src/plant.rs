@@ -183,6 +183,10 @@ impl Plant {
     /// in model order), clamped to the model's effort limits.
     pub fn step(&mut self, torque: &[f64]) -> Result<&Report> {
         self.command(torque)?;
+        // A push that has ended acts no more: dropped, so that a stream of short pushes (a
+        // drag in the demo) costs what the pushes in force cost.
+        let (now, dt) = (self.time(), self.dt);
+        self.pushes.retain(|p| !crate::scenario::reached(now, p.time + p.duration, dt));
         self.ground.begin_period();
         if let Some(p) = &mut self.payload {
             p.begin_period();
