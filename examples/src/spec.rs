@@ -300,8 +300,8 @@ fn bad(culprit: impl Into<String>, message: impl Into<String>) -> SpecError {
     SpecError { culprit: culprit.into(), message: message.into() }
 }
 
-/// Parses one `--terrain`: `flat`, `slope:DEG`, `steps:H@X` or `rough:AMP` (the ranges of
-/// [`limits`]).
+/// Parses one `--terrain`: `flat`, `slope:DEG`, `steps:H@X` or `rough:AMP` (their ranges, of
+/// [`limits`], are checked by [`RunSpec::validate`]).
 pub fn parse_ground(text: &str) -> Result<Ground, String> {
     if text == "flat" {
         return Ok(Ground::Flat);
@@ -315,12 +315,6 @@ pub fn parse_ground(text: &str) -> Result<Ground, String> {
     };
     if let Some(deg) = text.strip_prefix("slope:") {
         let deg = number(deg, "degrees")?;
-        if deg.abs() > limits::MAX_SLOPE_DEG {
-            return Err(format!(
-                "a slope of {deg} degrees is out of range: at most {} degrees either way",
-                limits::MAX_SLOPE_DEG
-            ));
-        }
         return Ok(if deg == 0.0 { Ground::Flat } else { Ground::Slope(deg) });
     }
     if let Some(step) = text.strip_prefix("steps:") {
@@ -328,28 +322,10 @@ pub fn parse_ground(text: &str) -> Result<Ground, String> {
             .split_once('@')
             .ok_or_else(|| format!("'{text}' is not of the form steps:H@X (e.g. steps:0.08@2)"))?;
         let (height, x) = (number(height, "metres")?, number(x, "metres")?);
-        if !(height > 0.0 && height <= limits::MAX_STEP) {
-            return Err(format!(
-                "a step of {height} m is out of range: more than 0 and at most {} m (steps go up)",
-                limits::MAX_STEP
-            ));
-        }
-        if !(0.0..=limits::MAX_TERRAIN_X).contains(&x) {
-            return Err(format!(
-                "a step at x = {x} m is out of range: from 0 to {} m ahead of the start",
-                limits::MAX_TERRAIN_X
-            ));
-        }
         return Ok(Ground::Steps(vec![sim::Step { x, height }]));
     }
     if let Some(amplitude) = text.strip_prefix("rough:") {
         let amplitude = number(amplitude, "metres")?;
-        if !(amplitude > 0.0 && amplitude <= limits::MAX_ROUGH) {
-            return Err(format!(
-                "a rough field of {amplitude} m is out of range: more than 0 and at most {} m",
-                limits::MAX_ROUGH
-            ));
-        }
         return Ok(Ground::Rough(amplitude));
     }
     Err(format!(
@@ -423,14 +399,7 @@ impl RunSpec {
                 format!("must be more than 0 s and at most {} s", limits::MAX_DURATION),
             ));
         }
-        if let Ground::Slope(deg) = self.ground.clone()
-            && !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG)
-        {
-            return Err(bad(
-                format!("--terrain slope:{deg}"),
-                format!("at most {} degrees either way", limits::MAX_SLOPE_DEG),
-            ));
-        }
+        self.validate_ground()?;
         let range = |flag: &str, x: f64, low: f64, high: f64, unit: &str| {
             if x.is_finite() && (low..=high).contains(&x) {
                 Ok(())
@@ -531,6 +500,48 @@ impl RunSpec {
             last = c.time;
         }
         Ok(())
+    }
+
+    /// The ground's ranges ([`limits`]), naming the `--terrain` at fault.
+    fn validate_ground(&self) -> Result<(), SpecError> {
+        let out_of_range =
+            |part: String, message: String| Err(bad(format!("--terrain {part}"), message));
+        match &self.ground {
+            Ground::Flat => Ok(()),
+            Ground::Slope(deg) if !(deg.is_finite() && deg.abs() <= limits::MAX_SLOPE_DEG) => {
+                out_of_range(
+                    self.ground.to_string(),
+                    format!("a slope of at most {} degrees either way", limits::MAX_SLOPE_DEG),
+                )
+            }
+            Ground::Slope(_) => Ok(()),
+            Ground::Steps(steps) => steps.iter().try_for_each(|step| {
+                let part = format!("steps:{}@{}", step.height, step.x);
+                if !(step.height > 0.0 && step.height <= limits::MAX_STEP) {
+                    return out_of_range(
+                        part,
+                        format!(
+                            "a step more than 0 and at most {} m high (steps go up)",
+                            limits::MAX_STEP
+                        ),
+                    );
+                }
+                if !(0.0..=limits::MAX_TERRAIN_X).contains(&step.x) {
+                    return out_of_range(
+                        part,
+                        format!("a step from 0 to {} m ahead of the start", limits::MAX_TERRAIN_X),
+                    );
+                }
+                Ok(())
+            }),
+            Ground::Rough(amplitude) if !(*amplitude > 0.0 && *amplitude <= limits::MAX_ROUGH) => {
+                out_of_range(
+                    self.ground.to_string(),
+                    format!("a rough field more than 0 and at most {} m high", limits::MAX_ROUGH),
+                )
+            }
+            Ground::Rough(_) => Ok(()),
+        }
     }
 
     fn validate_loads(&self) -> Result<(), SpecError> {
