@@ -663,3 +663,64 @@ fn solver_settings(settings: &QpSettings) -> Result<DefaultSettings<f64>> {
         .build()
         .map_err(|_| Error::BadSetting { what: "clarabel settings", value: settings.tolerance })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Diagonal feet of the paper's vehicle, 0.657 m below its centre of mass.
+    fn trot_problem(weight: f64, legs: LegActuation) -> ContactProblem {
+        let feet = [(0.475, 0.26), (0.475, -0.26), (-0.475, 0.26), (-0.475, -0.26)]
+            .map(|(x, y)| Vector3::new(x, y, -0.657));
+        ContactProblem {
+            wrench: Force::new(Vector3::new(30.0, -10.0, weight), Vector3::new(4.0, -6.0, 2.0)),
+            com: Vector3::zeros(),
+            feet,
+            stance: [true, false, false, true],
+            frame: nalgebra::Matrix3::identity(),
+            legs: [legs; FEET],
+        }
+    }
+
+    /// The property that lets [`GrfQp::solve`] solve with the torque rows only when the forces
+    /// without them ask a joint for too much: when those forces are within the limits, the
+    /// solver with the rows finds the same forces. Over the limits it finds others.
+    #[test]
+    fn the_torque_rows_change_the_forces_only_when_they_are_over_the_limits() {
+        let settings = QpSettings {
+            min_normal_force: 10.0,
+            max_normal_force: 6000.0,
+            ..QpSettings::for_weight(1.0, 10.0)
+        };
+        // A leg 0.55 m under its hip whose knee can push down with (500 - 10) / 0.15 = 3267 N.
+        let leg = LegActuation {
+            jacobian: nalgebra::Matrix3::new(0.0, -0.55, -0.28, 0.55, 0.0, 0.0, 0.0, 0.02, 0.15),
+            bias: Vector3::new(0.0, 5.0, 10.0),
+            effort: Vector3::new(250.0, 300.0, 500.0),
+        };
+        let pattern = 0b1001;
+        let mut free = PatternSolver::new(pattern, false, &settings).unwrap();
+        let mut limited = PatternSolver::new(pattern, true, &settings).unwrap();
+        let mut forces = |problem: &ContactProblem| {
+            let a = grasp_matrix(problem);
+            assert!(run(&mut free, problem, &a, &settings).is_ok());
+            assert!(run(&mut limited, problem, &a, &settings).is_ok());
+            (free.forces(&settings), limited.forces(&settings))
+        };
+        let within = trot_problem(4000.0, leg);
+        let (without_rows, with_rows) = forces(&within);
+        assert!(within_limits(&within, &without_rows));
+        // The same forces to 1 N in 2000: both stop at clarabel's relative gap of 1e-6, and
+        // the split between the feet is weighted only by the 1e-4 regularisation (0.35 N apart
+        // here).
+        for foot in [0, 3] {
+            let gap = (without_rows[foot] - with_rows[foot]).norm();
+            assert!(gap < 1.0, "foot {foot}: {gap} N apart");
+        }
+        let over = trot_problem(8000.0, leg);
+        let (without_rows, with_rows) = forces(&over);
+        assert!(!within_limits(&over, &without_rows));
+        assert!(within_limits(&over, &with_rows.map(|f| f * (1.0 - 1e-6))));
+        assert!((without_rows[0] - with_rows[0]).norm() > 100.0);
+    }
+}
