@@ -3,9 +3,8 @@
 //! The workspace for JavaScript, through wasm-bindgen (the crate and the `wasm-bindgen` CLI
 //! pinned to the same exact version, 0.2.130):
 //!
-//! - `RobotModel`: a URDF model and its workspace; the mass matrix, RNEA, ABA, the centroidal
-//!   momentum matrix `Ag`, frame placements for given `q`, `v`, `a` on typed arrays
-//!   ([`dynamics`]).
+//! - `RobotModel`: the dynamics library, from the crate `spatial_wasm` (its wasm-bindgen
+//!   exports, the panic hook among them, are part of this crate's build).
 //! - `Simulation`: a robot (the paper's vehicle, another built-in robot, or a URDF described
 //!   on the fly) on the plant with the paper's controller, commanded (speeds, yaw rate, gait),
 //!   pushed, loaded (off centre too) and unloaded, on flat ground, a slope or a step, switched
@@ -17,13 +16,12 @@
 //! Every error is a JavaScript `Error` with the library's message; a panic (a bug) is reported
 //! on the console with its message by the panic hook installed at start.
 //!
-//! [`dynamics`], [`demo`], [`scene`] and [`kernels`] hold no JavaScript types, so native tests cover them;
+//! [`demo`], [`scene`] and [`kernels`] hold no JavaScript types, so native tests cover them;
 //! `bindings` is the thin wasm-bindgen layer.
 
 #![warn(missing_docs)]
 
 mod bindings;
 pub mod demo;
-pub mod dynamics;
 pub mod kernels;
 pub mod scene;

@@ -5,11 +5,11 @@ use closed_loop::StateSource;
 use controller::ControllerKind;
 use controller::gait::Gait;
 use controller::models::Description;
+use spatial_wasm::dynamics::Dynamics;
 use trot_wasm::demo::{
     Demo, LOAD_DROP_FRACTION, MAX_PUSH_RATIO, SAMPLE_WIDTH, TerrainChoice, parse_estimator,
     parse_gait, parse_kind,
 };
-use trot_wasm::dynamics::Dynamics;
 
 fn demo() -> Demo {
     Demo::new(TerrainChoice::Flat).unwrap()

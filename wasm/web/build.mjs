@@ -1,5 +1,7 @@
 // `npm run build`: the release WebAssembly of the `wasm` crate, its JavaScript glue, and the page,
-// bundled into dist/ (relative paths only, nothing fetched from the network at run time).
+// bundled into dist/ (relative paths only, nothing fetched from the network at run time); then the
+// npm package of the dynamics library alone, wasm/pkg (the `spatial-wasm` crate).
+// `npm run build:pkg` (`--pkg`) builds the package only, `--wasm-only` the demo's pkg/ only.
 //
 // Installs what it needs when it is missing: the wasm32-unknown-unknown target (rustup) and
 // wasm-bindgen-cli at the exact version the crate pins (cargo install, into target/tools of the
@@ -16,6 +18,10 @@ const workspace = path.resolve(web, '../..');
 const targetDir = process.env.CARGO_TARGET_DIR ? path.resolve(process.env.CARGO_TARGET_DIR) : path.join(workspace, 'target');
 const pkg = path.join(web, 'pkg');
 const dist = path.join(web, 'dist');
+/** The npm package `spatial-wasm`: its package.json, README and example are committed; the
+ * files wasm-bindgen writes (git-ignored there) are these. */
+export const libraryPkg = path.join(workspace, 'wasm/pkg');
+export const LIBRARY_FILES = ['spatial_wasm.js', 'spatial_wasm.d.ts', 'spatial_wasm_bg.wasm', 'spatial_wasm_bg.wasm.d.ts'];
 
 function run(cmd, args, options = {}) {
   console.log(`$ ${cmd} ${args.join(' ')}`);
@@ -24,11 +30,11 @@ function run(cmd, args, options = {}) {
   if (r.status !== 0) throw new Error(`${cmd} ${args.join(' ')} exited with ${r.status}`);
 }
 
-/** The wasm-bindgen version the crate pins (`wasm-bindgen = "=X"` in wasm/Cargo.toml). */
+/** The wasm-bindgen version the crates pin (`wasm-bindgen = "=X"` in the workspace's Cargo.toml). */
 export function pinnedWasmBindgen() {
-  const manifest = fs.readFileSync(path.join(workspace, 'wasm/Cargo.toml'), 'utf8');
+  const manifest = fs.readFileSync(path.join(workspace, 'Cargo.toml'), 'utf8');
   const m = manifest.match(/^wasm-bindgen\s*=\s*"=([0-9.]+)"/m);
-  if (!m) throw new Error('wasm/Cargo.toml does not pin wasm-bindgen with "=X.Y.Z"');
+  if (!m) throw new Error('Cargo.toml does not pin wasm-bindgen with "=X.Y.Z" in [workspace.dependencies]');
   return m[1];
 }
 
@@ -63,16 +69,30 @@ function ensureWasmTarget() {
   run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
 }
 
-/** Builds trot_wasm_bg.wasm and its glue into pkg/. */
-export function buildWasm() {
+/** The release wasm of the crate `crate` (library `lib`), built with fat LTO: its path. */
+function cargoWasm(crate, lib) {
   ensureWasmTarget();
-  const bindgen = wasmBindgen();
   // Fat LTO and one codegen unit for this build only (the workspace's release profile is
   // thin LTO, which the native builds keep).
-  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'wasm', '--config', 'profile.release.lto="fat"']);
-  const wasm = path.join(targetDir, 'wasm32-unknown-unknown', 'release', 'trot_wasm.wasm');
+  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', crate, '--config', 'profile.release.lto="fat"']);
+  return path.join(targetDir, 'wasm32-unknown-unknown', 'release', `${lib}.wasm`);
+}
+
+/** Builds trot_wasm_bg.wasm and its glue into pkg/. */
+export function buildWasm() {
+  const bindgen = wasmBindgen();
+  const wasm = cargoWasm('wasm', 'trot_wasm');
   fs.rmSync(pkg, { recursive: true, force: true });
   run(bindgen, ['--target', 'web', '--no-typescript', '--out-dir', pkg, wasm]);
+}
+
+/** Builds the library alone (spatial_wasm_bg.wasm, its glue and its TypeScript declarations)
+ * into wasm/pkg, beside the package's committed files. */
+export function buildLibraryPkg() {
+  const bindgen = wasmBindgen();
+  const wasm = cargoWasm('spatial-wasm', 'spatial_wasm');
+  for (const f of LIBRARY_FILES) fs.rmSync(path.join(libraryPkg, f), { force: true });
+  run(bindgen, ['--target', 'web', '--out-name', 'spatial_wasm', '--out-dir', libraryPkg, wasm]);
 }
 
 async function bundle() {
@@ -97,14 +117,24 @@ function kib(file) {
   return `${(fs.statSync(file).size / 1024).toFixed(0)} KiB`;
 }
 
+function megabytes(file) {
+  const bytes = fs.statSync(file).size;
+  return `${(bytes / 1e6).toFixed(3)} MB (${bytes} bytes)`;
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const wasmOnly = process.argv.includes('--wasm-only');
-  buildWasm();
-  if (!wasmOnly) await bundle();
-  const wasmFile = path.join(pkg, 'trot_wasm_bg.wasm');
-  const bytes = fs.statSync(wasmFile).size;
-  console.log(`wasm: ${(bytes / 1e6).toFixed(3)} MB (${bytes} bytes; goal under 1.5 MB)`);
+  const pkgOnly = process.argv.includes('--pkg');
+  if (!pkgOnly) {
+    buildWasm();
+    if (!wasmOnly) await bundle();
+    console.log(`wasm: ${megabytes(path.join(pkg, 'trot_wasm_bg.wasm'))}; goal under 1.5 MB`);
+    if (!wasmOnly) {
+      for (const f of fs.readdirSync(dist)) console.log(`dist/${f}: ${kib(path.join(dist, f))}`);
+    }
+  }
   if (!wasmOnly) {
-    for (const f of fs.readdirSync(dist)) console.log(`dist/${f}: ${kib(path.join(dist, f))}`);
+    buildLibraryPkg();
+    console.log(`wasm/pkg (spatial-wasm, the library alone): ${megabytes(path.join(libraryPkg, 'spatial_wasm_bg.wasm'))}`);
   }
 }

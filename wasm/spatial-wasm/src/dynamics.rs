@@ -267,7 +267,7 @@ impl Dynamics {
 }
 
 /// A matrix, row-major.
-fn flat(m: &nalgebra::DMatrix<f64>) -> Vec<f64> {
+fn flat(m: &spatial::nalgebra::DMatrix<f64>) -> Vec<f64> {
     row_major(m.nrows(), m.ncols(), |i, j| m[(i, j)])
 }
 

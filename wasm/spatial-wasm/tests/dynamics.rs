@@ -1,11 +1,9 @@
 //! The flat-buffer dynamics layer the JavaScript bindings wrap, against `spatial` itself
 //! (the Node tests check the WebAssembly build against Pinocchio's fixtures).
 
-use rand::RngCore;
-use trot_wasm::dynamics::Dynamics;
-use trot_wasm::kernels::{KERNELS, KernelBench, SplitMix64};
+use spatial_wasm::dynamics::Dynamics;
 
-const VEHICLE: &str = include_str!("../../models/vehicle.urdf");
+const VEHICLE: &str = include_str!("../../../models/vehicle.urdf");
 
 #[test]
 fn matrices_are_row_major_copies_of_the_library_s() {
@@ -57,23 +55,4 @@ fn errors_are_the_library_s_messages() {
         d.rnea(&[0.0; 12], &[f64::NAN; 12], &[0.0; 12]).unwrap_err(),
         "v[0] is not finite (NaN)"
     );
-}
-
-#[test]
-fn splitmix64_gives_its_reference_sequence() {
-    // The first outputs for seed 1234567 (Vigna's splitmix64.c).
-    let mut rng = SplitMix64(1234567);
-    let first: Vec<u64> = (0..3).map(|_| rng.next_u64()).collect();
-    assert_eq!(first, [6457827717110365317, 3203168211198807973, 9817491932198370423]);
-}
-
-#[test]
-fn every_kernel_runs_and_the_states_do_not_depend_on_the_run() {
-    let mut a = KernelBench::new(VEHICLE, 7).unwrap();
-    let mut b = KernelBench::new(VEHICLE, 7).unwrap();
-    for kernel in KERNELS {
-        let (x, y) = (a.run(kernel, 70).unwrap(), b.run(kernel, 70).unwrap());
-        assert!(x.is_finite() && x == y, "{kernel}: {x} vs {y}");
-    }
-    assert!(a.run("fft", 1).unwrap_err().contains("unknown kernel 'fft'"));
 }
