@@ -5,6 +5,14 @@ use thiserror::Error;
 /// An error of the `spatial` library.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum Error {
+    /// A row of a batch ([`aba_batch`](crate::aba_batch)) is refused: which, and why.
+    #[error("row {row}: {error}")]
+    Row {
+        /// The row, from 0.
+        row: usize,
+        /// What is wrong with it.
+        error: Box<Error>,
+    },
     /// An input vector has the wrong length.
     #[error("{what} has length {got}, but the model needs {expected}")]
     Dimension {

@@ -3,6 +3,7 @@
 //! writes its results into the `Data` and allocates nothing.
 
 mod aba;
+mod aba_batch;
 mod aba_derivatives;
 mod centroidal;
 mod centroidal_derivatives;
@@ -21,6 +22,7 @@ mod rnea;
 mod rnea_derivatives;
 
 pub use aba::{aba, aba_with_external_forces};
+pub use aba_batch::{BatchData, aba_batch};
 pub use aba_derivatives::aba_derivatives;
 pub use centroidal::{
     ccrba, center_of_mass, center_of_mass_velocity, centroidal_momentum_drift, dccrba,
