@@ -13,6 +13,8 @@
 //! - [`metrics`]: errors over a window, the mass estimate's settle times, bounces bridged.
 //! - [`loads`]: loads that land on the torso and leave it, sized to its top face.
 //! - [`SpeedRamp`]: commands that follow a target at a bounded rate.
+//! - [`scene`]: what a renderer draws (links, shapes, their placements, the ground), for the
+//!   browser demo and the replays alike.
 //!
 //! `README.md` has an example.
 
@@ -24,6 +26,7 @@ pub mod metrics;
 mod ramp;
 mod rig;
 mod sample;
+pub mod scene;
 
 pub use fall::fall;
 pub use ramp::SpeedRamp;

@@ -26,7 +26,8 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// One run: writes trace.csv, summary.json and height, mass and speed plots into --out.
+    /// One run: writes trace.csv, summary.json, height, mass and speed plots, and replay.html
+    /// (with replay-data.js beside it: open it in a browser to watch the run) into --out.
     ///
     /// The defaults are the paper's flat-ground experiment (section 6.3): CD+SMC at 0.8 m/s
     /// forward and -0.2 m/s lateral, 0.687 m high, a 60 kg load from 5 s to 8 s, 12 s. The
@@ -180,6 +181,10 @@ struct RunArgs {
     /// Skip the PNG plots.
     #[arg(long)]
     no_plots: bool,
+    /// Skip the replay (replay.html and replay-data.js, recorded at 100 frames per simulated
+    /// second: about 70 kB per simulated second of the vehicle, and the page's 0.64 MB).
+    #[arg(long)]
+    no_replay: bool,
     /// The output folder (created if missing).
     #[arg(long, default_value = "out/run")]
     out: PathBuf,
@@ -196,6 +201,10 @@ struct PaperArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Write each run's replay (replay.html and replay-data.js in runs/NAME/), linked from
+    /// report.md. Off by default: the paper's 20 runs' replays take 28 MB.
+    #[arg(long)]
+    replays: bool,
 }
 
 impl RunArgs {
@@ -257,7 +266,8 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
     trot::output::prepare_dir(&args.out).map_err(|e| (format!("error: {e}"), 1))?;
     let bar = trot::paper::progress_bar((spec.duration * 1e3) as u64);
     let mut reported = 0u64;
-    let result = trot::run::run(&spec, |t| {
+    let rate = (!args.no_replay).then_some(trot::replay::RATE);
+    let result = trot::run::run_recording(&spec, rate, |t| {
         let ms = (t * 1e3) as u64;
         bar.inc(ms.saturating_sub(reported));
         reported = ms;
@@ -267,6 +277,10 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
     let summary = Summary::of(&result);
     trot::output::write_run(&args.out, &result.trace, &summary, args.trace_every as usize)
         .map_err(|e| (format!("error: {e}"), 1))?;
+    if let Some(recording) = &result.recording {
+        trot::replay::write_replay(&args.out, &result, recording)
+            .map_err(|e| (format!("error: {e}"), 1))?;
+    }
     if !args.no_plots && result.trace.len() > 1 {
         trot::figures::run_figures(&result, &args.out)
             .map_err(|e| (format!("error: the plots: {e}"), 1))?;
@@ -307,7 +321,7 @@ fn paper_command(args: &PaperArgs) -> Result<ExitCode, (String, u8)> {
         || std::thread::available_parallelism().map_or(1, usize::from),
         |t| t as usize,
     );
-    let outcome = trot::paper::paper(&args.out, threads, args.quiet)
+    let outcome = trot::paper::paper(&args.out, threads, args.quiet, args.replays)
         .map_err(|e| (format!("error: {e}"), 1))?;
     for c in &outcome.claims {
         eprintln!("{}", c.line());
@@ -341,9 +355,12 @@ fn main() -> ExitCode {
         Some(Command::Paper(args)) => paper_command(args),
         Some(Command::Robots) => robots_command(),
         Some(Command::Describe(args)) => describe_command(args),
-        None => {
-            paper_command(&PaperArgs { out: PathBuf::from("out"), threads: None, quiet: false })
-        }
+        None => paper_command(&PaperArgs {
+            out: PathBuf::from("out"),
+            threads: None,
+            quiet: false,
+            replays: false,
+        }),
     };
     match result {
         Ok(code) => code,

@@ -47,46 +47,71 @@ pub fn write(path: &Path, text: &str) -> Result<(), OutputError> {
     std::fs::write(path, text).map_err(|e| error(path, e))
 }
 
-/// The columns of trace.csv, in order.
-pub const COLUMNS: [&str; 37] = [
-    "t",
-    "x",
-    "y",
-    "z",
-    "z_des",
-    "roll",
-    "pitch",
-    "yaw",
-    "vx",
-    "vx_des",
-    "vy",
-    "vy_des",
-    "yaw_rate",
-    "yaw_rate_des",
-    "mass_est",
-    "mass_true",
-    "load_on",
-    "load_fx",
-    "load_fy",
-    "load_fz",
-    "slope",
-    "saturated",
-    "height_err",
-    "load_contact",
-    "x_est",
-    "y_est",
-    "z_est",
-    "vx_est",
-    "vy_est",
-    "vz_est",
-    "roll_est",
-    "pitch_est",
-    "yaw_est",
-    "com_offset_est_x",
-    "com_offset_est_y",
-    "com_offset_true_x",
-    "com_offset_true_y",
+/// A column of trace.csv: its name, its decimals and its value in a sample.
+pub type Column = (&'static str, usize, fn(&Sample) -> f64);
+
+/// 1 for true, 0 for false: the flags' columns.
+fn flag(b: bool) -> f64 {
+    f64::from(u8::from(b))
+}
+
+/// trace.csv's columns, in order, with their decimals: the one rule for how a sample is
+/// written, which the replay's series follow too.
+pub const TRACE_COLUMNS: [Column; 37] = [
+    ("t", 4, |s| s.t),
+    ("x", 6, |s| s.x),
+    ("y", 6, |s| s.y),
+    ("z", 6, |s| s.z),
+    ("z_des", 4, |s| s.z_des),
+    ("roll", 6, |s| s.roll),
+    ("pitch", 6, |s| s.pitch),
+    ("yaw", 6, |s| s.yaw),
+    ("vx", 5, |s| s.vx),
+    ("vx_des", 4, |s| s.vx_des),
+    ("vy", 5, |s| s.vy),
+    ("vy_des", 4, |s| s.vy_des),
+    ("yaw_rate", 5, |s| s.yaw_rate),
+    ("yaw_rate_des", 4, |s| s.yaw_rate_des),
+    ("mass_est", 3, |s| s.mass_est),
+    ("mass_true", 3, |s| s.mass_true),
+    ("load_on", 0, |s| flag(s.resting)),
+    ("load_fx", 2, |s| s.load_f[0]),
+    ("load_fy", 2, |s| s.load_f[1]),
+    ("load_fz", 2, |s| s.load_f[2]),
+    ("slope", 6, |s| s.slope),
+    ("saturated", 0, |s| flag(s.saturated)),
+    ("height_err", 6, |s| s.z - s.z_des),
+    ("load_contact", 0, |s| flag(s.load_on)),
+    ("x_est", 6, |s| s.est.x),
+    ("y_est", 6, |s| s.est.y),
+    ("z_est", 6, |s| s.est.z),
+    ("vx_est", 5, |s| s.est.vx),
+    ("vy_est", 5, |s| s.est.vy),
+    ("vz_est", 5, |s| s.est.vz),
+    ("roll_est", 6, |s| s.est.roll),
+    ("pitch_est", 6, |s| s.est.pitch),
+    ("yaw_est", 6, |s| s.est.yaw),
+    ("com_offset_est_x", 5, |s| s.com_offset_est[0]),
+    ("com_offset_est_y", 5, |s| s.com_offset_est[1]),
+    ("com_offset_true_x", 5, |s| s.com_offset_true[0]),
+    ("com_offset_true_y", 5, |s| s.com_offset_true[1]),
 ];
+
+/// The names of trace.csv's columns, in order.
+pub const COLUMNS: [&str; 37] = {
+    let mut names = [""; 37];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = TRACE_COLUMNS[i].0;
+        i += 1;
+    }
+    names
+};
+
+/// The column of trace.csv named `name`.
+pub fn column(name: &str) -> Option<&'static Column> {
+    TRACE_COLUMNS.iter().find(|c| c.0 == name)
+}
 
 /// trace.csv's text: a header of [`COLUMNS`], then one row every `every` samples.
 pub fn trace_csv(trace: &[Sample], every: usize) -> String {
@@ -94,47 +119,11 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     out.push_str(&COLUMNS.join(","));
     out.push('\n');
     for s in trace.iter().step_by(every.max(1)) {
-        let _ = writeln!(
-            out,
-            "{:.4},{:.6},{:.6},{:.6},{:.4},{:.6},{:.6},{:.6},{:.5},{:.4},{:.5},{:.4},{:.5},{:.4},{:.3},{:.3},{},{:.2},{:.2},{:.2},{:.6},{},{:.6},{},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.6},{:.6},{:.6},{:.5},{:.5},{:.5},{:.5}",
-            s.t,
-            s.x,
-            s.y,
-            s.z,
-            s.z_des,
-            s.roll,
-            s.pitch,
-            s.yaw,
-            s.vx,
-            s.vx_des,
-            s.vy,
-            s.vy_des,
-            s.yaw_rate,
-            s.yaw_rate_des,
-            s.mass_est,
-            s.mass_true,
-            u8::from(s.resting),
-            s.load_f[0],
-            s.load_f[1],
-            s.load_f[2],
-            s.slope,
-            u8::from(s.saturated),
-            s.z - s.z_des,
-            u8::from(s.load_on),
-            s.est.x,
-            s.est.y,
-            s.est.z,
-            s.est.vx,
-            s.est.vy,
-            s.est.vz,
-            s.est.roll,
-            s.est.pitch,
-            s.est.yaw,
-            s.com_offset_est[0],
-            s.com_offset_est[1],
-            s.com_offset_true[0],
-            s.com_offset_true[1],
-        );
+        for (k, (_, decimals, value)) in TRACE_COLUMNS.iter().enumerate() {
+            let comma = if k == 0 { "" } else { "," };
+            let _ = write!(out, "{comma}{:.*}", decimals, value(s));
+        }
+        out.push('\n');
     }
     out
 }

@@ -14,6 +14,7 @@ use crate::claims::{self, Claim};
 use crate::figures;
 use crate::metrics::Summary;
 use crate::output::{self, OutputError};
+use crate::replay;
 use crate::run::{self, Ending, RunResult, SetupError};
 use crate::spec::{Ground, Load, Profile, RunSpec, SLOPE_START, SmcOverrides, StateSource};
 
@@ -125,6 +126,7 @@ pub fn run_parallel(
     specs: &[RunSpec],
     threads: usize,
     bar: &ProgressBar,
+    replay_rate: Option<f64>,
 ) -> Vec<Result<RunResult, SetupError>> {
     let mut order: Vec<usize> = (0..specs.len()).collect();
     order.sort_by(|&a, &b| specs[b].duration.total_cmp(&specs[a].duration));
@@ -140,7 +142,7 @@ pub fn run_parallel(
                     let Some(&index) = order.get(k) else { break };
                     let spec = &specs[index];
                     let mut reported = 0u64;
-                    let result = run::run(spec, |t| {
+                    let result = run::run_recording(spec, replay_rate, |t| {
                         let ms = (t * 1e3) as u64;
                         bar.inc(ms.saturating_sub(reported));
                         reported = ms;
@@ -225,8 +227,13 @@ pub struct PaperOutcome {
     pub threads: usize,
 }
 
-/// `trot paper --out DIR`.
-pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, PaperError> {
+/// `trot paper --out DIR`, with each run's replay in `runs/NAME/` when `replays` holds.
+pub fn paper(
+    dir: &Path,
+    threads: usize,
+    quiet: bool,
+    replays: bool,
+) -> Result<PaperOutcome, PaperError> {
     let start = Instant::now();
     output::prepare_dir(dir)?;
     let runs_dir = dir.join("runs");
@@ -238,7 +245,7 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
     let total_ms: u64 = specs.iter().map(|s| (s.duration * 1e3) as u64).sum();
     let bar = if quiet { ProgressBar::hidden() } else { progress_bar(total_ms) };
     bar.set_message(format!("0/{} runs", specs.len()));
-    let results = run_parallel(&specs, threads, &bar);
+    let results = run_parallel(&specs, threads, &bar, replays.then_some(replay::RATE));
     let runs_s = start.elapsed().as_secs_f64();
     bar.finish_with_message(format!("{} runs in {runs_s:.1} s", specs.len()));
     let mut runs = Vec::new();
@@ -250,6 +257,9 @@ pub fn paper(dir: &Path, threads: usize, quiet: bool) -> Result<PaperOutcome, Pa
         let run_dir = runs_dir.join(&spec.name);
         output::prepare_dir(&run_dir)?;
         output::write_run(&run_dir, &r.trace, &Summary::of(&r), 10)?;
+        if let Some(recording) = &r.recording {
+            replay::write_replay(&run_dir, &r, recording)?;
+        }
         runs.push(r);
     }
     let find = |name: &str| runs.iter().find(|r| r.spec.name == name).expect("every spec ran");
@@ -324,8 +334,13 @@ pub fn report(
         out,
         "Written by `trot paper`: {} runs, {simulated:.0} s simulated in {runs_s:.1} s of wall time on {threads} threads \
          ({total_s:.1} s with the figures and this report). Every number below is computed from the runs' traces; `runs/NAME/` \
-         holds each run's `summary.json` and `trace.csv` (at 100 Hz).\n",
-        runs.len()
+         holds each run's `summary.json` and `trace.csv` (at 100 Hz){}.\n",
+        runs.len(),
+        if runs.iter().any(|r| r.recording.is_some()) {
+            ", and its replay: open `replay.html` in a browser (the metrics table links each)"
+        } else {
+            ""
+        }
     );
     let _ = writeln!(out, "## The paper's claims, measured\n");
     for c in claims {
@@ -406,7 +421,11 @@ pub fn report(
         let _ = writeln!(
             out,
             "| {} | {} | {} | {} | {} | {} | {} | {} | {:.0} / {:.0} | {} | {:.0} | {:.1} |",
-            r.spec.name,
+            match r.recording {
+                // Linked to its replay, beside report.md in runs/NAME/.
+                Some(_) => format!("[{0}](runs/{0}/{1})", r.spec.name, replay::PAGE_FILE),
+                None => r.spec.name.clone(),
+            },
             r.spec.controller.label(),
             smc,
             ended,

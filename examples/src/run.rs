@@ -13,6 +13,7 @@ use closed_loop::{Asked, Rig, StateSource, Stop};
 use controller::Command;
 use controller::estimation::EstimationParams;
 
+use crate::replay::{Recorder, Recording};
 use crate::spec::RunSpec;
 
 /// How a run ended.
@@ -57,6 +58,8 @@ pub struct RunResult {
     pub wall_s: f64,
     /// Wall time of each controller tick (us).
     pub tick_us: Vec<f32>,
+    /// The replay's recording, when one was asked for ([`run_recording`]).
+    pub recording: Option<Recording>,
 }
 
 impl RunResult {
@@ -80,7 +83,17 @@ pub use closed_loop::SetupError;
 
 /// Runs `spec` to its end, a fall or a divergence. `progress` is called with the simulated
 /// time every 100 ms of it.
-pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, SetupError> {
+pub fn run(spec: &RunSpec, progress: impl FnMut(f64)) -> Result<RunResult, SetupError> {
+    run_recording(spec, None, progress)
+}
+
+/// [`run`], recording the replay at `replay_rate` frames per simulated second when given
+/// ([`RunResult::recording`]).
+pub fn run_recording(
+    spec: &RunSpec,
+    replay_rate: Option<f64>,
+    mut progress: impl FnMut(f64),
+) -> Result<RunResult, SetupError> {
     spec.validate().map_err(|e| SetupError(e.to_string()))?;
     let params = spec.params().map_err(|e| SetupError(e.to_string()))?;
     // No contact flags: the controller trusts its gait schedule. (The plant's first
@@ -112,6 +125,10 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         com_offset: out.map_or([0.0; 2], |o| o.diagnostics.com_offset),
     };
     trace.push(rig.sample(&asked(0.0, None)));
+    let mut recorder = replay_rate.map(|rate| Recorder::new(&rig, rate));
+    if let Some(r) = recorder.as_mut() {
+        r.observe(&rig);
+    }
     let start = Instant::now();
     let mut ending = Ending::Completed;
     for k in 0..steps {
@@ -148,6 +165,9 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         }
         let t = rig.plant().time();
         trace.push(rig.sample(&asked(t, Some(&out))));
+        if let Some(r) = recorder.as_mut() {
+            r.observe(&rig);
+        }
         if let Err(Stop::Fell { time, reason }) = stepped {
             ending = Ending::Fell { time, reason };
             break;
@@ -158,6 +178,7 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
     }
     let wall_s = start.elapsed().as_secs_f64();
     closed_loop::metrics::bridge_bounces(&mut trace, vehicle_mass);
+    let recording = recorder.map(|r| r.finish(&rig, &trace));
     Ok(RunResult {
         spec: spec.clone(),
         params,
@@ -168,5 +189,6 @@ pub fn run(spec: &RunSpec, mut progress: impl FnMut(f64)) -> Result<RunResult, S
         hip_half_base,
         wall_s,
         tick_us,
+        recording,
     })
 }

@@ -49,6 +49,7 @@ fn run(spec: trot::spec::RunSpec, f: impl Fn(&mut Sample)) -> RunResult {
         hip_half_base: 0.475,
         wall_s: 1.0,
         tick_us: vec![10.0],
+        recording: None,
     }
 }
 

@@ -29,13 +29,15 @@
 //! - **Fallen**: `closed_loop`'s fall rule, or a fault of the plant or the controller (then
 //!   the simulation stops and [`Demo::fault`] says why). It stays set until [`Demo::reset`].
 
-use closed_loop::{Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads, orientation};
+use closed_loop::{
+    Asked, Rig, SpeedRamp, StateSource, Stop, heading_velocity, loads, orientation, scene,
+};
 use controller::estimation::EstimationParams;
 use controller::gait::{Gait, GaitMode, LegPhase};
 use controller::models::Description;
 use controller::{Command, Controller, ControllerKind, Params, SmcParams};
 use sim::{Event, Push, Scenario, Step, Terrain};
-use spatial::{Data, FrameKind};
+use spatial::Data;
 
 /// The paper's flat-ground command, the vehicle's default target: 0.8 m/s forward, 0.2 m/s to
 /// the right.
@@ -302,15 +304,7 @@ impl Demo {
         let rig =
             new_rig(&robot, terrain, ControllerKind::CentroidalSmc, &params, DEFAULT_ESTIMATOR)?;
         let data = Data::new(rig.plant().model());
-        let links = rig
-            .plant()
-            .model()
-            .frames()
-            .iter()
-            .enumerate()
-            .filter(|(_, f)| f.kind == FrameKind::Body)
-            .map(|(k, _)| k)
-            .collect();
+        let links = scene::links(rig.plant().model());
         let mut ramp = SpeedRamp::new(SPEED_RAMP);
         ramp.target = if robot.name == "vehicle" { PAPER_COMMAND } else { DEFAULT_COMMAND };
         let mut demo = Self {
@@ -790,52 +784,24 @@ impl Demo {
     /// zeros while there is none.
     pub fn transforms(&mut self, out: &mut Vec<f32>) {
         out.clear();
-        let plant = self.rig.plant();
-        let model = plant.model();
-        // The plant's q is always a valid configuration, so kinematics cannot fail.
-        let placed = spatial::forward_kinematics(model, &mut self.data, plant.q())
-            .and_then(|()| spatial::update_frame_placements(model, &mut self.data));
-        for &k in &self.links {
-            let h = if placed.is_ok() {
-                self.data.frame_placements()[k].to_homogeneous()
-            } else {
-                nalgebra::Matrix4::identity()
-            };
-            out.extend(h.as_slice().iter().map(|&x| x as f32));
-        }
-        match plant.load() {
-            Some(load) => {
-                let h = nalgebra::Isometry3::from_parts(load.position.into(), load.orientation)
-                    .to_homogeneous();
-                out.extend(h.as_slice().iter().map(|&x| x as f32));
-            }
+        scene::placements(self.rig.plant(), &mut self.data, &self.links, |h| match h {
+            Some(h) => out.extend(h.as_slice().iter().map(|&x| x as f32)),
             None => out.extend([0.0f32; 16]),
-        }
+        });
     }
 
-    /// The scene for the renderer as JSON: the robot's name, the links (names), the shapes on
-    /// them with their placement in the link (column-major 4 x 4; [`crate::scene::shapes`]),
-    /// the load's size, the load masses and offsets accepted, the push's gain and limit, the
-    /// yaw rate limit, the gaits, the step of the step terrain, and the terrain.
+    /// The scene for the renderer as JSON: `closed_loop::scene::scene` (the robot's name, the
+    /// links, the shapes on them, the load's size, the standing height and the terrain), with
+    /// the load masses and offsets accepted, the push's gain and limit, the yaw rate limit, the
+    /// gaits, the step of the step terrain, and the plot samples' period and width.
     pub fn scene_json(&self) -> String {
         let plant = self.rig.plant();
-        let shapes = crate::scene::shapes(plant.model(), &self.robot, &self.links);
-        let terrain = match self.terrain {
-            TerrainChoice::Flat => serde_json::json!({"type": "flat"}),
-            TerrainChoice::Slope => {
-                serde_json::json!({"type": "slope", "start": SLOPE.0, "angle": SLOPE.1})
-            }
-            TerrainChoice::Step => {
-                let Step { x, height } = step(&self.robot);
-                serde_json::json!({"type": "step", "x": x, "height": height})
-            }
-        };
+        // No rough ground in the demo, so the area sampled does not matter.
+        let area = scene::Area { x_min: 0.0, x_max: 0.0, y_min: 0.0, y_max: 0.0 };
+        let mut out = scene::scene(plant, &self.robot, &self.links, area);
         let (gain, max_push) = self.push_limits();
         let gaits: Vec<&str> = Gait::ALL.iter().map(|g| g.name()).collect();
-        serde_json::json!({
-            "robot": self.robot.name,
-            "links": self.link_names(),
-            "shapes": shapes,
+        let extra = serde_json::json!({
             "load": {
                 "size": self.robot.top_face.load_size(),
                 "range": self.load_range(),
@@ -845,13 +811,14 @@ impl Demo {
             "step": step(&self.robot),
             "yawRateMax": MAX_YAW_RATE,
             "gaits": gaits,
-            "standingHeight": self.robot.standing_height,
-            "terrain": terrain,
             "samplePeriod": SAMPLE_PERIOD,
             "sampleWidth": SAMPLE_WIDTH,
             "controlPeriod": plant.control_period(),
-        })
-        .to_string()
+        });
+        if let serde_json::Value::Object(extra) = extra {
+            out.extend(extra);
+        }
+        serde_json::Value::Object(out).to_string()
     }
 }
 

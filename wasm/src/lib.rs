@@ -11,13 +11,13 @@
 //!   pushed, loaded (off centre too) and unloaded, on flat ground, a slope or a step, switched
 //!   between CD+SMC and VMC, with its state, its plot samples and the world
 //!   transforms of every link, the feet and the load for rendering ([`demo`], drawn as
-//!   [`scene`] says).
+//!   `closed_loop::scene` says).
 //! - `KernelBench`: the dynamics kernels timed in WebAssembly against native ([`kernels`]).
 //!
 //! Every error is a JavaScript `Error` with the library's message; a panic (a bug) is reported
 //! on the console with its message by the panic hook installed at start.
 //!
-//! [`dynamics`], [`demo`], [`scene`] and [`kernels`] hold no JavaScript types, so native tests cover them;
+//! [`dynamics`], [`demo`] and [`kernels`] hold no JavaScript types, so native tests cover them;
 //! `bindings` is the thin wasm-bindgen layer.
 
 #![warn(missing_docs)]
@@ -26,4 +26,3 @@ mod bindings;
 pub mod demo;
 pub mod dynamics;
 pub mod kernels;
-pub mod scene;

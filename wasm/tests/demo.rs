@@ -311,14 +311,17 @@ fn a_gait_chosen_at_run_time_takes_over_after_the_swings_in_progress() {
 fn the_step_terrain_has_a_step_scaled_to_the_robot_and_the_vehicle_climbs_it() {
     let mut d = Demo::new(TerrainChoice::parse("step").unwrap()).unwrap();
     let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
-    assert_eq!(scene["terrain"]["type"], "step");
-    assert_eq!(scene["terrain"]["x"], 2.0);
-    let height = scene["terrain"]["height"].as_f64().unwrap();
+    assert_eq!(scene["terrain"]["type"], "steps");
+    let steps = scene["terrain"]["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), 1, "one step: {steps:?}");
+    assert_eq!(steps[0]["x"], 2.0);
+    let height = steps[0]["height"].as_f64().unwrap();
     assert!((height - 0.08).abs() < 1e-12, "8 cm on the vehicle: {height}");
     let go1 = Demo::with_robot(Description::builtin("go1").unwrap(), TerrainChoice::Step).unwrap();
     let scene: serde_json::Value = serde_json::from_str(&go1.scene_json()).unwrap();
     let expected = 0.08 / 0.687 * go1.robot().standing_height;
-    assert!((scene["terrain"]["height"].as_f64().unwrap() - expected).abs() < 1e-12);
+    let height = scene["terrain"]["steps"][0]["height"].as_f64().unwrap();
+    assert!((height - expected).abs() < 1e-12);
     d.advance(6.0).unwrap();
     let s = d.state();
     println!("on the step: x {:.2} m, height {:.4} m for {:.3}", s.x, s.z, s.z_des);

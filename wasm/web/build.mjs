@@ -93,12 +93,39 @@ async function bundle() {
   fs.copyFileSync(path.join(pkg, 'trot_wasm_bg.wasm'), path.join(dist, 'trot_wasm_bg.wasm'));
 }
 
+/** The replay page's committed bundle, which `trot` inlines in every replay.html. */
+export const replayBundleFile = path.join(workspace, 'examples/replay/replay.js');
+
+/** The replay page's script (src/replay.js with three.js, scene.js, uPlot and the css), one
+ * minified IIFE, safe to inline in a <script> element. */
+export async function replayBundle() {
+  const result = await esbuild.build({
+    entryPoints: [path.join(web, 'src/replay.js')],
+    bundle: true,
+    format: 'iife',
+    target: 'es2022',
+    minify: true,
+    write: false,
+    loader: { '.css': 'text' },
+    logLevel: 'warning',
+    legalComments: 'eof',
+  });
+  // Inlined in replay.html: no "</script" may end the element early.
+  return result.outputFiles[0].text.replaceAll('</script', '<\\/script');
+}
+
 function kib(file) {
   return `${(fs.statSync(file).size / 1024).toFixed(0)} KiB`;
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const wasmOnly = process.argv.includes('--wasm-only');
+  // --replay-only: the replay page's bundle alone (no wasm is needed for it).
+  if (!wasmOnly) {
+    fs.writeFileSync(replayBundleFile, await replayBundle());
+    console.log(`${path.relative(workspace, replayBundleFile)}: ${kib(replayBundleFile)}`);
+    if (process.argv.includes('--replay-only')) process.exit(0);
+  }
   buildWasm();
   if (!wasmOnly) await bundle();
   const wasmFile = path.join(pkg, 'trot_wasm_bg.wasm');

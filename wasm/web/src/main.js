@@ -2,18 +2,15 @@
 // its three.js view, the controls, the live plots, and the test hook window.trotDemo.
 
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './main.css';
 import init, { KernelBench, RobotModel, Simulation } from '../pkg/trot_wasm.js';
+import { SceneView, materials } from './scene.js';
 
 const PLOT_WINDOW = 20; // seconds of history in the plots
 const FRAME_BUDGET = 0.04; // at most this much computing per animation frame (s)
 const MAX_FRAME_STEP = 0.25; // at most this much simulated time per animation frame (s)
-/** The vehicle's standing height (m): the view's sizes below are for it, and scale with the
- * robot's. */
-const VEHICLE_HEIGHT = 0.687;
 /** The load slider starts at this fraction of the largest load (30 % of the robot's mass). */
 const LOAD_DEFAULT = 0.2;
 
@@ -68,246 +65,18 @@ let robotValue = sim.robot;
 
 // ---------------------------------------------------------------- the 3D view
 
-/** Whether WebGL is rendered in software (SwiftShader, llvmpipe: headless tests, no GPU). */
-function softwareWebGL() {
-  const gl = document.createElement('canvas').getContext('webgl2');
-  const info = gl?.getExtension('WEBGL_debug_renderer_info');
-  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
-  gl?.getExtension('WEBGL_lose_context')?.loseContext();
-  return /swiftshader|llvmpipe|software/i.test(name);
-}
-
 const canvas = $('scene');
-// Multisampling costs a software renderer more than everything else in the frame.
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareWebGL() });
-renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-renderer.shadowMap.enabled = true;
-renderer.shadowMap.type = THREE.PCFShadowMap;
+/** The scene, shared with the replay page (scene.js). */
+const view3d = new SceneView(canvas);
+const { scene, camera, controls, view, bodies, torso } = view3d;
 
-const scene = new THREE.Scene();
-scene.background = new THREE.Color(0xcfdbe6);
-scene.fog = new THREE.Fog(0xcfdbe6, 25, 70);
-
-const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 200);
-/** The view's scale: the robot's standing height over the vehicle's, and the ground's checks
- * (m), 1 m for the vehicle. */
-const view = { scale: 1, check: 1 };
-camera.up.set(0, 0, 1); // the simulation's world is z-up
-const controls = new OrbitControls(camera, canvas);
-controls.enablePan = false;
-controls.minDistance = 1.2;
-controls.maxDistance = 15;
-controls.maxPolarAngle = Math.PI * 0.49;
-
-scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x6b6355, 1.4));
-const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-sun.castShadow = true;
-sun.shadow.mapSize.set(1024, 1024);
-Object.assign(sun.shadow.camera, { left: -4, right: 4, top: 4, bottom: -4, near: 0.5, far: 30 });
-sun.shadow.bias = -0.0005;
-scene.add(sun, sun.target);
-const SUN_OFFSET = new THREE.Vector3(4, -3, 9);
-const sunOffset = SUN_OFFSET.clone();
-
-function checkerTexture() {
-  const c = document.createElement('canvas');
-  c.width = c.height = 256;
-  const g = c.getContext('2d');
-  const colors = ['#dfe3e6', '#c8cfd5'];
-  for (let i = 0; i < 2; i++) {
-    for (let j = 0; j < 2; j++) {
-      g.fillStyle = colors[(i + j) % 2];
-      g.fillRect(i * 128, j * 128, 128, 128);
-    }
-  }
-  g.strokeStyle = 'rgba(70, 80, 90, 0.35)';
-  g.lineWidth = 2;
-  g.strokeRect(0, 0, 256, 256);
-  const texture = new THREE.CanvasTexture(c);
-  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
-  texture.colorSpace = THREE.SRGBColorSpace;
-  texture.anisotropy = renderer.capabilities.getMaxAnisotropy();
-  return texture;
-}
-const groundTexture = checkerTexture();
-
-/** A ground plane of `length` x `width` metres, checks of `view.check`, centred at its origin. */
-function groundPlane(length, width, color = 0xffffff) {
-  const texture = groundTexture.clone();
-  texture.repeat.set(length / (2 * view.check), width / (2 * view.check));
-  texture.needsUpdate = true;
-  const material = new THREE.MeshStandardMaterial({ map: texture, color, roughness: 0.95 });
-  const mesh = new THREE.Mesh(new THREE.PlaneGeometry(length, width), material);
-  mesh.receiveShadow = true;
-  return mesh;
-}
-
-let ground = null;
-function buildGround(terrain) {
-  if (ground) {
-    scene.remove(ground);
-    ground.traverse((o) => { o.geometry?.dispose(); o.material?.map?.dispose(); o.material?.dispose(); });
-  }
-  ground = new THREE.Group();
-  const [far, width] = [200, 200];
-  if (terrain.type === 'slope') {
-    const { start, angle } = terrain;
-    const flat = groundPlane(start + far, width);
-    flat.position.set((start - far) / 2, 0, 0);
-    const slope = groundPlane(far, width, 0xf0dfb4); // tinted, so that the slope shows
-    slope.rotation.y = -angle; // rises along +x
-    slope.position.set(start + (far / 2) * Math.cos(angle), 0, (far / 2) * Math.sin(angle));
-    ground.add(flat, slope);
-  } else if (terrain.type === 'step') {
-    const { x, height } = terrain;
-    const flat = groundPlane(x + far, width);
-    flat.position.set((x - far) / 2, 0, 0);
-    const tread = groundPlane(far, width, 0xf0dfb4); // tinted, as the slope
-    tread.position.set(x + far / 2, 0, height);
-    // The step's body, its top just under the tread so that the two do not fight.
-    const riser = new THREE.Mesh(new THREE.BoxGeometry(far, width, height * 0.99), materials.step);
-    riser.position.set(x + far / 2, 0, height * 0.495);
-    riser.castShadow = riser.receiveShadow = true;
-    ground.add(flat, tread, riser);
-  } else {
-    ground.add(groundPlane(2 * far, width));
-  }
-  scene.add(ground);
-}
-
-const materials = {
-  torso: new THREE.MeshStandardMaterial({ color: 0x2f67b1, roughness: 0.55, metalness: 0.25 }),
-  hip: new THREE.MeshStandardMaterial({ color: 0x8796a6, roughness: 0.5, metalness: 0.4 }),
-  leg: new THREE.MeshStandardMaterial({ color: 0x4c535b, roughness: 0.6, metalness: 0.3 }),
-  foot: new THREE.MeshStandardMaterial({ color: 0x1d1f22, roughness: 0.9 }),
-  load: new THREE.MeshStandardMaterial({ color: 0xc98a43, roughness: 0.8 }),
-  step: new THREE.MeshStandardMaterial({ color: 0xb9a77c, roughness: 0.95 }),
-  push: new THREE.MeshBasicMaterial({ color: 0xd0342c, depthTest: false, transparent: true, opacity: 0.9 }),
-};
-
-/** The material of shape `name` (a link's or a foot's) on link `link` (0: the torso). */
-function materialOf(name, link) {
-  const n = name.toLowerCase();
-  if (n.endsWith('foot')) return materials.foot;
-  if (n.endsWith('_hip') || n.includes('hipassembly') || n.includes('shoulder')) return materials.hip;
-  if (link === 0 || n.includes('torso') || n.includes('base') || n.includes('trunk')) return materials.torso;
-  return materials.leg;
-}
-
-function geometryOf(shape) {
-  switch (shape.type) {
-    case 'box':
-      return new THREE.BoxGeometry(...shape.size);
-    case 'cylinder':
-      // three's cylinders run along y, URDF's along z.
-      return new THREE.CylinderGeometry(shape.radius, shape.radius, shape.length, 28).rotateX(Math.PI / 2);
-    case 'sphere':
-      return new THREE.SphereGeometry(shape.radius, 20, 14);
-    default:
-      return null;
-  }
-}
-
-/** The robot's links (groups placed by `sim.transforms()`) and the load, built from `scene()`:
- * its shapes (a mesh robot's are drawn along its links) and the load box. */
-let links = [];
-let load = null;
-const bodies = new THREE.Group();
-scene.add(bodies);
-
-function buildBodies(description) {
-  bodies.traverse((o) => {
-    o.geometry?.dispose();
-    if (o.material && !Object.values(materials).includes(o.material)) o.material.dispose();
-  });
-  bodies.clear();
-  links = description.links.map((name) => {
-    const group = new THREE.Group();
-    group.name = name;
-    group.matrixAutoUpdate = false;
-    bodies.add(group);
-    return group;
-  });
-  for (const s of description.shapes) {
-    const geometry = geometryOf(s.shape);
-    if (!geometry) continue;
-    const mesh = new THREE.Mesh(geometry, materialOf(s.name, s.link));
-    mesh.matrixAutoUpdate = false;
-    mesh.matrix.fromArray(s.placement);
-    mesh.castShadow = true;
-    mesh.receiveShadow = true;
-    links[s.link].add(mesh);
-  }
-  load = new THREE.Group();
-  load.matrixAutoUpdate = false;
-  const box = new THREE.BoxGeometry(...description.load.size);
-  const mesh = new THREE.Mesh(box, materials.load);
-  mesh.castShadow = mesh.receiveShadow = true;
-  const edges = new THREE.LineSegments(new THREE.EdgesGeometry(box), new THREE.LineBasicMaterial({ color: 0x5b3a16 }));
-  load.add(mesh, edges);
-  bodies.add(load);
-}
-
-/** Sizes the view for a robot standing `height` m tall: the camera's distance and limits, the
- * ground's checks (a power of two in metres, 1 m for the vehicle), the fog and the shadows. */
-function scaleView(height) {
-  const s = height / VEHICLE_HEIGHT;
-  view.scale = s;
-  view.check = 2 ** Math.round(Math.log2(s));
-  controls.minDistance = 1.2 * s;
-  controls.maxDistance = 15 * s;
-  camera.near = 0.05 * s;
-  camera.updateProjectionMatrix();
-  scene.fog.near = 25 * s;
-  scene.fog.far = 70 * s;
-  sunOffset.copy(SUN_OFFSET).multiplyScalar(s);
-  Object.assign(sun.shadow.camera, { left: -4 * s, right: 4 * s, top: 4 * s, bottom: -4 * s, near: 0.5 * s, far: 30 * s });
-  sun.shadow.camera.updateProjectionMatrix();
-}
-
-const torso = new THREE.Vector3();
-const CAMERA_OFFSET = new THREE.Vector3(-2.6, -3.6, 1.5);
-function placeBodies() {
-  const m = sim.transforms();
-  for (let i = 0; i < links.length; i++) {
-    links[i].matrix.fromArray(m, 16 * i);
-    links[i].matrixWorldNeedsUpdate = true;
-  }
-  const k = 16 * links.length;
-  load.visible = m[k + 15] !== 0;
-  if (load.visible) {
-    load.matrix.fromArray(m, k);
-    load.matrixWorldNeedsUpdate = true;
-  }
-  torso.set(m[12], m[13], m[14]);
-}
-
-function resetCamera() {
-  placeBodies();
-  controls.target.copy(torso);
-  camera.position.copy(torso).addScaledVector(CAMERA_OFFSET, view.scale);
-  controls.update();
-}
-
-const offset = new THREE.Vector3();
-function render() {
-  placeBodies();
-  offset.subVectors(camera.position, controls.target);
-  controls.target.copy(torso);
-  camera.position.copy(torso).add(offset);
-  controls.update();
-  sun.position.copy(torso).add(sunOffset);
-  sun.target.position.copy(torso);
-  renderer.render(scene, camera);
-}
-
-function resize() {
-  const { clientWidth: w, clientHeight: h } = canvas.parentElement;
-  if (w === 0 || h === 0) return;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / h;
-  camera.updateProjectionMatrix();
-}
+const placeBodies = () => view3d.place(sim.transforms());
+const buildGround = (terrain) => view3d.buildGround(terrain);
+const buildBodies = (description) => view3d.buildBodies(description);
+const scaleView = (height) => view3d.scaleView(height);
+const resetCamera = () => view3d.resetCamera(sim.transforms());
+const render = () => view3d.render(sim.transforms());
+const resize = () => view3d.resize();
 
 // ---------------------------------------------------------------- pushing the torso
 
@@ -337,7 +106,7 @@ function rayAt(x, y) {
 function torsoHit(x, y) {
   bodies.updateMatrixWorld(true);
   rayAt(x, y);
-  return raycaster.intersectObject(links[0], true)[0] ?? null;
+  return raycaster.intersectObject(view3d.links[0], true)[0] ?? null;
 }
 
 /** The drag vector now (world, horizontal): from the point grabbed, carried with the torso,
@@ -890,7 +659,7 @@ window.trotDemo = {
   },
   /** The torso's and the load's world placements as drawn (column-major 4 x 4; the load's
    * null while there is none). */
-  placements: () => ({ torso: Array.from(links[0].matrix.elements), load: load.visible ? Array.from(load.matrix.elements) : null }),
+  placements: () => ({ torso: Array.from(view3d.links[0].matrix.elements), load: view3d.load.visible ? Array.from(view3d.load.matrix.elements) : null }),
   /** The drag on the torso: whether one goes on, the point grabbed (world, carried with the
    * torso), its force (N, world x, y) and where the arrow starts (null while hidden). */
   push: () => ({

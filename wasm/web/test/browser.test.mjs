@@ -339,8 +339,9 @@ test('the step terrain draws a step scaled to the robot, and the vehicle climbs 
   await inPage(() => { window.trotDemo.reset(); window.trotDemo.setCommand(0.8, 0); });
   await page.check('input[name=terrain][value=step]');
   const scene = await inPage(() => window.trotDemo.scene());
-  assert.equal(scene.terrain.type, 'step');
-  assert.ok(Math.abs(scene.terrain.height - 0.08) < 1e-9 && scene.terrain.x === 2, JSON.stringify(scene.terrain));
+  assert.equal(scene.terrain.type, 'steps');
+  const [step] = scene.terrain.steps;
+  assert.ok(scene.terrain.steps.length === 1 && Math.abs(step.height - 0.08) < 1e-9 && step.x === 2, JSON.stringify(scene.terrain));
   assert.equal(await page.locator('#step-height').textContent(), '8.0');
   await advance(3.2);
   await page.screenshot({ path: path.join(artifacts, 'screenshot-step.png') });
