@@ -1,12 +1,15 @@
 //! `spatial_rs.batch`: one algorithm over many states (one per row) in one call, computed in
-//! Rust across threads with the GIL released. Each worker thread takes a contiguous block of
-//! rows and one `Data` of its own; an error names a bad row (the first of its block).
+//! Rust across threads with the GIL released. Each worker thread takes contiguous blocks of
+//! rows, with one `Data` (or, for ABA, one `spatial::BatchData`) per block; an error names a bad
+//! row (the first of its block).
 
 use numpy::ndarray::Array;
 use numpy::{IntoPyArray, PyArrayDyn, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use rayon::prelude::*;
-use spatial::{Data, Model as Tree};
+use std::ops::Range;
+
+use spatial::{BatchData, Data, Model as Tree};
 
 use crate::convert::{input_error, rows, slice};
 use crate::model::Model;
@@ -37,34 +40,35 @@ impl<'a> Rows<'a> {
 
     /// Row `i` of input `k`.
     fn row(&self, k: usize, i: usize) -> &'a [f64] {
+        self.block(k, i..i + 1)
+    }
+
+    /// Rows `rows` of input `k`, one after the other.
+    fn block(&self, k: usize, rows: Range<usize>) -> &'a [f64] {
         let (values, width) = self.arrays[k];
-        &values[i * width..(i + 1) * width]
+        &values[rows.start * width..rows.end * width]
     }
 }
 
-/// Runs `kernel(model, data, row, out)` for every row, writing `width` outputs per row, on
-/// `threads` threads (all cores when None), with the GIL released.
+/// Runs `kernel(model, rows, out)` over blocks of consecutive rows, writing `width` outputs per
+/// row, on `threads` threads (all cores when None), with the GIL released.
 fn run<K>(
     py: Python<'_>,
     model: &Tree,
-    rows: &Rows<'_>,
+    count: usize,
     width: usize,
     threads: Option<usize>,
     kernel: K,
 ) -> PyResult<Vec<f64>>
 where
-    K: Fn(&Tree, &mut Data, usize, &mut [f64]) -> spatial::Result<()> + Sync,
+    K: Fn(&Tree, Range<usize>, &mut [f64]) -> Result<(), String> + Sync,
 {
-    let mut out = vec![0.0; rows.count * width];
+    let mut out = vec![0.0; count * width];
     let mut work = |pool_threads: usize| {
-        let block = rows.count.div_ceil(pool_threads * BLOCKS_PER_THREAD).max(1);
+        let block = count.div_ceil(pool_threads * BLOCKS_PER_THREAD).max(1);
         out.par_chunks_mut(block * width.max(1)).enumerate().try_for_each(|(b, chunk)| {
-            let mut data = Data::new(model);
-            for (k, row_out) in chunk.chunks_mut(width.max(1)).enumerate() {
-                let i = b * block + k;
-                kernel(model, &mut data, i, row_out).map_err(|e| format!("row {i}: {e}"))?;
-            }
-            Ok::<(), String>(())
+            let first = b * block;
+            kernel(model, first..first + chunk.len() / width.max(1), chunk)
         })
     };
     let result = py.detach(|| match threads {
@@ -78,6 +82,22 @@ where
     });
     result.and_then(|r| r).map_err(input_error)?;
     Ok(out)
+}
+
+/// A block kernel that runs `kernel(model, data, row, out)` on each row of the block, with one
+/// `Data` for the block; an error names its row.
+fn each_row<K>(kernel: K) -> impl Fn(&Tree, Range<usize>, &mut [f64]) -> Result<(), String> + Sync
+where
+    K: Fn(&Tree, &mut Data, usize, &mut [f64]) -> spatial::Result<()> + Sync,
+{
+    move |model, rows, out| {
+        let mut data = Data::new(model);
+        let width = out.len() / rows.len().max(1);
+        for (i, row_out) in rows.zip(out.chunks_mut(width.max(1))) {
+            kernel(model, &mut data, i, row_out).map_err(|e| format!("row {i}: {e}"))?;
+        }
+        Ok(())
+    }
 }
 
 /// `values` as an array of `shape`.
@@ -100,10 +120,18 @@ pub fn rnea<'py>(
     let (nq, nv) = (m.nq(), m.nv());
     let inputs = [(rows(q, "Q")?, "Q", nq), (rows(v, "V")?, "V", nv), (rows(a, "A")?, "A", nv)];
     let r = Rows::new(&inputs)?;
-    let out = run(py, m, &r, nv, threads, |m, d, i, out| {
-        out.copy_from_slice(spatial::rnea(m, d, r.row(0, i), r.row(1, i), r.row(2, i))?.as_slice());
-        Ok(())
-    })?;
+    let out = run(
+        py,
+        m,
+        r.count,
+        nv,
+        threads,
+        each_row(|m, d, i, out| {
+            let tau = spatial::rnea(m, d, r.row(0, i), r.row(1, i), r.row(2, i))?;
+            out.copy_from_slice(tau.as_slice());
+            Ok(())
+        }),
+    )?;
     Ok(shaped(py, out, &[r.count, nv]))
 }
 
@@ -123,9 +151,14 @@ pub fn aba<'py>(
     let inputs =
         [(rows(q, "Q")?, "Q", nq), (rows(v, "V")?, "V", nv), (rows(tau, "TAU")?, "TAU", nv)];
     let r = Rows::new(&inputs)?;
-    let out = run(py, m, &r, nv, threads, |m, d, i, out| {
-        out.copy_from_slice(spatial::aba(m, d, r.row(0, i), r.row(1, i), r.row(2, i))?.as_slice());
-        Ok(())
+    // spatial's batch ABA: four rows at a time in the lanes of one vector register.
+    let out = run(py, m, r.count, nv, threads, |m, rows, out| {
+        let first = rows.start;
+        let (q, v, tau) = (r.block(0, rows.clone()), r.block(1, rows.clone()), r.block(2, rows));
+        spatial::aba_batch(m, &mut BatchData::new(m), q, v, tau, out).map_err(|e| match e {
+            spatial::Error::Row { row, error } => format!("row {}: {error}", first + row),
+            other => other.to_string(),
+        })
     })?;
     Ok(shaped(py, out, &[r.count, nv]))
 }
@@ -143,11 +176,18 @@ pub fn crba<'py>(
     let (nq, nv) = (m.nq(), m.nv());
     let inputs = [(rows(q, "Q")?, "Q", nq)];
     let r = Rows::new(&inputs)?;
-    let out = run(py, m, &r, nv * nv, threads, |m, d, i, out| {
-        // Symmetric, so its column-major storage is also its row-major layout.
-        out.copy_from_slice(spatial::crba(m, d, r.row(0, i))?.as_slice());
-        Ok(())
-    })?;
+    let out = run(
+        py,
+        m,
+        r.count,
+        nv * nv,
+        threads,
+        each_row(|m, d, i, out| {
+            // Symmetric, so its column-major storage is also its row-major layout.
+            out.copy_from_slice(spatial::crba(m, d, r.row(0, i))?.as_slice());
+            Ok(())
+        }),
+    )?;
     Ok(shaped(py, out, &[r.count, nv, nv]))
 }
 
@@ -166,14 +206,21 @@ pub fn forward_kinematics_frames<'py>(
     let m = &model.inner;
     let inputs = [(rows(q, "Q")?, "Q", m.nq())];
     let r = Rows::new(&inputs)?;
-    let out = run(py, m, &r, 16 * ids.len(), threads, |m, d, i, out| {
-        spatial::forward_kinematics(m, d, r.row(0, i))?;
-        for (&id, block) in ids.iter().zip(out.chunks_exact_mut(16)) {
-            let h = spatial::frame_placement(m, d, id)?.to_homogeneous();
-            // Row-major 4 x 4.
-            block.copy_from_slice(h.transpose().as_slice());
-        }
-        Ok(())
-    })?;
+    let out = run(
+        py,
+        m,
+        r.count,
+        16 * ids.len(),
+        threads,
+        each_row(|m, d, i, out| {
+            spatial::forward_kinematics(m, d, r.row(0, i))?;
+            for (&id, block) in ids.iter().zip(out.chunks_exact_mut(16)) {
+                let h = spatial::frame_placement(m, d, id)?.to_homogeneous();
+                // Row-major 4 x 4.
+                block.copy_from_slice(h.transpose().as_slice());
+            }
+            Ok(())
+        }),
+    )?;
     Ok(shaped(py, out, &[r.count, ids.len(), 4, 4]))
 }

@@ -44,8 +44,11 @@ def test_batch_equals_single(robot, threads):
             sr.batch.aba(ours, q, v, tau, threads=threads)
         assert any(str(error.value).startswith(f"row {k}: ") for k in refused)
     else:
+        # The batch's ABA is spatial's aba_batch, four states to a vector register: the
+        # same numbers to rounding (spatial's own test holds it to 1e-11 too).
+        want = np.array(expected["aba"])
         got = sr.batch.aba(ours, q, v, tau, threads=threads)
-        assert np.array_equal(np.array(expected["aba"]), got)
+        assert np.max(np.abs(got - want)) <= 1e-11 * (1 + np.max(np.abs(want)))
     assert np.array_equal(np.array(expected["rnea"]), sr.batch.rnea(ours, q, v, a, threads=threads))
     assert np.array_equal(np.array(expected["crba"]), sr.batch.crba(ours, q, threads=threads))
     frames = sr.batch.forward_kinematics_frames(ours, q, names, threads=threads)
