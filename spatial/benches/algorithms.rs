@@ -20,12 +20,7 @@ mod states;
 
 fn algorithms(c: &mut Criterion) {
     for (robot, _) in states::ROBOTS {
-        let (urdf, states) = states::read(robot).unwrap_or_else(|e| panic!("{e}"));
-        let model = spatial::urdf::from_path(
-            states::repo_root().join(&urdf),
-            spatial::urdf::Root::FreeFlyer,
-        )
-        .unwrap();
+        let (model, states) = states::read(robot).unwrap_or_else(|e| panic!("{e}"));
         let mut data = Data::new(&model);
         let mut group = c.benchmark_group(robot);
         for &(name, algorithm) in states::ALGORITHMS {

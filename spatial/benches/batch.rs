@@ -16,12 +16,7 @@ mod states;
 
 fn batch(c: &mut Criterion) {
     for (robot, _) in states::ROBOTS {
-        let (urdf, states) = states::read(robot).unwrap_or_else(|e| panic!("{e}"));
-        let model = spatial::urdf::from_path(
-            states::repo_root().join(&urdf),
-            spatial::urdf::Root::FreeFlyer,
-        )
-        .unwrap();
+        let (model, states) = states::read(robot).unwrap_or_else(|e| panic!("{e}"));
         let rows = states.len();
         let flat = |part: fn(&states::State) -> &Vec<f64>| -> Vec<f64> {
             states.iter().flat_map(|s| part(s).iter().copied()).collect()

@@ -98,9 +98,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut robots = Vec::new();
     for (name, _) in states::ROBOTS {
-        let (urdf, states) = states::read(name)?;
-        let root = spatial::urdf::Root::FreeFlyer;
-        let model = spatial::urdf::from_path(states::repo_root().join(&urdf), root)?;
+        let (model, states) = states::read(name)?;
         let data = Data::new(&model);
         robots.push(Robot { name, model, data, states });
     }

@@ -109,8 +109,9 @@ pub fn write(robot_index: usize) -> Result<PathBuf, Box<dyn std::error::Error>> 
     Ok(path)
 }
 
-/// Reads one robot's file: the URDF path (relative to the repository root) and the states.
-pub fn read(robot: &str) -> Result<(String, Vec<State>), Box<dyn std::error::Error>> {
+/// Reads one robot's file: its model (the URDF the file names, with a free-flyer root) and the
+/// states.
+pub fn read(robot: &str) -> Result<(Model, Vec<State>), Box<dyn std::error::Error>> {
     let path = states_path(robot);
     let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e} (run scripts/bench-compare, or `cargo bench -p spatial --bench write_states`)", path.display()))?;
     let mut lines = text.lines();
@@ -139,5 +140,6 @@ pub fn read(robot: &str) -> Result<(String, Vec<State>), Box<dyn std::error::Err
     if states.len() != count {
         return Err(format!("{} has {} states, not {count}", path.display(), states.len()).into());
     }
-    Ok((urdf.to_string(), states))
+    let model = spatial::urdf::from_path(repo_root().join(urdf), spatial::urdf::Root::FreeFlyer)?;
+    Ok((model, states))
 }
