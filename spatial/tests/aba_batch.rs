@@ -137,3 +137,25 @@ fn a_singular_articulated_inertia_names_the_joint_and_the_row() {
         "{e}"
     );
 }
+
+#[test]
+fn the_workspace_takes_the_model_of_each_call() {
+    // Two models of the same name and shape, one with a heavier base: a workspace made for the
+    // first gives the second's answers when called with it.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../oracle-tests/urdf/hyq.urdf");
+    let text = std::fs::read_to_string(path).unwrap();
+    let light = urdf::from_str(&text, Root::FreeFlyer).unwrap();
+    let heavy_text = text.replacen("<mass value=\"60.96\"", "<mass value=\"121.92\"", 1);
+    let heavy = urdf::from_str(&heavy_text, Root::FreeFlyer).unwrap();
+    assert!((heavy.total_mass() - light.total_mass() - 60.96).abs() < 1e-9);
+    assert_eq!(heavy.name(), light.name());
+    let (q, v, tau) = states(&heavy, 4, 3);
+    let mut batch = BatchData::new(&light);
+    let mut ddq = vec![0.0; 4 * heavy.nv()];
+    spatial::aba_batch(&heavy, &mut batch, &q, &v, &tau, &mut ddq).unwrap();
+    let mut data = Data::new(&heavy);
+    let (nq, nv) = (heavy.nq(), heavy.nv());
+    let one = spatial::aba(&heavy, &mut data, &q[..nq], &v[..nv], &tau[..nv]).unwrap();
+    let error = one.iter().zip(&ddq[..nv]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(error < 1e-11 * (1.0 + one.amax()), "{error:e}");
+}

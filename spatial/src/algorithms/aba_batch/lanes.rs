@@ -5,7 +5,7 @@
 // Matrices and vectors by index, as the book writes them.
 #![allow(clippy::needless_range_loop)]
 
-use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Mul, Sub, SubAssign};
 
 use crate::algebra::{Matrix3, Vector3};
 
@@ -37,7 +37,7 @@ impl L {
         L(out)
     }
 
-    /// Whether any lane is not more than 0 (or NaN).
+    /// The first lane that is not more than 0 (or is NaN), if any.
     #[inline(always)]
     pub fn any_not_positive(self) -> Option<usize> {
         self.0.iter().position(|&x| x <= 0.0 || x.is_nan())
@@ -71,14 +71,6 @@ impl Mul<f64> for L {
     }
 }
 
-impl Neg for L {
-    type Output = L;
-    #[inline(always)]
-    fn neg(self) -> L {
-        self.map(|x| -x)
-    }
-}
-
 impl AddAssign for L {
     #[inline(always)]
     fn add_assign(&mut self, o: L) {
@@ -94,16 +86,16 @@ impl SubAssign for L {
 }
 
 /// A 3-vector of lanes.
-pub type V3 = [L; 3];
+type V3 = [L; 3];
 /// A spatial vector of lanes, linear part first (Pinocchio's order).
 pub type V6 = [L; 6];
 /// A 3 x 3 matrix of lanes, row-major.
-pub type M3 = [[L; 3]; 3];
+type M3 = [[L; 3]; 3];
 /// A 6 x 6 matrix of lanes, row-major.
 pub type M6 = [[L; 6]; 6];
 
 #[inline(always)]
-pub fn cross(a: &V3, b: &V3) -> V3 {
+fn cross(a: &V3, b: &V3) -> V3 {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
@@ -130,7 +122,7 @@ pub fn join(linear: V3, angular: V3) -> V6 {
 
 /// `r v`.
 #[inline(always)]
-pub fn mul3(r: &M3, v: &V3) -> V3 {
+fn mul3(r: &M3, v: &V3) -> V3 {
     let mut out = [L::ZERO; 3];
     for i in 0..3 {
         out[i] = r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2];
@@ -140,7 +132,7 @@ pub fn mul3(r: &M3, v: &V3) -> V3 {
 
 /// `r^T v`.
 #[inline(always)]
-pub fn tr_mul3(r: &M3, v: &V3) -> V3 {
+fn tr_mul3(r: &M3, v: &V3) -> V3 {
     let mut out = [L::ZERO; 3];
     for i in 0..3 {
         out[i] = r[0][i] * v[0] + r[1][i] * v[1] + r[2][i] * v[2];
@@ -335,17 +327,21 @@ pub fn cholesky6(m: &M6) -> Result<M6, usize> {
 #[inline(always)]
 pub fn cholesky6_solve(g: &M6, b: &V6) -> V6 {
     let mut y = *b;
+    let mut inverse = [L::ZERO; 6];
+    for i in 0..6 {
+        inverse[i] = g[i][i].map(|x| 1.0 / x);
+    }
     for i in 0..6 {
         for k in 0..i {
             y[i] -= g[i][k] * y[k];
         }
-        y[i] = y[i] * g[i][i].map(|x| 1.0 / x);
+        y[i] = y[i] * inverse[i];
     }
     for i in (0..6).rev() {
         for k in i + 1..6 {
             y[i] -= g[k][i] * y[k];
         }
-        y[i] = y[i] * g[i][i].map(|x| 1.0 / x);
+        y[i] = y[i] * inverse[i];
     }
     y
 }

@@ -15,32 +15,18 @@ use self::lanes::{
     cross_motion, dot6, halves, join, mul6, splat3,
 };
 use super::input::{check_length, check_q, check_vector};
-use crate::algebra::{SE3, Vector3};
-use crate::model::JointKind;
+use crate::algebra::Vector3;
+use crate::model::{Joint, JointKind};
 use crate::{Error, Model, Result};
 
-/// The workspace of [`aba_batch`] for one [`Model`]: the model's joints as the lanes use them,
-/// and one set of per-joint lanes. Create it once with [`BatchData::new`]; a call then allocates
-/// nothing.
+/// The workspace of [`aba_batch`] for one [`Model`]: one set of per-joint lanes, and the
+/// bodies' inertias as 6 x 6 matrices (refreshed from the model at every call). Create it once
+/// with [`BatchData::new`]; a call then allocates nothing.
 #[derive(Clone, Debug)]
 pub struct BatchData {
     model: String,
-    nv: usize,
-    joints: Vec<BatchJoint>,
+    inertia: Vec<Matrix6<f64>>,
     work: Vec<JointLanes>,
-}
-
-/// What the lanes need of a joint.
-#[derive(Clone, Debug)]
-struct BatchJoint {
-    kind: JointKind,
-    parent: Option<usize>,
-    placement: SE3,
-    /// The body's spatial inertia as a 6 x 6 matrix, linear first.
-    inertia: Matrix6<f64>,
-    idx_q: usize,
-    idx_v: usize,
-    name: String,
 }
 
 /// One joint's quantities for [`LANES`] states.
@@ -66,21 +52,12 @@ struct JointLanes {
 impl BatchData {
     /// The workspace for `model`.
     pub fn new(model: &Model) -> Self {
-        let joints = model
-            .joints()
-            .iter()
-            .map(|j| BatchJoint {
-                kind: j.kind,
-                parent: j.parent,
-                placement: j.placement,
-                inertia: j.inertia.to_matrix(),
-                idx_q: j.idx_q,
-                idx_v: j.idx_v,
-                name: j.name.clone(),
-            })
-            .collect();
-        let work = vec![JointLanes::default(); model.joints().len()];
-        Self { model: model.name().to_string(), nv: model.nv(), joints, work }
+        let joints = model.joints().len();
+        Self {
+            model: model.name().to_string(),
+            inertia: vec![Matrix6::zeros(); joints],
+            work: vec![JointLanes::default(); joints],
+        }
     }
 }
 
@@ -88,9 +65,12 @@ impl BatchData {
 /// row-major) from row `k` of `q` (N x nq), `v` and `tau` (N x nv). The same numbers as `aba`
 /// row by row, to rounding.
 ///
-/// Fails naming the row (`row 7: q[3..7] ...`) on a state `aba` would refuse: a wrong length, a
-/// number that is not finite, a quaternion that is not of norm 1, or an articulated inertia
-/// that is not positive definite. Then `ddq` holds whatever the rows before it gave.
+/// Fails on arrays that do not make whole rows of the same count, naming the first that does
+/// not, and naming the row on a state `aba` would refuse: a number that is not finite
+/// (`row 7: v[2] is not finite (NaN)`), a quaternion that is not of norm 1, or an articulated
+/// inertia that is not positive definite. Every row is checked before any is computed, so bad
+/// input leaves `ddq` as it was; on a singular inertia the groups of four rows before the one
+/// that failed are written.
 ///
 /// ```
 /// let model = spatial::urdf::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/hopper.urdf"), spatial::urdf::Root::FreeFlyer)?;
@@ -118,14 +98,15 @@ pub fn aba_batch(
     ddq: &mut [f64],
 ) -> Result<()> {
     let (nq, nv) = (model.nq(), model.nv());
-    if data.model != model.name() || data.nv != nv || data.joints.len() != model.joints().len() {
+    let joints = model.joints();
+    if data.model != model.name() || data.work.len() != joints.len() {
         return Err(Error::DataMismatch { model: model.name().to_string() });
     }
-    let rows = ddq.len() / nv.max(1);
-    check_length("ddq", rows * nv, ddq.len())?;
+    let rows = q.len().div_ceil(nq.max(1));
     check_length("q", rows * nq, q.len())?;
     check_length("v", rows * nv, v.len())?;
     check_length("tau", rows * nv, tau.len())?;
+    check_length("ddq", rows * nv, ddq.len())?;
     let in_row = |row: usize, error: Error| Error::Row { row, error: Box::new(error) };
     for row in 0..rows {
         check_q(model, &q[row * nq..(row + 1) * nq]).map_err(|e| in_row(row, e))?;
@@ -137,10 +118,21 @@ pub fn aba_batch(
     for (k, g) in gravity.iter_mut().enumerate() {
         *g = L::splat(up[k]);
     }
+    for (inertia, joint) in data.inertia.iter_mut().zip(joints) {
+        *inertia = joint.inertia.to_matrix();
+    }
     let mut states = States { q, v, tau, ddq, nq, nv, rows };
-    run(data, &mut states, &gravity).map_err(|(row, joint)| {
-        in_row(row, Error::SingularInertia { joint: data.joints[joint].name.clone() })
+    let mut kernel = Kernel { joints, inertia: &data.inertia, work: &mut data.work };
+    run(&mut kernel, &mut states, &gravity).map_err(|(row, joint)| {
+        in_row(row, Error::SingularInertia { joint: joints[joint].name.clone() })
     })
+}
+
+/// The model's joints, their inertias as matrices, and the lanes.
+struct Kernel<'a> {
+    joints: &'a [Joint],
+    inertia: &'a [Matrix6<f64>],
+    work: &'a mut [JointLanes],
 }
 
 /// The rows of a batch.
@@ -174,7 +166,7 @@ impl States<'_> {
 /// Every group of [`LANES`] rows; on failure the row and the joint whose articulated inertia
 /// is singular.
 fn run(
-    data: &mut BatchData,
+    data: &mut Kernel<'_>,
     states: &mut States<'_>,
     gravity: &V6,
 ) -> std::result::Result<(), (usize, usize)> {
@@ -190,7 +182,7 @@ fn run(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn run_avx2(
-    data: &mut BatchData,
+    data: &mut Kernel<'_>,
     states: &mut States<'_>,
     gravity: &V6,
 ) -> std::result::Result<(), (usize, usize)> {
@@ -199,7 +191,7 @@ fn run_avx2(
 
 #[inline(always)]
 fn run_lanes(
-    data: &mut BatchData,
+    data: &mut Kernel<'_>,
     states: &mut States<'_>,
     gravity: &V6,
 ) -> std::result::Result<(), (usize, usize)> {
@@ -214,12 +206,12 @@ fn run_lanes(
 /// starting at `first`; on failure the lane and the joint.
 #[inline(always)]
 fn forward_dynamics(
-    data: &mut BatchData,
+    data: &mut Kernel<'_>,
     s: &mut States<'_>,
     first: usize,
     gravity: &V6,
 ) -> std::result::Result<(), (usize, usize)> {
-    let BatchData { joints, work, .. } = data;
+    let Kernel { joints, inertia, work } = data;
     for (i, joint) in joints.iter().enumerate() {
         let x = placed(joint, |k| s.gather(s.q, s.nq, first, joint.idx_q + k));
         let joint_twist = motion(&joint.kind, |k| s.gather(s.v, s.nv, first, joint.idx_v + k));
@@ -233,7 +225,7 @@ fn forward_dynamics(
         let w = &mut work[i];
         for r in 0..6 {
             for c in 0..6 {
-                w.ia[r][c] = L::splat(joint.inertia[(r, c)]);
+                w.ia[r][c] = L::splat(inertia[i][(r, c)]);
             }
         }
         w.x = x;
@@ -329,7 +321,7 @@ fn forward_dynamics(
 /// `liMi` in each lane: the joint's placement times its motion at `q(k)`, the k-th entry of
 /// the joint's configuration.
 #[inline(always)]
-fn placed(joint: &BatchJoint, q: impl Fn(usize) -> L) -> Se3 {
+fn placed(joint: &Joint, q: impl Fn(usize) -> L) -> Se3 {
     let p = &joint.placement;
     let rotated = |axis: &Vector3, sin: L, cos: L| {
         // Rodrigues: cos 1 + sin [a]x + (1 - cos) a a^T.
