@@ -44,11 +44,15 @@ def test_batch_equals_single(robot, threads):
             sr.batch.aba(ours, q, v, tau, threads=threads)
         assert any(str(error.value).startswith(f"row {k}: ") for k in refused)
     else:
-        # The batch's ABA is spatial's aba_batch, four states to a vector register: the
-        # same numbers to rounding (spatial's own test holds it to 1e-11 too).
-        want = np.array(expected["aba"])
+        # The batch's ABA is spatial's aba_batch, four states to a vector register: the same
+        # numbers to rounding, which a solve with M scales by its condition number (the
+        # oracle's form of tolerance, with 1e-11 for its relative term).
         got = sr.batch.aba(ours, q, v, tau, threads=threads)
-        assert np.max(np.abs(got - want)) <= 1e-11 * (1 + np.max(np.abs(want)))
+        for qk, want, row in zip(q, expected["aba"], got):
+            cond = np.linalg.cond(sr.crba(ours, data, qk))
+            scale = np.max(np.abs(want))
+            tolerance = 1e-11 * (1 + scale) + cond * np.finfo(float).eps * scale
+            assert np.max(np.abs(row - want)) <= tolerance, (cond, scale)
     assert np.array_equal(np.array(expected["rnea"]), sr.batch.rnea(ours, q, v, a, threads=threads))
     assert np.array_equal(np.array(expected["crba"]), sr.batch.crba(ours, q, threads=threads))
     frames = sr.batch.forward_kinematics_frames(ours, q, names, threads=threads)
