@@ -2,9 +2,9 @@
 //!
 //! The `trot` command line's library: run specifications ([`spec`]), a run of a robot in the
 //! loop ([`run`], on `closed_loop`), metrics and summary.json ([`metrics`]), trace.csv and the
-//! output folder ([`output`]), the replay page and its data ([`replay`]), the paper's claims ([`claims`]), the plots ([`plot`],
-//! [`figures`]), the paper reproduction ([`paper`]) and the built-in robots' table
-//! ([`robots`]).
+//! output folder ([`output`]), the replay page and its data ([`replay`]), the paper's claims
+//! ([`claims`]), the plots ([`plot`], [`figures`]), the paper reproduction ([`paper`]) and the
+//! built-in robots' table ([`robots`]).
 
 #![warn(missing_docs)]
 

@@ -266,8 +266,7 @@ fn run_command(args: &RunArgs) -> Result<ExitCode, (String, u8)> {
     trot::output::prepare_dir(&args.out).map_err(|e| (format!("error: {e}"), 1))?;
     let bar = trot::paper::progress_bar((spec.duration * 1e3) as u64);
     let mut reported = 0u64;
-    let rate = (!args.no_replay).then_some(trot::replay::RATE);
-    let result = trot::run::run_recording(&spec, rate, |t| {
+    let result = trot::run::run_recording(&spec, !args.no_replay, |t| {
         let ms = (t * 1e3) as u64;
         bar.inc(ms.saturating_sub(reported));
         reported = ms;

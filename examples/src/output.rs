@@ -113,6 +113,23 @@ pub fn column(name: &str) -> Option<&'static Column> {
     TRACE_COLUMNS.iter().find(|c| c.0 == name)
 }
 
+/// `x` written with `decimals` decimals: how trace.csv writes its values.
+#[derive(Clone, Copy, Debug)]
+pub struct Fixed(pub f64, pub usize);
+
+impl std::fmt::Display for Fixed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:.*}", self.1, self.0)
+    }
+}
+
+/// `x` rounded to `decimals` as trace.csv writes it ([`Fixed`]): the number its text reads
+/// back as, so that other outputs carry exactly trace.csv's values.
+pub fn rounded(x: f64, decimals: usize) -> f64 {
+    // Rust reads back every text its formatting writes (NaN and infinities included).
+    Fixed(x, decimals).to_string().parse().unwrap_or(x)
+}
+
 /// trace.csv's text: a header of [`COLUMNS`], then one row every `every` samples.
 pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     let mut out = String::with_capacity(trace.len() / every.max(1) * 200 + 200);
@@ -121,7 +138,7 @@ pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     for s in trace.iter().step_by(every.max(1)) {
         for (k, (_, decimals, value)) in TRACE_COLUMNS.iter().enumerate() {
             let comma = if k == 0 { "" } else { "," };
-            let _ = write!(out, "{comma}{:.*}", decimals, value(s));
+            let _ = write!(out, "{comma}{}", Fixed(value(s), *decimals));
         }
         out.push('\n');
     }

@@ -121,12 +121,13 @@ pub fn all_specs() -> Vec<RunSpec> {
 }
 
 /// Runs `specs` on `threads` threads, longest first, advancing `bar` by simulated
-/// milliseconds. Results come back in the order of `specs`.
+/// milliseconds, recording their replays when `replays` holds. Results come back in the order
+/// of `specs`.
 pub fn run_parallel(
     specs: &[RunSpec],
     threads: usize,
     bar: &ProgressBar,
-    replay_rate: Option<f64>,
+    replays: bool,
 ) -> Vec<Result<RunResult, SetupError>> {
     let mut order: Vec<usize> = (0..specs.len()).collect();
     order.sort_by(|&a, &b| specs[b].duration.total_cmp(&specs[a].duration));
@@ -142,7 +143,7 @@ pub fn run_parallel(
                     let Some(&index) = order.get(k) else { break };
                     let spec = &specs[index];
                     let mut reported = 0u64;
-                    let result = run::run_recording(spec, replay_rate, |t| {
+                    let result = run::run_recording(spec, replays, |t| {
                         let ms = (t * 1e3) as u64;
                         bar.inc(ms.saturating_sub(reported));
                         reported = ms;
@@ -245,7 +246,7 @@ pub fn paper(
     let total_ms: u64 = specs.iter().map(|s| (s.duration * 1e3) as u64).sum();
     let bar = if quiet { ProgressBar::hidden() } else { progress_bar(total_ms) };
     bar.set_message(format!("0/{} runs", specs.len()));
-    let results = run_parallel(&specs, threads, &bar, replays.then_some(replay::RATE));
+    let results = run_parallel(&specs, threads, &bar, replays);
     let runs_s = start.elapsed().as_secs_f64();
     bar.finish_with_message(format!("{} runs in {runs_s:.1} s", specs.len()));
     let mut runs = Vec::new();

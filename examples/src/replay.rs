@@ -1,18 +1,21 @@
 //! A run's replay: `replay.html`, the page that plays the run in a browser with the demo's scene
 //! code, and `replay-data.js` beside it, the run's recording.
 //!
-//! The page is a committed bundle (`examples/replay/replay.js`, built by `npm run build` in
-//! `wasm/web` from `wasm/web/src/replay.js`, and checked against a fresh build by `npm test`)
-//! inlined in a small template, so that `trot` writes it without Node. The data is a classic
-//! script setting `window.TROT_REPLAY` (a page opened from the file system cannot `fetch`),
-//! then `window.TROT_REPLAY_END`, so that a truncated file is told from a whole one.
+//! The page is a committed bundle (`examples/replay/replay.js`, built by `npm run build` or
+//! `node build.mjs --replay-only` in `wasm/web` from `wasm/web/src/replay.js`, and checked
+//! against a fresh build by `npm test`) inlined in a small template, so that `trot` writes it
+//! without Node. The data is a classic script setting `window.TROT_REPLAY` (a page opened from
+//! the file system cannot `fetch`), then `window.TROT_REPLAY_END`, so that a truncated file is
+//! told from a whole one; the template notes an error while the data script runs, the file being
+//! truncated or damaged (from the file system, the browser hides which file failed).
 //!
 //! The recording: the scene as the demo describes it ([`closed_loop::scene::scene`]), and at
 //! [`RATE`] the time, every link's and the load's world pose (position in 0.1 mm, quaternion
 //! in units of 1e-4, integers), and the series the page plots and `trotReplay.state()` returns,
-//! taken from the same samples as trace.csv and rounded as it rounds them. Then the events (the
-//! loads' landings and lift-offs, the pushes, the gait changes, a fall or a divergence with its
-//! reason) and the footholds (each foot's touchdown points on the ground).
+//! taken from the same samples as trace.csv and rounded by its rule
+//! ([`crate::output::rounded`]). Then the events (the loads' landings and lift-offs, the pushes,
+//! the gait changes, a fall or a divergence with its reason) and the footholds (each foot's
+//! touchdown points on the ground).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -23,10 +26,10 @@ use nalgebra::{Matrix4, Rotation3, UnitQuaternion};
 use serde_json::{Value, json};
 use spatial::Data;
 
-use crate::output::{OutputError, column, write};
+use crate::output::{OutputError, column, rounded, write};
 use crate::run::{Ending, RunResult, Sample};
 
-/// Frames recorded per simulated second by default: enough to watch a trot.
+/// Frames recorded per simulated second: enough to watch a trot.
 pub const RATE: f64 = 100.0;
 /// The page's file name.
 pub const PAGE_FILE: &str = "replay.html";
@@ -51,6 +54,8 @@ pub struct Recorder {
     feet: Vec<(usize, f64)>,
     data: Data,
     calls: usize,
+    /// The plant's time at the last call of [`Recorder::observe`] (s).
+    observed: f64,
     contact: Vec<bool>,
     /// When each foot last left the ground (s), while it is off it.
     lifted: Vec<Option<f64>>,
@@ -75,12 +80,12 @@ pub struct Recording {
 }
 
 impl Recorder {
-    /// A recorder of `rig`'s robot at `rate` frames per simulated second (at most one per
+    /// A recorder of `rig`'s robot at [`RATE`] frames per simulated second (at most one per
     /// control period).
-    pub fn new(rig: &Rig, rate: f64) -> Self {
+    pub fn new(rig: &Rig) -> Self {
         let plant = rig.plant();
         let model = plant.model();
-        let every = (1.0 / (rate * plant.control_period())).round().max(1.0) as usize;
+        let every = (1.0 / (RATE * plant.control_period())).round().max(1.0) as usize;
         let feet = rig
             .robot()
             .legs
@@ -93,6 +98,7 @@ impl Recorder {
             feet,
             data: Data::new(model),
             calls: 0,
+            observed: f64::NAN,
             contact: Vec::new(),
             lifted: Vec::new(),
             recording: Recording {
@@ -103,18 +109,23 @@ impl Recorder {
     }
 
     /// Called after each trace sample is taken (the first at t = 0): records a frame every
-    /// so many, and the feet that have just touched down.
+    /// so many, and the feet that have just touched down (the plant's true contacts, not the
+    /// controller's observation, which a sensor delay makes late). A state that is not finite
+    /// (a plant that has failed) is not recorded.
     pub fn observe(&mut self, rig: &Rig) {
         let index = self.calls;
         self.calls += 1;
         let plant = rig.plant();
         let now = plant.time();
-        let contacts = &plant.observe().foot_contacts;
+        self.observed = now;
+        let (points, reports) = (plant.foot_points(), plant.ground_contacts());
         self.contact.resize(self.feet.len(), false);
         self.lifted.resize(self.feet.len(), None);
         let mut landed = Vec::new();
         for i in 0..self.feet.len() {
-            let (was, is) = (self.contact[i], contacts.get(i).copied().unwrap_or(false));
+            let touching =
+                points.get(i).and_then(|&k| reports.get(k)).is_some_and(|r| r.in_contact);
+            let (was, is) = (self.contact[i], touching);
             if was && !is {
                 self.lifted[i] = Some(now);
             } else if !was && is {
@@ -126,9 +137,13 @@ impl Recorder {
             }
             self.contact[i] = is;
         }
-        if index.is_multiple_of(self.every) {
+        let due = index.is_multiple_of(self.every);
+        if (!due && landed.is_empty()) || !finite(rig) {
+            return;
+        }
+        if due {
             self.frame(rig, index);
-        } else if !landed.is_empty() {
+        } else {
             self.place(rig, |_| {});
         }
         for i in landed {
@@ -155,11 +170,15 @@ impl Recorder {
     }
 
     /// The recording, once the run has stopped with `rig` in its last state and `trace` its
-    /// samples: the last sample gets a frame too, and the scene is described, its rough
-    /// ground sampled around the torso's path.
+    /// samples: the last sample gets a frame too (if the plant is still in that sample's
+    /// state, a finite one), and the scene is described, its rough ground sampled around the
+    /// torso's path.
     pub fn finish(mut self, rig: &Rig, trace: &[Sample]) -> Recording {
         let last = self.calls.saturating_sub(1);
-        if self.recording.indices.last() != Some(&last) && self.calls > 0 {
+        // A plant that failed within a step has moved on from the last sample.
+        let unmoved = rig.plant().time() == self.observed;
+        if self.recording.indices.last() != Some(&last) && self.calls > 0 && unmoved && finite(rig)
+        {
             self.frame(rig, last);
         }
         let start = trace.first().map_or([0.0; 2], |s| [s.x, s.y]);
@@ -183,6 +202,16 @@ impl Recorder {
     }
 }
 
+/// Whether the plant's state (the robot's configuration and velocity, the load's pose) is
+/// finite: a plant that has failed may hold NaNs, whose placements mean nothing.
+fn finite(rig: &Rig) -> bool {
+    let plant = rig.plant();
+    let load = plant.load().is_none_or(|l| {
+        l.position.iter().chain(l.orientation.coords.iter()).all(|x| x.is_finite())
+    });
+    plant.q().iter().chain(plant.v()).all(|x| x.is_finite()) && load
+}
+
 /// A placement as integers: position, then quaternion (x, y, z, w), in [`POSE_UNIT`].
 fn pose(h: Option<Matrix4<f64>>) -> [i32; 7] {
     let Some(h) = h else { return [0; 7] };
@@ -197,24 +226,20 @@ fn pose(h: Option<Matrix4<f64>>) -> [i32; 7] {
 pub const SERIES: [&str; 9] =
     ["t", "x", "y", "z", "z_des", "vx", "vx_des", "mass_est", "mass_true"];
 
-/// `x` rounded to `decimals`.
-fn round(x: f64, decimals: usize) -> f64 {
-    let scale = 10f64.powi(decimals as i32);
-    (x * scale).round() / scale
-}
-
 /// The events the page marks on its timeline: `{t, kind, label}` (and `t1` for a push).
 pub fn events(result: &RunResult) -> Vec<Value> {
     let spec = &result.spec;
     let end = result.trace.last().map_or(0.0, |s| s.t);
     let mut out = Vec::new();
+    // Masses to 10 g, without trailing zeros: "60 kg", "0.4 kg".
+    let kg = |mass: f64| rounded(mass, 2);
     for load in spec.loads_in_order() {
         if load.t0 <= end {
-            let label = format!("{:.0} kg load lands", load.mass);
+            let label = format!("{} kg load lands", kg(load.mass));
             out.push(json!({"t": load.t0, "kind": "load-landing", "label": label}));
         }
         if load.t1 <= end {
-            let label = format!("{:.0} kg load lifted off", load.mass);
+            let label = format!("{} kg load lifted off", kg(load.mass));
             out.push(json!({"t": load.t1, "kind": "load-lift-off", "label": label}));
         }
     }
@@ -256,7 +281,7 @@ pub fn data_js(result: &RunResult, recording: &Recording) -> String {
     for name in SERIES {
         let &(_, decimals, value) = column(name).expect("the series are trace.csv's columns");
         let values: Vec<f64> =
-            recording.indices.iter().map(|&k| round(value(&trace[k]), decimals)).collect();
+            recording.indices.iter().map(|&k| rounded(value(&trace[k]), decimals)).collect();
         series.insert(name.into(), json!(values));
     }
     let fallen: Vec<u8> = recording
@@ -269,7 +294,8 @@ pub fn data_js(result: &RunResult, recording: &Recording) -> String {
         .footholds
         .iter()
         .map(|(t, foot, p)| {
-            json!([round(*t, 4), foot, round(p[0], 4), round(p[1], 4), round(p[2], 4)])
+            let mm = |x: f64| rounded(x, 4);
+            json!([mm(*t), foot, mm(p[0]), mm(p[1]), mm(p[2])])
         })
         .collect();
     let spec = &result.spec;

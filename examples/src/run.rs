@@ -84,14 +84,14 @@ pub use closed_loop::SetupError;
 /// Runs `spec` to its end, a fall or a divergence. `progress` is called with the simulated
 /// time every 100 ms of it.
 pub fn run(spec: &RunSpec, progress: impl FnMut(f64)) -> Result<RunResult, SetupError> {
-    run_recording(spec, None, progress)
+    run_recording(spec, false, progress)
 }
 
-/// [`run`], recording the replay at `replay_rate` frames per simulated second when given
-/// ([`RunResult::recording`]).
+/// [`run`], recording the replay when `replay` is set ([`RunResult::recording`], at
+/// [`crate::replay::RATE`]).
 pub fn run_recording(
     spec: &RunSpec,
-    replay_rate: Option<f64>,
+    replay: bool,
     mut progress: impl FnMut(f64),
 ) -> Result<RunResult, SetupError> {
     spec.validate().map_err(|e| SetupError(e.to_string()))?;
@@ -125,7 +125,7 @@ pub fn run_recording(
         com_offset: out.map_or([0.0; 2], |o| o.diagnostics.com_offset),
     };
     trace.push(rig.sample(&asked(0.0, None)));
-    let mut recorder = replay_rate.map(|rate| Recorder::new(&rig, rate));
+    let mut recorder = replay.then(|| Recorder::new(&rig));
     if let Some(r) = recorder.as_mut() {
         r.observe(&rig);
     }

@@ -1,7 +1,7 @@
 //! The replay `trot run` writes beside its trace: replay.html and replay-data.js, whose series
 //! agree with trace.csv at the same times, whose poses place the torso where the trace has it,
-//! whose events are the run's; `--no-replay` writes neither; and a 12 s run's replay is under
-//! 5 MB.
+//! whose events are the run's; a run that falls ends its replay fallen, its fall on the
+//! timeline; `--no-replay` writes neither; and a 12 s run's replay is under 5 MB.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -56,7 +56,7 @@ fn a_twelve_second_run_writes_a_replay_under_5_mb_that_agrees_with_its_trace() {
     assert!(html + data < 5_000_000, "{} bytes", html + data);
     let page = std::fs::read_to_string(dir.join("replay.html")).unwrap();
     assert!(page.contains("<script src=\"replay-data.js\""), "the page loads its data");
-    assert_eq!(page.matches("</script>").count(), 3, "the bundle closes no element early");
+    assert_eq!(page.matches("</script>").count(), 4, "the bundle closes no element early");
 
     let r = recording(&dir);
     let (header, rows) = trace(&dir);
@@ -79,14 +79,10 @@ fn a_twelve_second_run_writes_a_replay_under_5_mb_that_agrees_with_its_trace() {
         let row = &rows[(t * 1e3).round() as usize];
         assert!((row[column("t")] - t).abs() < 1e-9);
         for name in trot::replay::SERIES {
-            let &(_, decimals, _) = trot::output::column(name).unwrap();
+            // Rounded by the same rule: trace.csv's very numbers.
             let replay = series[name][k].as_f64().unwrap();
             let written = row[column(name)];
-            // Both rounded to trace.csv's decimals: at most one unit apart (a halfway case).
-            assert!(
-                (replay - written).abs() <= 1.01 * 10f64.powi(-(decimals as i32)),
-                "{name} at {t} s: replay {replay}, trace.csv {written}"
-            );
+            assert_eq!(replay, written, "{name} at {t} s: replay {replay}, trace.csv {written}");
         }
         // The torso's recorded pose is where the trace has it (to 0.1 mm).
         let x = poses[k * 7 * (links + 1)].as_f64().unwrap() * unit;
@@ -113,6 +109,32 @@ fn a_twelve_second_run_writes_a_replay_under_5_mb_that_agrees_with_its_trace() {
         let z = f[4].as_f64().unwrap();
         assert!(z.abs() < 0.01, "a foothold on flat ground: {f}");
     }
+}
+
+#[test]
+fn a_run_that_falls_ends_its_replay_fallen_with_the_fall_on_the_timeline() {
+    let dir = out_dir("replay-fall");
+    // A push of 3000 N for 0.2 s, about the robot's weight and a half: it tips over in a second.
+    trot_run(&dir, &["--duration", "3", "--no-load", "--push", "3000@0.5-0.7"]);
+    let r = recording(&dir);
+    let (header, rows) = trace(&dir);
+    let t_end = rows.last().unwrap()[header.iter().position(|h| h == "t").unwrap()];
+    assert!(t_end < 2.9, "the run stopped at its fall, {t_end} s, before its 3 s");
+    let events = r["events"].as_array().unwrap();
+    let fall = events.iter().find(|e| e["kind"] == "fall").expect("a fall event");
+    let label = fall["label"].as_str().unwrap();
+    assert!(label.starts_with("fell: ") && label.len() > 10, "the fall's reason: {label}");
+    assert!(
+        (fall["t"].as_f64().unwrap() - t_end).abs() < 1e-9,
+        "{fall} at the trace's end {t_end}"
+    );
+    let series = &r["series"];
+    let frames = r["frames"].as_u64().unwrap() as usize;
+    let (times, fallen) = (series["t"].as_array().unwrap(), series["fallen"].as_array().unwrap());
+    assert_eq!(times.len(), frames);
+    assert_eq!(times[frames - 1].as_f64().unwrap(), t_end, "the last frame is the last sample");
+    assert_eq!(fallen[frames - 1], 1, "fallen at the end");
+    assert_eq!(fallen[0], 0, "standing at first");
 }
 
 #[test]

@@ -774,11 +774,6 @@ impl Demo {
         }
     }
 
-    /// Names of the links, in the order of [`Demo::transforms`].
-    pub fn link_names(&self) -> Vec<String> {
-        self.links.iter().map(|&k| self.rig.plant().model().frames()[k].name.clone()).collect()
-    }
-
     /// The world transform of every link (the feet are links), then of the load: 16 values
     /// each, a **column-major** 4 x 4 matrix (WebGL's and three.js's order). The load's is all
     /// zeros while there is none.
@@ -799,14 +794,14 @@ impl Demo {
         // No rough ground in the demo, so the area sampled does not matter.
         let area = scene::Area { x_min: 0.0, x_max: 0.0, y_min: 0.0, y_max: 0.0 };
         let mut out = scene::scene(plant, &self.robot, &self.links, area);
+        // The load's entry is the shared scene's (its size), with what the demo accepts.
+        if let Some(serde_json::Value::Object(load)) = out.get_mut("load") {
+            load.insert("range".into(), serde_json::json!(self.load_range()));
+            load.insert("offsetRange".into(), serde_json::json!(self.load_offset_range()));
+        }
         let (gain, max_push) = self.push_limits();
         let gaits: Vec<&str> = Gait::ALL.iter().map(|g| g.name()).collect();
         let extra = serde_json::json!({
-            "load": {
-                "size": self.robot.top_face.load_size(),
-                "range": self.load_range(),
-                "offsetRange": self.load_offset_range(),
-            },
             "push": {"gain": gain, "max": max_push},
             "step": step(&self.robot),
             "yawRateMax": MAX_YAW_RATE,

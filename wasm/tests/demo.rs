@@ -134,7 +134,9 @@ fn out_of_range_input_is_refused_with_a_message() {
 fn the_transforms_are_the_links_world_placements_column_major_then_the_load() {
     let mut d = demo();
     d.advance(0.02).unwrap();
-    let names = d.link_names();
+    let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
+    let names: Vec<&str> =
+        scene["links"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
     assert_eq!(names.len(), 1 + 4 * 4, "{names:?}");
     let mut m = Vec::new();
     d.transforms(&mut m);
@@ -177,6 +179,11 @@ fn the_scene_lists_every_visual_shape_on_its_link_and_the_terrain() {
     assert!(shapes.iter().all(|s| s["placement"].as_array().unwrap().len() == 16));
     assert_eq!(scene["terrain"]["type"], "flat");
     assert_eq!(scene["sampleWidth"], SAMPLE_WIDTH);
+    // The shared scene's load entry (its size), with the masses and offsets the demo accepts.
+    let load = &scene["load"];
+    assert_eq!(load["size"], serde_json::json!(d.robot().top_face.load_size()));
+    assert_eq!(load["range"], serde_json::json!(d.load_range()));
+    assert_eq!(load["offsetRange"], serde_json::json!(d.load_offset_range()));
     d.reset(TerrainChoice::Slope).unwrap();
     let scene: serde_json::Value = serde_json::from_str(&d.scene_json()).unwrap();
     assert_eq!(scene["terrain"]["type"], "slope");

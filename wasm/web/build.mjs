@@ -1,7 +1,8 @@
 // `npm run build`: the release WebAssembly of the `wasm` crate, its JavaScript glue, and the page,
 // bundled into dist/ (relative paths only, nothing fetched from the network at run time); then the
 // npm package of the dynamics library alone, wasm/pkg (the `spatial-wasm` crate).
-// `npm run build:pkg` (`--pkg`) builds the package only, `--wasm-only` the demo's pkg/ only.
+// `npm run build:pkg` (`--pkg`) builds the package only, `--wasm-only` the demo's pkg/ only,
+// `--replay-only` the replay page's bundle only (examples/replay/replay.js, which needs no wasm).
 //
 // Installs what it needs when it is missing: the wasm32-unknown-unknown target (rustup) and
 // wasm-bindgen-cli at the exact version the crate pins (cargo install, into target/tools of the

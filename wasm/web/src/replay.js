@@ -38,8 +38,14 @@ function problem() {
   if (window.TROT_REPLAY_END !== true) return `${DATA_FILE} is truncated: its end marker is missing`;
   const n = data.frames;
   const width = 7 * (data.scene?.links?.length + 1);
-  if (!(n > 0) || data.poses?.length !== n * width || data.series?.t?.length !== n) {
-    return `${DATA_FILE} is inconsistent: ${n} frames, but ${data.poses?.length} pose values and ${data.series?.t?.length} times`;
+  if (!(n > 0) || data.poses?.length !== n * width) {
+    return `${DATA_FILE} is inconsistent: ${n} frames, but ${data.poses?.length} pose values`;
+  }
+  // Every series, the times among them, one value a frame.
+  const series = Object.entries(data.series ?? {});
+  if (!data.series?.t) series.push(['t', null]);
+  for (const [name, values] of series) {
+    if (values?.length !== n) return `${DATA_FILE} is inconsistent: ${n} frames, but ${values?.length ?? 'no'} values of the series '${name}'`;
   }
   return null;
 }

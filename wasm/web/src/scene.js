@@ -153,16 +153,18 @@ export class SceneView {
     const [far, width] = [FAR, FAR];
     if (terrain.type === 'slope' || terrain.type === 'incline') {
       const { angle } = terrain;
-      const start = terrain.type === 'slope' ? terrain.start : -far;
-      if (terrain.type === 'slope') {
-        const flat = this.groundPlane(start + far, width);
-        flat.position.set((start - far) / 2, 0, 0);
-        ground.add(flat);
-      }
       const length = terrain.type === 'slope' ? far : 2 * far;
       const slope = this.groundPlane(length, width, 0xf0dfb4); // tinted, so that the slope shows
       slope.rotation.y = -angle; // rises along +x
-      slope.position.set(start + (length / 2) * Math.cos(angle), 0, (length / 2) * Math.sin(angle));
+      if (terrain.type === 'slope') {
+        // Flat up to `start`, then rising from there.
+        const { start } = terrain;
+        const flat = this.groundPlane(start + far, width);
+        flat.position.set((start - far) / 2, 0, 0);
+        ground.add(flat);
+        slope.position.set(start + (length / 2) * Math.cos(angle), 0, (length / 2) * Math.sin(angle));
+      }
+      // An incline is the plane z = x tan(angle) through the origin: the plane centred there.
       ground.add(slope);
     } else if (terrain.type === 'steps') {
       const { steps } = terrain;

@@ -2,8 +2,10 @@
 // binary runs 3 s into target/web/replay-run/, the folder is served statically (and opened from
 // the file system), the page plays without console errors, and `trotReplay.seek(t)` then
 // `state()` gives back trace.csv's values at those times. Copies of the folder with
-// replay-data.js missing, cut in the middle and cut before its end marker each show a message
-// naming the file. Writes target/web/replay.png. Also checks that the committed bundle
+// replay-data.js missing, cut in the middle, cut before its end marker and with a series short
+// of the frames each show a message naming the file, served and from the file system, without a
+// console error. A run pushed over (target/web/replay-fall/) ends fallen, its fall on the
+// timeline. Writes target/web/replay.png. Also checks that the committed bundle
 // (examples/replay/replay.js) is what `npm run build` makes of src/replay.js now.
 //
 // Needs cargo (it builds trot in release) and Chromium at /usr/bin/chromium (or $CHROMIUM).
@@ -22,6 +24,7 @@ const web = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const workspace = path.resolve(web, '../..');
 const artifacts = path.join(workspace, 'target/web');
 const run = path.join(artifacts, 'replay-run');
+const fall = path.join(artifacts, 'replay-fall');
 const FLAGS = ['--no-sandbox', '--disable-gpu', '--use-gl=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic', '--no-first-run'];
 
 let server;
@@ -46,13 +49,25 @@ async function open(url, errors) {
 }
 
 before(async () => {
-  fs.rmSync(run, { recursive: true, force: true });
-  const cargo = spawnSync('cargo', ['run', '--release', '-q', '-p', 'trot', '--', 'run', '--duration', '3', '--no-plots', '--out', run], { cwd: workspace, stdio: ['ignore', 'inherit', 'inherit'] });
-  assert.equal(cargo.status, 0, 'trot run failed');
+  // A 3 s trot, and a run pushed over (3000 N for 0.2 s: it tips over at about 1.5 s).
+  for (const [out, args] of [[run, []], [fall, ['--no-load', '--push', '3000@0.5-0.7']]]) {
+    fs.rmSync(out, { recursive: true, force: true });
+    const cargo = spawnSync('cargo', ['run', '--release', '-q', '-p', 'trot', '--', 'run', '--duration', '3', '--no-plots', '--out', out, ...args], { cwd: workspace, stdio: ['ignore', 'inherit', 'inherit'] });
+    assert.equal(cargo.status, 0, `trot run ${args.join(' ')} failed`);
+  }
   for (const [name, edit] of [
     ['replay-missing', (d) => fs.rmSync(path.join(d, 'replay-data.js'))],
     ['replay-cut', (d) => { const f = path.join(d, 'replay-data.js'); const t = fs.readFileSync(f, 'utf8'); fs.writeFileSync(f, t.slice(0, Math.floor(t.length / 2))); }],
     ['replay-no-end', (d) => { const f = path.join(d, 'replay-data.js'); const t = fs.readFileSync(f, 'utf8'); fs.writeFileSync(f, t.slice(0, t.indexOf('window.TROT_REPLAY_END'))); }],
+    // A series one value short of the frames.
+    ['replay-short-series', (d) => {
+      const f = path.join(d, 'replay-data.js');
+      const t = fs.readFileSync(f, 'utf8');
+      const [start, end] = [t.indexOf('{'), t.lastIndexOf('};') + 1];
+      const data = JSON.parse(t.slice(start, end));
+      data.series.vx.pop();
+      fs.writeFileSync(f, `${t.slice(0, start)}${JSON.stringify(data)}${t.slice(end)}`);
+    }],
   ]) {
     const dir = path.join(artifacts, name);
     fs.rmSync(dir, { recursive: true, force: true });
@@ -72,7 +87,7 @@ after(async () => {
 test('the committed replay bundle is a fresh build of src/replay.js', async () => {
   const fresh = await replayBundle();
   const committed = fs.readFileSync(replayBundleFile, 'utf8');
-  assert.ok(committed === fresh, `${path.relative(workspace, replayBundleFile)} is stale: run \`npm run build\` in wasm/web (${committed.length} bytes committed, ${fresh.length} fresh)`);
+  assert.ok(committed === fresh, `${path.relative(workspace, replayBundleFile)} is stale: run \`node build.mjs --replay-only\` (or \`npm run build\`) in wasm/web (${committed.length} bytes committed, ${fresh.length} fresh)`);
 });
 
 test('trot run writes a replay that plays and gives back the trace at the times sought', async () => {
@@ -98,9 +113,9 @@ test('trot run writes a replay that plays and gives back the trace at the times 
     assert.ok(Math.abs(s.t - t) <= 0.005 + 1e-9, `the frame nearest ${t} s: ${s.t}`);
     const row = byTime.get(s.t.toFixed(4));
     assert.ok(row, `trace.csv has a row at ${s.t}`);
-    // The same samples, rounded as trace.csv rounds them (to one unit of the last decimal).
-    for (const [key, column, unit] of [['x', 'x', 1e-6], ['y', 'y', 1e-6], ['z', 'z', 1e-6], ['massEstimate', 'mass_est', 1e-3], ['massTrue', 'mass_true', 1e-3]]) {
-      assert.ok(Math.abs(s[key] - row[column]) <= unit * 1.01, `${key} at ${s.t}: replay ${s[key]}, trace.csv ${row[column]}`);
+    // The same samples, rounded by trace.csv's rule: its very numbers.
+    for (const [key, column] of [['x', 'x'], ['y', 'y'], ['z', 'z'], ['zDes', 'z_des'], ['vx', 'vx'], ['vxDes', 'vx_des'], ['massEstimate', 'mass_est'], ['massTrue', 'mass_true']]) {
+      assert.equal(s[key], row[column], `${key} at ${s.t}: replay ${s[key]}, trace.csv ${row[column]}`);
     }
     assert.equal(s.fallen, false);
   }
@@ -121,16 +136,42 @@ test('the replay opens from the file system too', async () => {
   await page.close();
 });
 
-test('a replay whose data file is missing or cut short says so, naming the file', async () => {
-  for (const [dir, expected] of [['replay-missing', /replay-data\.js is missing/], ['replay-cut', /replay-data\.js is truncated or damaged/], ['replay-no-end', /replay-data\.js is truncated: its end marker is missing/]]) {
-    const errors = [];
-    const page = await open(`${base}/${dir}/replay.html`, errors);
-    const shown = await page.evaluate(() => [window.trotReplay.ready, document.getElementById('error')?.textContent ?? '']);
-    assert.equal(shown[0], false, dir);
-    assert.match(shown[1], expected, `${dir}: ${shown[1]}`);
-    // No exception: only the browser's own line for the 404 of the missing file.
-    const others = errors.filter((e) => !(dir === 'replay-missing' && /404/.test(e)));
-    assert.deepEqual(others, [], dir);
-    await page.close();
+test('a replay whose data file is missing, cut short or inconsistent says so, naming the file, served or from the file system', async () => {
+  const cases = [
+    ['replay-missing', /replay-data\.js is missing/],
+    ['replay-cut', /replay-data\.js is truncated or damaged/],
+    ['replay-no-end', /replay-data\.js is truncated: its end marker is missing/],
+    ['replay-short-series', /replay-data\.js is inconsistent: \d+ frames, but \d+ values of the series 'vx'/],
+  ];
+  for (const [dir, expected] of cases) {
+    for (const url of [`${base}/${dir}/replay.html`, pathToFileURL(path.join(artifacts, dir, 'replay.html')).href]) {
+      const errors = [];
+      const page = await open(url, errors);
+      const shown = await page.evaluate(() => [window.trotReplay.ready, document.getElementById('error')?.textContent ?? '']);
+      assert.equal(shown[0], false, url);
+      assert.match(shown[1], expected, `${url}: ${shown[1]}`);
+      // No exception: only the browser's own line for the missing file (a 404 when served).
+      const others = errors.filter((e) => !(dir === 'replay-missing' && /404|ERR_FILE_NOT_FOUND/.test(e)));
+      assert.deepEqual(others, [], url);
+      await page.close();
+    }
   }
+});
+
+test('the replay of a run that falls ends fallen, the fall on its timeline', async () => {
+  const errors = [];
+  const page = await open(`${base}/replay-fall/replay.html?paused`, errors);
+  const end = await page.evaluate(() => {
+    const r = window.trotReplay;
+    r.seek(r.duration);
+    return { duration: r.duration, state: r.state(), fall: r.events.find((e) => e.kind === 'fall') };
+  });
+  const trace = readTrace(path.join(fall, 'trace.csv'));
+  assert.ok(end.duration < 2.9 && Math.abs(end.duration - trace.at(-1).t) < 1e-9, `the run stopped at its fall: ${end.duration} s, trace to ${trace.at(-1).t}`);
+  assert.equal(end.state.fallen, true, JSON.stringify(end.state));
+  assert.ok(end.fall && /^fell: ./.test(end.fall.label), JSON.stringify(end.fall));
+  const start = await page.evaluate(() => { window.trotReplay.seek(0); return window.trotReplay.state().fallen; });
+  assert.equal(start, false);
+  assert.deepEqual(errors, []);
+  await page.close();
 });
