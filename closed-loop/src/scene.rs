@@ -129,7 +129,7 @@ pub fn terrain(terrain: &Terrain, area: Area) -> Value {
             for j in 0..ny {
                 for i in 0..nx {
                     let (x, y) = (area.x_min + i as f64 * dx, area.y_min + j as f64 * dx);
-                    // Millimetres are what a drawing can show; fewer digits, a smaller file.
+                    // To 0.1 mm, finer than a drawing shows; fewer digits, a smaller file.
                     heights.push((terrain.height_at(x, y) * 1e4).round() / 1e4);
                 }
             }

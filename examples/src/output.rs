@@ -97,17 +97,6 @@ pub const TRACE_COLUMNS: [Column; 37] = [
     ("com_offset_true_y", 5, |s| s.com_offset_true[1]),
 ];
 
-/// The names of trace.csv's columns, in order.
-pub const COLUMNS: [&str; 37] = {
-    let mut names = [""; 37];
-    let mut i = 0;
-    while i < names.len() {
-        names[i] = TRACE_COLUMNS[i].0;
-        i += 1;
-    }
-    names
-};
-
 /// The column of trace.csv named `name`.
 pub fn column(name: &str) -> Option<&'static Column> {
     TRACE_COLUMNS.iter().find(|c| c.0 == name)
@@ -130,10 +119,11 @@ pub fn rounded(x: f64, decimals: usize) -> f64 {
     Fixed(x, decimals).to_string().parse().unwrap_or(x)
 }
 
-/// trace.csv's text: a header of [`COLUMNS`], then one row every `every` samples.
+/// trace.csv's text: a header of [`TRACE_COLUMNS`]' names, then one row every `every` samples.
 pub fn trace_csv(trace: &[Sample], every: usize) -> String {
     let mut out = String::with_capacity(trace.len() / every.max(1) * 200 + 200);
-    out.push_str(&COLUMNS.join(","));
+    let names: Vec<&str> = TRACE_COLUMNS.iter().map(|c| c.0).collect();
+    out.push_str(&names.join(","));
     out.push('\n');
     for s in trace.iter().step_by(every.max(1)) {
         for (k, (_, decimals, value)) in TRACE_COLUMNS.iter().enumerate() {

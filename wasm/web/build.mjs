@@ -96,19 +96,18 @@ export function buildLibraryPkg() {
   run(bindgen, ['--target', 'web', '--out-name', 'spatial_wasm', '--out-dir', libraryPkg, wasm]);
 }
 
+/** How both pages are bundled: one minified file with everything it imports. */
+const BUNDLING = { bundle: true, target: 'es2022', minify: true, logLevel: 'warning', legalComments: 'eof' };
+
 async function bundle() {
   fs.rmSync(dist, { recursive: true, force: true });
   fs.mkdirSync(dist, { recursive: true });
   await esbuild.build({
+    ...BUNDLING,
     entryPoints: [path.join(web, 'src/main.js')],
-    bundle: true,
     format: 'esm',
-    target: 'es2022',
-    minify: true,
     outfile: path.join(dist, 'main.js'),
     loader: { '.css': 'css' },
-    logLevel: 'warning',
-    legalComments: 'eof',
   });
   fs.copyFileSync(path.join(web, 'src/index.html'), path.join(dist, 'index.html'));
   fs.copyFileSync(path.join(pkg, 'trot_wasm_bg.wasm'), path.join(dist, 'trot_wasm_bg.wasm'));
@@ -121,15 +120,11 @@ export const replayBundleFile = path.join(workspace, 'examples/replay/replay.js'
  * minified IIFE, safe to inline in a <script> element. */
 export async function replayBundle() {
   const result = await esbuild.build({
+    ...BUNDLING,
     entryPoints: [path.join(web, 'src/replay.js')],
-    bundle: true,
     format: 'iife',
-    target: 'es2022',
-    minify: true,
     write: false,
     loader: { '.css': 'text' },
-    logLevel: 'warning',
-    legalComments: 'eof',
   });
   // Inlined in replay.html: no "</script" may end the element early.
   return result.outputFiles[0].text.replaceAll('</script', '<\\/script');

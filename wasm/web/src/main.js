@@ -70,13 +70,8 @@ const canvas = $('scene');
 const view3d = new SceneView(canvas);
 const { scene, camera, controls, view, bodies, torso } = view3d;
 
-const placeBodies = () => view3d.place(sim.transforms());
-const buildGround = (terrain) => view3d.buildGround(terrain);
-const buildBodies = (description) => view3d.buildBodies(description);
-const scaleView = (height) => view3d.scaleView(height);
 const resetCamera = () => view3d.resetCamera(sim.transforms());
 const render = () => view3d.render(sim.transforms());
-const resize = () => view3d.resize();
 
 // ---------------------------------------------------------------- pushing the torso
 
@@ -153,7 +148,7 @@ function endDrag() {
 // (OrbitControls listens on the canvas) does not see it.
 $('view').addEventListener('pointerdown', (e) => {
   if (e.button !== 0 || e.target !== canvas) return;
-  placeBodies();
+  view3d.place(sim.transforms());
   const hit = torsoHit(e.clientX, e.clientY);
   if (!hit) return;
   e.stopPropagation();
@@ -358,9 +353,9 @@ function fillPicker() {
  * and the picker. */
 function setUpRobot() {
   const description = sim.scene();
-  buildBodies(description);
-  scaleView(description.standingHeight);
-  buildGround(description.terrain);
+  view3d.buildBodies(description);
+  view3d.scaleView(description.standingHeight);
+  view3d.buildGround(description.terrain);
   const [min, max] = description.load.range;
   const mass = $('mass');
   mass.min = min;
@@ -520,7 +515,7 @@ for (const r of document.querySelectorAll('input[name=estimator]')) {
 for (const r of document.querySelectorAll('input[name=terrain]')) {
   r.addEventListener('change', () => {
     if (attempt(() => sim.setTerrain(r.value))) {
-      buildGround(sim.scene().terrain);
+      view3d.buildGround(sim.scene().terrain);
       afterRestart();
     }
   });
@@ -595,8 +590,8 @@ function step(now) {
   }
 }
 
-new ResizeObserver(() => { resize(); resizePlots(); dirty = true; }).observe(document.body);
-resize();
+new ResizeObserver(() => { view3d.resize(); resizePlots(); dirty = true; }).observe(document.body);
+view3d.resize();
 resizePlots();
 resetCamera();
 render();
@@ -692,7 +687,7 @@ window.trotDemo = {
   setSmcParams: (lambda, eta, D, gamma) => applySmc([lambda, eta, D, gamma]),
   setTerrain: (name) => {
     sim.setTerrain(name);
-    buildGround(sim.scene().terrain);
+    view3d.buildGround(sim.scene().terrain);
     afterRestart();
   },
   reset: () => {

@@ -8,7 +8,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 /** The vehicle's standing height (m): the view's sizes below are for it, and scale with the
  * robot's. */
-export const VEHICLE_HEIGHT = 0.687;
+const VEHICLE_HEIGHT = 0.687;
 /** How far the ground reaches from the scene's features (m). */
 const FAR = 200;
 const SUN_OFFSET = new THREE.Vector3(4, -3, 9);
